@@ -1,0 +1,62 @@
+cmake_minimum_required(VERSION 3.25)
+project(odolab VERSION 0.1.0 LANGUAGES CXX)
+
+# odolab: a 2D TurtleBot3 simulator with a LiDAR mapper and a wheel-calibration harness.
+# Every dependency is a Debian 12 package installed by tools/setup.sh; nothing is downloaded here.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(ODOLAB_WERROR "Treat warnings as errors (CI turns this on)" OFF)
+option(ODOLAB_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(ODOLAB_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(ODOLAB_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+# -ffp-contract=off keeps float results identical across optimisation levels (as Box2D does):
+# no fused multiply-add unless we write one.
+add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
+if(ODOLAB_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(ODOLAB_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(box2d 2.4 REQUIRED CONFIG)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED CONFIG)
+find_package(nlohmann_json 3.11 REQUIRED CONFIG)
+find_package(CLI11 2.1 REQUIRED CONFIG)
+
+# Debian splits OpenCV into per-module -dev packages that ship no CMake config (only the
+# libopencv-dev meta package does), so the four modules we use are found by hand.
+find_path(OPENCV_INCLUDE_DIR opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED)
+foreach(module core imgproc imgcodecs videoio)
+  find_library(OPENCV_${module}_LIBRARY opencv_${module} REQUIRED)
+  add_library(opencv::${module} UNKNOWN IMPORTED)
+  set_target_properties(opencv::${module} PROPERTIES
+    IMPORTED_LOCATION "${OPENCV_${module}_LIBRARY}"
+    INTERFACE_INCLUDE_DIRECTORIES "${OPENCV_INCLUDE_DIR}")
+endforeach()
+
+# Named worlds and robots ("turtlebot3_world", "waffle_pi") resolve against this folder unless
+# ODOLAB_WORLDS is set in the environment.
+set(ODOLAB_WORLDS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/worlds")
+
+include_directories(${CMAKE_CURRENT_SOURCE_DIR})
+
+add_subdirectory(mapper)
+add_subdirectory(sim)
+add_subdirectory(tools)
+
+if(ODOLAB_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,94 @@
+#include "mapper/map_io.h"
+
+#include <cmath>
+#include <filesystem>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "mapper/yaml_reader.h"
+
+namespace odolab::mapper {
+
+OccupancyValues ReadMapServer(const std::string& yaml_path) {
+  const YamlValue root = YamlValue::LoadFile(yaml_path);
+  root.RequireMap({"image", "resolution", "origin", "occupied_thresh", "free_thresh", "negate",
+                   "mode"});
+
+  OccupancyValues map;
+  map.resolution_m = root["resolution"].Positive();
+  const auto origin = root["origin"].Numbers<3>();
+  map.origin = {origin[0], origin[1], origin[2]};
+  const double occupied_thresh = root["occupied_thresh"].Double();
+  const double free_thresh = root["free_thresh"].Double();
+  if (occupied_thresh < 0.0 || occupied_thresh > 1.0) {
+    root["occupied_thresh"].Fail("must lie in [0, 1]");
+  }
+  if (free_thresh < 0.0 || free_thresh > occupied_thresh) {
+    root["free_thresh"].Fail("must lie in [0, occupied_thresh]");
+  }
+  // map_server parses negate as an int and falls back to a bool.
+  const YamlValue negate_value = root["negate"];
+  bool negate = false;
+  try {
+    negate = negate_value.Int() != 0;
+  } catch (const InputError&) {
+    negate = negate_value.Bool();
+  }
+  const std::string mode = root.Has("mode") ? root["mode"].String() : "trinary";
+  if (mode != "trinary" && mode != "scale" && mode != "raw") {
+    root["mode"].Fail("must be trinary, scale or raw, got '" + mode + "'");
+  }
+
+  // A relative image path is resolved from the YAML file's folder, as map_server does.
+  const YamlValue image_value = root["image"];
+  std::filesystem::path image_path = image_value.String();
+  if (image_path.is_relative()) {
+    image_path = std::filesystem::path(yaml_path).parent_path() / image_path;
+  }
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(image_path, ec)) {
+    image_value.Fail("image file '" + image_path.string() + "' does not exist");
+  }
+  const cv::Mat image = cv::imread(image_path.string(), cv::IMREAD_UNCHANGED);
+  if (image.empty()) {
+    image_value.Fail("cannot decode image '" + image_path.string() + "' (expected PGM or PNG)");
+  }
+  if (image.depth() != CV_8U) image_value.Fail("image must have 8-bit channels");
+
+  map.width = image.cols;
+  map.height = image.rows;
+  map.data.assign(static_cast<std::size_t>(map.width) * map.height, OccupancyValues::kUnknown);
+  const int channels = image.channels();
+  const bool has_alpha = channels == 2 || channels == 4;
+  const int colour_channels = has_alpha ? channels - 1 : channels;
+  for (int row = 0; row < image.rows; ++row) {
+    const std::uint8_t* pixel = image.ptr<std::uint8_t>(row);
+    const int iy = map.height - 1 - row;  // image row 0 is the top of the map
+    for (int col = 0; col < image.cols; ++col, pixel += channels) {
+      // Trinary mode averages alpha in with the colour, as map_server does.
+      double sum = 0.0;
+      const int averaged = (mode == "trinary") ? channels : colour_channels;
+      for (int c = 0; c < averaged; ++c) sum += pixel[c];
+      const double shade = sum / averaged / 255.0;
+      const double occ = negate ? shade : 1.0 - shade;
+      std::int8_t value = OccupancyValues::kUnknown;
+      if (mode == "raw") {
+        const long raw = std::lround(shade * 255.0);
+        value = (raw >= 0 && raw <= 100) ? static_cast<std::int8_t>(raw) : OccupancyValues::kUnknown;
+      } else if (mode == "scale" && has_alpha && pixel[channels - 1] != 255) {
+        value = OccupancyValues::kUnknown;
+      } else if (occ > occupied_thresh) {
+        value = OccupancyValues::kOccupied;
+      } else if (occ < free_thresh) {
+        value = OccupancyValues::kFree;
+      } else if (mode == "scale") {
+        value = static_cast<std::int8_t>(
+            std::rint((occ - free_thresh) / (occupied_thresh - free_thresh) * 100.0));
+      }
+      map.data[static_cast<std::size_t>(iy) * map.width + col] = value;
+    }
+  }
+  return map;
+}
+
+}  // namespace odolab::mapper

@@ -1,0 +1,16 @@
+# sim: the world as it really is (truth). Box2D lives here and only here, behind box2d_world.cc.
+add_library(odolab_sim
+  box2d_world.cc
+  geometry.cc
+  ground_truth_raster.cc
+  lidar.cc
+  map_image.cc
+  ray_caster.cc
+  rng.cc
+  robot_spec.cc
+  world_geometry.cc
+  world_spec.cc
+)
+target_link_libraries(odolab_sim
+  PUBLIC odolab_mapper Eigen3::Eigen
+  PRIVATE box2d::box2d)

@@ -1,0 +1,86 @@
+#include "sim/lidar.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace odolab::sim {
+namespace {
+
+// LDS-01 datasheet precision (ROBOTIS e-Manual): +-10 mm from 120 to 499 mm, +-3.5 % of the
+// range from 500 to 3500 mm. We read each "+-" as one standard deviation.
+constexpr double kDatasheetNearLimitM = 0.5;
+constexpr double kDatasheetNearStddevM = 0.010;
+constexpr double kDatasheetFarFraction = 0.035;
+
+}  // namespace
+
+Lidar::Lidar(const LidarSpec& spec, const RayCaster& caster) : spec_(spec), caster_(caster) {}
+
+mapper::Pose2 Lidar::SensorPose(const mapper::Pose2& base_pose) const {
+  return base_pose.Compose(spec_.mount);
+}
+
+double Lidar::TrueRange(int beam, const mapper::Pose2& sensor_pose) const {
+  const Vec2 origin(sensor_pose.x_m, sensor_pose.y_m);
+  if (caster_.IsInsideSolid(origin)) return 0.0;
+  const double angle = sensor_pose.yaw_rad + spec_.angle_min + beam * spec_.angle_increment();
+  return caster_.Cast(origin, Vec2(std::cos(angle), std::sin(angle)), spec_.range_max);
+}
+
+double Lidar::NoiseStddev(double range_m) const {
+  switch (spec_.noise) {
+    case RangeNoise::kNone:
+      return 0.0;
+    case RangeNoise::kGaussian:
+      return spec_.noise_stddev;
+    case RangeNoise::kDatasheet:
+      return range_m < kDatasheetNearLimitM ? kDatasheetNearStddevM
+                                            : kDatasheetFarFraction * range_m;
+  }
+  return 0.0;
+}
+
+float Lidar::Report(double true_range_m, Rng& rng) const {
+  const double noise = spec_.noise == RangeNoise::kNone ? 0.0 : rng.Normal();
+  if (std::isinf(true_range_m)) {
+    return spec_.no_return == NoReturn::kInfinity ? std::numeric_limits<float>::infinity() : 0.0f;
+  }
+  if (true_range_m < spec_.range_min) return 0.0f;
+  const double noisy = true_range_m + noise * NoiseStddev(true_range_m);
+  return static_cast<float>(std::clamp(noisy, spec_.range_min, spec_.range_max));
+}
+
+float Lidar::MeasureBeam(int beam, const mapper::Pose2& base_pose, Rng& rng) const {
+  return Report(TrueRange(beam, SensorPose(base_pose)), rng);
+}
+
+mapper::LaserScan Lidar::EmptyScan(double stamp_s) const {
+  mapper::LaserScan scan;
+  scan.stamp_s = stamp_s;
+  scan.angle_min_rad = spec_.angle_min;
+  scan.angle_increment_rad = spec_.angle_increment();
+  scan.time_increment_s = spec_.time_increment();
+  scan.scan_time_s = 1.0 / spec_.rate_hz;
+  scan.range_min_m = spec_.range_min;
+  scan.range_max_m = spec_.range_max;
+  return scan;
+}
+
+mapper::LaserScan Lidar::Scan(const mapper::Pose2& base_pose, double stamp_s, Rng& rng) const {
+  mapper::LaserScan scan = EmptyScan(stamp_s);
+  scan.ranges_m.resize(spec_.beams);
+  const mapper::Pose2 sensor = SensorPose(base_pose);
+  const Vec2 origin(sensor.x_m, sensor.y_m);
+  const bool inside = caster_.IsInsideSolid(origin);
+  for (int i = 0; i < spec_.beams; ++i) {
+    double range = 0.0;
+    if (!inside) {
+      const double angle = sensor.yaw_rad + spec_.angle_min + i * spec_.angle_increment();
+      range = caster_.Cast(origin, Vec2(std::cos(angle), std::sin(angle)), spec_.range_max);
+    }
+    scan.ranges_m[i] = Report(range, rng);
+  }
+  return scan;
+}
+
+}  // namespace odolab::sim

@@ -1,0 +1,61 @@
+// Lidar: an LDS-01-style rotating range sensor cast against a world's static solids.
+//
+// Beam i points at angle_min + i * angle_increment in base_scan (counter-clockwise) and fires at
+// i * time_increment after the scan starts, so a simulator can place each beam at the pose the
+// robot has when it fires (a moving robot gets a skewed scan, as a real one does).
+//
+// Per beam, with r the exact distance to the first surface along the beam:
+//   r > range_max (nothing within range)  -> the no-return value: +inf, or 0.0 (real driver)
+//   r < range_min, or the sensor origin lies inside a solid -> 0.0 ("too close", as the real
+//        LDS-01 reports any reading it cannot make; every consumer treats it as invalid)
+//   otherwise -> r plus noise, clamped to [range_min, range_max] (as Gazebo's ray sensor does)
+// Exactly one normal variate is drawn per beam whenever noise is on, so the noise stream never
+// depends on what the beams hit.
+#ifndef ODOLAB_SIM_LIDAR_H_
+#define ODOLAB_SIM_LIDAR_H_
+
+#include "mapper/types.h"
+#include "sim/ray_caster.h"
+#include "sim/rng.h"
+#include "sim/robot_spec.h"
+
+namespace odolab::sim {
+
+class Lidar {
+ public:
+  // 'caster' must outlive the Lidar.
+  Lidar(const LidarSpec& spec, const RayCaster& caster);
+
+  // Returns the pose of base_scan in the world for the base_link pose 'base_pose'.
+  mapper::Pose2 SensorPose(const mapper::Pose2& base_pose) const;
+
+  // Returns the exact distance (no noise) along beam 'beam' from the sensor at world pose
+  // 'sensor_pose': +inf beyond range_max, 0.0 inside a solid.
+  double TrueRange(int beam, const mapper::Pose2& sensor_pose) const;
+
+  // Returns the reported range of beam 'beam' measured with the robot at 'base_pose', drawing
+  // its noise from 'rng'.
+  float MeasureBeam(int beam, const mapper::Pose2& base_pose, Rng& rng) const;
+
+  // Returns one whole scan taken with the robot standing still at 'base_pose', stamped 'stamp_s'.
+  mapper::LaserScan Scan(const mapper::Pose2& base_pose, double stamp_s, Rng& rng) const;
+
+  // Returns a scan with the metadata filled in and no ranges.
+  mapper::LaserScan EmptyScan(double stamp_s) const;
+
+  const LidarSpec& spec() const { return spec_; }
+
+  // Returns the standard deviation of the range noise at true range 'range_m'.
+  double NoiseStddev(double range_m) const;
+
+ private:
+  // Converts a true range to the reported value, drawing noise from 'rng' as documented above.
+  float Report(double true_range_m, Rng& rng) const;
+
+  LidarSpec spec_;
+  const RayCaster& caster_;
+};
+
+}  // namespace odolab::sim
+
+#endif  // ODOLAB_SIM_LIDAR_H_

@@ -1,0 +1,273 @@
+#include "sim/ray_caster.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace odolab::sim {
+
+RayCaster::RayCaster(const WorldGeometry& geometry, double cell_size_m)
+    : polygons_(geometry.polygons), cell_size_(cell_size_m) {
+  // The grid covers the world bounds and every solid, so no primitive lies outside it.
+  Aabb extent = geometry.bounds;
+  for (const Polygon& polygon : geometry.polygons) {
+    extent.Extend(BoundsOf(polygon));
+    for (std::size_t i = 0; i < polygon.size(); ++i) {
+      const Vec2& a = polygon[i];
+      const Vec2 e = polygon[(i + 1) % polygon.size()] - a;
+      segments_.push_back({a.x(), a.y(), e.x(), e.y()});
+    }
+  }
+  for (const Disc& disc : geometry.discs) {
+    extent.Extend(disc.center - Vec2::Constant(disc.radius_m));
+    extent.Extend(disc.center + Vec2::Constant(disc.radius_m));
+    circles_.push_back({disc.center.x(), disc.center.y(), disc.radius_m * disc.radius_m});
+  }
+  origin_x_ = extent.min.x();
+  origin_y_ = extent.min.y();
+  nx_ = std::max(1, static_cast<int>(std::ceil((extent.max.x() - origin_x_) / cell_size_)));
+  ny_ = std::max(1, static_cast<int>(std::ceil((extent.max.y() - origin_y_) / cell_size_)));
+
+  // A primitive goes into every cell it touches, with cells grown by kCellSlackM so that one lying
+  // on (or within rounding of) a cell border lands in both neighbours: the traversal may then be
+  // off by an ulp about which cell a point is in without missing a hit. The candidate range is
+  // grown by a cell for the same reason; the exact test decides.
+  constexpr double kCellSlackM = 1e-9;
+  const auto cell_box = [&](int ix, int iy, Vec2& lo, Vec2& hi) {
+    lo = Vec2(origin_x_ + ix * cell_size_, origin_y_ + iy * cell_size_) -
+         Vec2::Constant(kCellSlackM);
+    hi = lo + Vec2::Constant(cell_size_ + 2 * kCellSlackM);
+  };
+  const auto cell_range = [&](const Aabb& box, int& x0, int& y0, int& x1, int& y1) {
+    const auto index = [&](double v, double origin, int n) {
+      return std::clamp(static_cast<int>(std::floor((v - origin) / cell_size_)), 0, n - 1);
+    };
+    x0 = std::max(0, index(box.min.x(), origin_x_, nx_) - 1);
+    y0 = std::max(0, index(box.min.y(), origin_y_, ny_) - 1);
+    x1 = std::min(nx_ - 1, index(box.max.x(), origin_x_, nx_) + 1);
+    y1 = std::min(ny_ - 1, index(box.max.y(), origin_y_, ny_) + 1);
+  };
+
+  // Bucket the boundary primitives by the cells they touch (two passes: count, then fill).
+  std::vector<std::vector<std::uint32_t>> buckets(static_cast<std::size_t>(nx_) * ny_);
+  std::vector<std::vector<std::uint32_t>> solid_buckets(buckets.size());
+  for (std::uint32_t s = 0; s < segments_.size(); ++s) {
+    const Segment& seg = segments_[s];
+    const Vec2 a(seg.ax, seg.ay);
+    const Vec2 b(seg.ax + seg.ex, seg.ay + seg.ey);
+    Aabb box;
+    box.Extend(a);
+    box.Extend(b);
+    int x0, y0, x1, y1;
+    cell_range(box, x0, y0, x1, y1);
+    for (int iy = y0; iy <= y1; ++iy) {
+      for (int ix = x0; ix <= x1; ++ix) {
+        Vec2 lo, hi;
+        cell_box(ix, iy, lo, hi);
+        if (SegmentTouchesBox(a, b, lo, hi)) buckets[CellIndex(ix, iy)].push_back(s);
+      }
+    }
+  }
+  for (std::uint32_t c = 0; c < circles_.size(); ++c) {
+    const Disc& disc = geometry.discs[c];
+    Aabb box;
+    box.Extend(disc.center - Vec2::Constant(disc.radius_m));
+    box.Extend(disc.center + Vec2::Constant(disc.radius_m));
+    int x0, y0, x1, y1;
+    cell_range(box, x0, y0, x1, y1);
+    for (int iy = y0; iy <= y1; ++iy) {
+      for (int ix = x0; ix <= x1; ++ix) {
+        Vec2 lo, hi;
+        cell_box(ix, iy, lo, hi);
+        if (CircleTouchesBox(disc.center, disc.radius_m, lo, hi)) {
+          buckets[CellIndex(ix, iy)].push_back(c | kCircleBit);
+          solid_buckets[CellIndex(ix, iy)].push_back(c | kCircleBit);
+        }
+      }
+    }
+  }
+  for (std::uint32_t p = 0; p < polygons_.size(); ++p) {
+    int x0, y0, x1, y1;
+    cell_range(BoundsOf(polygons_[p]), x0, y0, x1, y1);
+    for (int iy = y0; iy <= y1; ++iy) {
+      for (int ix = x0; ix <= x1; ++ix) solid_buckets[CellIndex(ix, iy)].push_back(p);
+    }
+  }
+  const auto compress = [](const std::vector<std::vector<std::uint32_t>>& in,
+                           std::vector<std::uint32_t>& begin, std::vector<std::uint32_t>& items) {
+    begin.assign(in.size() + 1, 0);
+    for (std::size_t c = 0; c < in.size(); ++c) {
+      begin[c + 1] = begin[c] + static_cast<std::uint32_t>(in[c].size());
+    }
+    items.reserve(begin.back());
+    for (const auto& bucket : in) items.insert(items.end(), bucket.begin(), bucket.end());
+  };
+  compress(buckets, cell_begin_, items_);
+  compress(solid_buckets, solid_begin_, solids_);
+
+  // Chebyshev distance (in cells, capped) from each cell to the nearest cell holding a primitive:
+  // a multi-source breadth-first search over the 8-neighbourhood.
+  empty_skip_.assign(buckets.size(), kMaxSkip);
+  std::vector<int> frontier;
+  for (int c = 0; c < static_cast<int>(buckets.size()); ++c) {
+    if (!buckets[c].empty()) {
+      empty_skip_[c] = 0;
+      frontier.push_back(c);
+    }
+  }
+  for (int distance = 1; distance < kMaxSkip && !frontier.empty(); ++distance) {
+    std::vector<int> next;
+    for (const int c : frontier) {
+      const int cx = c % nx_;
+      const int cy = c / nx_;
+      for (int ny = std::max(0, cy - 1); ny <= std::min(ny_ - 1, cy + 1); ++ny) {
+        for (int nx = std::max(0, cx - 1); nx <= std::min(nx_ - 1, cx + 1); ++nx) {
+          const int n = CellIndex(nx, ny);
+          if (empty_skip_[n] > distance) {
+            empty_skip_[n] = static_cast<std::uint8_t>(distance);
+            next.push_back(n);
+          }
+        }
+      }
+    }
+    frontier = std::move(next);
+  }
+}
+
+double RayCaster::Cast(const Vec2& origin, const Vec2& dir, double max_range_m) const {
+  const double ox = origin.x();
+  const double oy = origin.y();
+  const double dx = dir.x();
+  const double dy = dir.y();
+
+  // Clip [0, max_range] to the grid's box (slab method).
+  double t_enter = 0.0;
+  double t_leave = max_range_m;
+  const double lo[2] = {origin_x_, origin_y_};
+  const double hi[2] = {origin_x_ + nx_ * cell_size_, origin_y_ + ny_ * cell_size_};
+  const double o[2] = {ox, oy};
+  const double d[2] = {dx, dy};
+  for (int axis = 0; axis < 2; ++axis) {
+    if (d[axis] == 0.0) {
+      if (o[axis] < lo[axis] || o[axis] > hi[axis]) return kInfinity;
+      continue;
+    }
+    double t0 = (lo[axis] - o[axis]) / d[axis];
+    double t1 = (hi[axis] - o[axis]) / d[axis];
+    if (t0 > t1) std::swap(t0, t1);
+    t_enter = std::max(t_enter, t0);
+    t_leave = std::min(t_leave, t1);
+  }
+  if (t_enter > t_leave) return kInfinity;
+
+  // The traversal state: the current cell and the ray parameters of its next x and y borders.
+  // A jump re-locates the ray (a few multiplications and conversions), which pays only when it
+  // skips at least two cells.
+  constexpr int kMinUsefulSkip = 3;
+  const double inv_cell = 1.0 / cell_size_;
+  const int step_x = dx > 0.0 ? 1 : -1;
+  const int step_y = dy > 0.0 ? 1 : -1;
+  const double t_delta_x = dx != 0.0 ? cell_size_ / std::abs(dx) : kInfinity;
+  const double t_delta_y = dy != 0.0 ? cell_size_ / std::abs(dy) : kInfinity;
+  int ix = 0;
+  int iy = 0;
+  double t_max_x = kInfinity;
+  double t_max_y = kInfinity;
+  const double inv_dx = 1.0 / dx;  // +-inf for an axis-parallel ray, never used then
+  const double inv_dy = 1.0 / dy;
+  const auto locate = [&](double t) {
+    ix = std::clamp(static_cast<int>((ox + t * dx - origin_x_) * inv_cell), 0, nx_ - 1);
+    iy = std::clamp(static_cast<int>((oy + t * dy - origin_y_) * inv_cell), 0, ny_ - 1);
+    if (dx != 0.0) t_max_x = (origin_x_ + (ix + (dx > 0.0)) * cell_size_ - ox) * inv_dx;
+    if (dy != 0.0) t_max_y = (origin_y_ + (iy + (dy > 0.0)) * cell_size_ - oy) * inv_dy;
+  };
+  locate(t_enter);
+  double t_cell = t_enter;  // where the ray entered the current cell
+
+  double best = kInfinity;
+  for (;;) {
+    const int cell = CellIndex(ix, iy);
+    // Empty space: every cell within skip - 1 cells (Chebyshev) is empty too, so the ray can jump
+    // (skip - 1) cell sizes without passing any primitive.
+    if (const int skip = empty_skip_[cell]; skip >= kMinUsefulSkip) {
+      t_cell += (skip - 1) * cell_size_;
+      if (t_cell > t_leave) break;
+      locate(t_cell);
+      continue;
+    }
+    for (std::uint32_t k = cell_begin_[cell], end = cell_begin_[cell + 1]; k < end; ++k) {
+      const std::uint32_t item = items_[k];
+      if (item & kCircleBit) {
+        const Circle& c = circles_[item & ~kCircleBit];
+        const double fx = ox - c.cx;
+        const double fy = oy - c.cy;
+        const double b = fx * dx + fy * dy;
+        const double cc = fx * fx + fy * fy - c.radius_squared;
+        const double disc = b * b - cc;
+        if (disc < 0.0) continue;
+        const double root = std::sqrt(disc);
+        const double t = cc > 0.0 ? -b - root : -b + root;
+        if (t >= 0.0 && t < best) best = t;
+      } else {
+        const Segment& s = segments_[item];
+        const double denom = dx * s.ey - dy * s.ex;
+        if (denom == 0.0) continue;
+        const double ax = s.ax - ox;
+        const double ay = s.ay - oy;
+        const double t = (ax * s.ey - ay * s.ex) / denom;
+        const double u = (ax * dy - ay * dx) / denom;
+        if (t >= 0.0 && u >= 0.0 && u <= 1.0 && t < best) best = t;
+      }
+    }
+    const double t_exit = std::min(t_max_x, t_max_y);
+    if (best <= t_exit || t_exit > t_leave) break;
+    t_cell = t_exit;
+    // Step to the neighbour across the nearer border, without a branch: which border comes
+    // first is a coin toss for most rays, and a mispredicted branch costs more than the step.
+    const bool across_x = t_max_x < t_max_y;
+    ix += across_x ? step_x : 0;
+    iy += across_x ? 0 : step_y;
+    t_max_x += across_x ? t_delta_x : 0.0;
+    t_max_y += across_x ? 0.0 : t_delta_y;
+    if (static_cast<unsigned>(ix) >= static_cast<unsigned>(nx_) ||
+        static_cast<unsigned>(iy) >= static_cast<unsigned>(ny_)) {
+      break;
+    }
+  }
+  return best <= max_range_m ? best : kInfinity;
+}
+
+bool RayCaster::IsInsideSolid(const Vec2& point) const {
+  const double fx = (point.x() - origin_x_) / cell_size_;
+  const double fy = (point.y() - origin_y_) / cell_size_;
+  if (!(fx >= 0.0 && fy >= 0.0 && fx < nx_ && fy < ny_)) return false;
+  const int cell = CellIndex(static_cast<int>(fx), static_cast<int>(fy));
+  for (std::uint32_t k = solid_begin_[cell], end = solid_begin_[cell + 1]; k < end; ++k) {
+    const std::uint32_t item = solids_[k];
+    if (item & kCircleBit) {
+      const Circle& c = circles_[item & ~kCircleBit];
+      const double ddx = point.x() - c.cx;
+      const double ddy = point.y() - c.cy;
+      if (ddx * ddx + ddy * ddy < c.radius_squared) return true;
+    } else if (PointInPolygon(point, polygons_[item])) {
+      return true;
+    }
+  }
+  return false;
+}
+
+double CastBruteForce(const WorldGeometry& geometry, const Vec2& origin, const Vec2& dir,
+                      double max_range_m) {
+  double best = kInfinity;
+  for (const Polygon& polygon : geometry.polygons) {
+    for (std::size_t i = 0; i < polygon.size(); ++i) {
+      best = std::min(best, RaySegmentDistance(origin, dir, polygon[i],
+                                               polygon[(i + 1) % polygon.size()]));
+    }
+  }
+  for (const Disc& disc : geometry.discs) {
+    best = std::min(best, RayCircleDistance(origin, dir, disc.center, disc.radius_m));
+  }
+  return best <= max_range_m ? best : kInfinity;
+}
+
+}  // namespace odolab::sim

@@ -1,0 +1,82 @@
+// RayCaster: fast exact ray casts against a world's static solids, for the LiDAR.
+//
+// The solids' boundary segments and circles are bucketed into a uniform grid, and a ray visits
+// the grid cells it crosses in order (Amanatides & Woo, "A Fast Voxel Traversal Algorithm for
+// Ray Tracing", Eurographics 1987), testing only the primitives of each cell and stopping at the
+// first cell that contains a hit nearer than its far side. Across empty space it jumps ahead by
+// the cell's distance to the nearest non-empty cell (precomputed; the idea of ray marching on a
+// distance transform, as in range_libc). Intersections are exact (no discretisation);
+// CastBruteForce is the plain reference it is tested against.
+//
+// Box2D (b2World::RayCast) is kept for what moves; this structure holds only the static world.
+#ifndef ODOLAB_SIM_RAY_CASTER_H_
+#define ODOLAB_SIM_RAY_CASTER_H_
+
+#include <cstdint>
+#include <vector>
+
+#include "sim/geometry.h"
+#include "sim/world_geometry.h"
+
+namespace odolab::sim {
+
+class RayCaster {
+ public:
+  // 0.25 m cells hold a few primitives each in the shipped worlds and a 3.5 m beam crosses at most
+  // ~30 of them; much smaller cells cost more steps, much larger ones more intersection tests.
+  static constexpr double kDefaultCellSizeM = 0.25;
+
+  explicit RayCaster(const WorldGeometry& geometry, double cell_size_m = kDefaultCellSizeM);
+
+  // Returns the distance in metres from 'origin' along the unit vector 'dir' to the first solid
+  // boundary, or +inf if there is none within 'max_range_m'. From inside a solid this is the
+  // distance to a boundary of it; callers check IsInsideSolid first.
+  double Cast(const Vec2& origin, const Vec2& dir, double max_range_m) const;
+
+  // Returns true if 'point' lies inside any solid.
+  bool IsInsideSolid(const Vec2& point) const;
+
+  std::size_t segment_count() const { return segments_.size(); }
+  std::size_t circle_count() const { return circles_.size(); }
+
+ private:
+  struct Segment {
+    double ax, ay;  // start
+    double ex, ey;  // end - start
+  };
+  struct Circle {
+    double cx, cy, radius_squared;
+  };
+  // A grid item is a segment index, or a circle index with kCircleBit set.
+  static constexpr std::uint32_t kCircleBit = 0x80000000u;
+
+  int CellIndex(int ix, int iy) const { return iy * nx_ + ix; }
+
+  std::vector<Segment> segments_;
+  std::vector<Circle> circles_;
+  std::vector<Polygon> polygons_;  // for IsInsideSolid
+  double origin_x_ = 0.0;
+  double origin_y_ = 0.0;
+  double cell_size_ = kDefaultCellSizeM;
+  int nx_ = 1;
+  int ny_ = 1;
+  // Compressed rows: the items of cell c are items_[cell_begin_[c] .. cell_begin_[c + 1]).
+  std::vector<std::uint32_t> cell_begin_;
+  std::vector<std::uint32_t> items_;
+  // The same layout for the solids (polygon index, or circle index with kCircleBit) whose bounding
+  // box overlaps each cell.
+  std::vector<std::uint32_t> solid_begin_;
+  std::vector<std::uint32_t> solids_;
+  // Per cell, the Chebyshev distance in cells to the nearest cell with a primitive (0 if it has
+  // one), capped at kMaxSkip: the traversal jumps over empty space with it.
+  static constexpr std::uint8_t kMaxSkip = 255;
+  std::vector<std::uint8_t> empty_skip_;
+};
+
+// Returns what RayCaster::Cast returns, by testing every boundary segment and circle.
+double CastBruteForce(const WorldGeometry& geometry, const Vec2& origin, const Vec2& dir,
+                      double max_range_m);
+
+}  // namespace odolab::sim
+
+#endif  // ODOLAB_SIM_RAY_CASTER_H_

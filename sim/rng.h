@@ -1,0 +1,39 @@
+// Rng: the project's own seeded random numbers, identical on every standard library.
+//
+// xoshiro256** (Blackman & Vigna, "Scrambled linear pseudorandom number generators", 2021),
+// seeded through splitmix64. Each component draws from its own named stream
+// (Rng(seed, "lidar")), so adding draws in one component never shifts another's numbers.
+// Normal variates use the Box-Muller transform written out here, because
+// std::normal_distribution differs between standard libraries.
+#ifndef ODOLAB_SIM_RNG_H_
+#define ODOLAB_SIM_RNG_H_
+
+#include <array>
+#include <cstdint>
+#include <string_view>
+
+namespace odolab::sim {
+
+class Rng {
+ public:
+  // A stream for the component 'stream_name' of the run seeded with 'seed'.
+  Rng(std::uint64_t seed, std::string_view stream_name);
+
+  // Returns 64 uniformly random bits.
+  std::uint64_t NextU64();
+  // Returns a uniform double in [0, 1) with 53 random bits.
+  double Uniform();
+  // Returns a uniform double in [lo, hi).
+  double Uniform(double lo, double hi) { return lo + (hi - lo) * Uniform(); }
+  // Returns a standard normal variate (mean 0, standard deviation 1).
+  double Normal();
+  // Returns a normal variate with the given mean and standard deviation.
+  double Normal(double mean, double stddev) { return mean + stddev * Normal(); }
+
+ private:
+  std::array<std::uint64_t, 4> state_{};
+};
+
+}  // namespace odolab::sim
+
+#endif  // ODOLAB_SIM_RNG_H_

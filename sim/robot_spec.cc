@@ -1,0 +1,133 @@
+#include "sim/robot_spec.h"
+
+#include <fstream>
+#include <numbers>
+#include <sstream>
+
+#include "mapper/input_error.h"
+#include "mapper/yaml_reader.h"
+
+namespace odolab::sim {
+namespace {
+
+using mapper::YamlValue;
+
+Vec2 ReadPoint(const YamlValue& value) {
+  const auto xy = value.Numbers<2>();
+  return {xy[0], xy[1]};
+}
+
+LidarSpec ReadLidar(const YamlValue& value) {
+  value.RequireMap({"mount", "beams", "angle_min", "range_min", "range_max", "rate_hz", "noise",
+                    "noise_stddev", "no_return"});
+  LidarSpec lidar;
+  if (value.Has("mount")) {
+    const auto mount = value["mount"].Numbers<3>();
+    lidar.mount = {mount[0], mount[1], mapper::WrapAngle(mount[2])};
+  }
+  if (value.Has("beams")) {
+    const std::int64_t beams = value["beams"].Int();
+    if (beams < 1 || beams > 100000) value["beams"].Fail("must lie in [1, 100000]");
+    lidar.beams = static_cast<int>(beams);
+  }
+  lidar.angle_min = value.DoubleOr("angle_min", lidar.angle_min);
+  if (value.Has("range_min")) lidar.range_min = value["range_min"].NonNegative();
+  if (value.Has("range_max")) lidar.range_max = value["range_max"].Positive();
+  if (!(lidar.range_max > lidar.range_min)) value["range_max"].Fail("must be > range_min");
+  if (value.Has("rate_hz")) lidar.rate_hz = value["rate_hz"].Positive();
+  if (value.Has("noise")) {
+    const std::string noise = value["noise"].String();
+    if (noise == "none") {
+      lidar.noise = RangeNoise::kNone;
+    } else if (noise == "gaussian") {
+      lidar.noise = RangeNoise::kGaussian;
+    } else if (noise == "datasheet") {
+      lidar.noise = RangeNoise::kDatasheet;
+    } else {
+      value["noise"].Fail("must be none, gaussian or datasheet, got '" + noise + "'");
+    }
+  }
+  if (value.Has("noise_stddev")) lidar.noise_stddev = value["noise_stddev"].NonNegative();
+  if (value.Has("no_return")) {
+    const std::string no_return = value["no_return"].String();
+    if (no_return == "inf") {
+      lidar.no_return = NoReturn::kInfinity;
+    } else if (no_return == "zero") {
+      lidar.no_return = NoReturn::kZero;
+    } else {
+      value["no_return"].Fail("must be inf or zero, got '" + no_return + "'");
+    }
+  }
+  return lidar;
+}
+
+}  // namespace
+
+double LidarSpec::angle_increment() const { return 2.0 * std::numbers::pi / beams; }
+
+double LidarSpec::time_increment() const { return 1.0 / (rate_hz * beams); }
+
+RobotSpec ParseRobotSpec(const std::string& text, const std::string& file_label) {
+  const YamlValue root = YamlValue::LoadString(text, file_label);
+  root.RequireMap({"name", "wheel_radius_left", "wheel_radius_right", "wheel_separation",
+                   "wheel_width", "nominal", "mass", "yaw_inertia", "center_of_mass", "footprint",
+                   "casters", "motor", "encoder", "lidar"});
+  RobotSpec robot;
+  robot.source = file_label;
+  robot.name = root["name"].String();
+  robot.wheel_radius_left = root["wheel_radius_left"].Positive();
+  robot.wheel_radius_right = root["wheel_radius_right"].Positive();
+  robot.wheel_separation = root["wheel_separation"].Positive();
+  if (root.Has("wheel_width")) robot.wheel_width = root["wheel_width"].Positive();
+
+  const YamlValue nominal = root["nominal"];
+  nominal.RequireMap({"wheel_radius", "wheel_separation"});
+  robot.nominal.wheel_radius = nominal["wheel_radius"].Positive();
+  robot.nominal.wheel_separation = nominal["wheel_separation"].Positive();
+
+  robot.mass = root["mass"].Positive();
+  robot.yaw_inertia = root["yaw_inertia"].Positive();
+  if (root.Has("center_of_mass")) robot.center_of_mass = ReadPoint(root["center_of_mass"]);
+
+  const YamlValue footprint = root["footprint"];
+  for (const YamlValue& point : footprint.Elements()) robot.footprint.push_back(ReadPoint(point));
+  if (robot.footprint.size() < 3) footprint.Fail("a footprint needs at least 3 points");
+  if (FindSelfIntersection(robot.footprint)) footprint.Fail("the footprint intersects itself");
+  if (root.Has("casters")) {
+    for (const YamlValue& point : root["casters"].Elements()) {
+      robot.casters.push_back(ReadPoint(point));
+    }
+  }
+
+  if (root.Has("motor")) {
+    const YamlValue motor = root["motor"];
+    motor.RequireMap({"max_wheel_speed", "max_torque", "max_acceleration"});
+    if (motor.Has("max_wheel_speed")) robot.motor.max_wheel_speed = motor["max_wheel_speed"].Positive();
+    if (motor.Has("max_torque")) robot.motor.max_torque = motor["max_torque"].Positive();
+    if (motor.Has("max_acceleration")) {
+      robot.motor.max_acceleration = motor["max_acceleration"].Positive();
+    }
+  }
+  if (root.Has("encoder")) {
+    const YamlValue encoder = root["encoder"];
+    encoder.RequireMap({"ticks_per_rev", "rate_hz"});
+    if (encoder.Has("ticks_per_rev")) {
+      const std::int64_t ticks = encoder["ticks_per_rev"].Int();
+      if (ticks < 1 || ticks > (1 << 24)) encoder["ticks_per_rev"].Fail("must lie in [1, 2^24]");
+      robot.encoder.ticks_per_rev = static_cast<int>(ticks);
+    }
+    if (encoder.Has("rate_hz")) robot.encoder.rate_hz = encoder["rate_hz"].Positive();
+  }
+  if (root.Has("lidar")) robot.lidar = ReadLidar(root["lidar"]);
+  return robot;
+}
+
+RobotSpec LoadRobotSpec(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw mapper::InputError(path, 0, "", "cannot open robot file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return ParseRobotSpec(text.str(), path);
+}
+
+}  // namespace odolab::sim

@@ -1,0 +1,84 @@
+// RobotSpec: a robot preset (worlds/robots/*.yaml): true wheel geometry, what the robot's software
+// believes (nominal), body, motors, encoders and the LiDAR. Never changes during a run.
+#ifndef ODOLAB_SIM_ROBOT_SPEC_H_
+#define ODOLAB_SIM_ROBOT_SPEC_H_
+
+#include <string>
+#include <vector>
+
+#include "mapper/types.h"
+#include "sim/geometry.h"
+
+namespace odolab::sim {
+
+// The kinematic parameters the robot's software uses for inverse kinematics and odometry; they
+// may differ from the truth, which is the point of calibration.
+struct NominalKinematics {
+  double wheel_radius = 0.033;      // m
+  double wheel_separation = 0.287;  // m, wheel centre to wheel centre
+};
+
+struct MotorSpec {
+  double max_wheel_speed = 8.063;   // rad/s (77 rpm: the Waffle Pi firmware cap at 12 V)
+  double max_torque = 3.0;          // N m at the wheel (XM430-W210 stall torque at 12 V)
+  double max_acceleration = 30.3;   // rad/s^2 (Gazebo's wheelAcceleration 1 m/s^2 at r = 0.033)
+};
+
+struct EncoderSpec {
+  int ticks_per_rev = 4096;  // TICK2RAD = 2 pi / 4096 in the TurtleBot3 firmware
+  double rate_hz = 30.0;     // DRIVE_INFORMATION_PUBLISH_FREQUENCY
+};
+
+enum class RangeNoise {
+  kNone,
+  kGaussian,   // range-independent, sigma = noise_stddev (Gazebo's LDS model: 0.01 m)
+  kDatasheet,  // LDS-01 precision as sigma: 10 mm below 0.5 m, 3.5 % of range from 0.5 m
+};
+
+enum class NoReturn {
+  kInfinity,  // +inf, REP 117 and the simulator convention
+  kZero,      // 0.0, as the real LDS-01 driver publishes a missing return
+};
+
+struct LidarSpec {
+  mapper::Pose2 mount{-0.064, 0.0, 0.0};  // base_scan in base_link (Waffle Pi URDF)
+  int beams = 360;                        // over a full turn, counter-clockwise
+  double angle_min = 0.0;                 // rad, the first beam's angle in base_scan
+  double range_min = 0.12;                // m
+  double range_max = 3.5;                 // m
+  double rate_hz = 5.0;                   // revolutions per second (300 rpm)
+  RangeNoise noise = RangeNoise::kGaussian;
+  double noise_stddev = 0.01;  // m, for RangeNoise::kGaussian
+  NoReturn no_return = NoReturn::kInfinity;
+
+  double angle_increment() const;  // rad: one full turn / beams
+  double time_increment() const;   // s between consecutive beams: 1 / (rate_hz * beams)
+};
+
+struct RobotSpec {
+  std::string name;
+  std::string source;  // the file it came from, for messages
+  double wheel_radius_left = 0.033;   // m, true
+  double wheel_radius_right = 0.033;  // m, true
+  double wheel_separation = 0.287;    // m, true
+  double wheel_width = 0.018;         // m
+  NominalKinematics nominal;
+  double mass = 1.554;                 // kg
+  double yaw_inertia = 1.4612727e-02;  // kg m^2 about the centre of mass
+  Vec2 center_of_mass{0.0, 0.0};       // m in base_link
+  Polygon footprint;                   // m in base_link, collision outline
+  std::vector<Vec2> casters;           // m in base_link, sliding contacts
+  MotorSpec motor;
+  EncoderSpec encoder;
+  LidarSpec lidar;
+};
+
+// Parses the robot preset at 'path'. Throws mapper::InputError naming the file, line and key.
+RobotSpec LoadRobotSpec(const std::string& path);
+
+// Parses robot YAML from 'text'; messages name 'file_label'.
+RobotSpec ParseRobotSpec(const std::string& text, const std::string& file_label);
+
+}  // namespace odolab::sim
+
+#endif  // ODOLAB_SIM_ROBOT_SPEC_H_

@@ -1,0 +1,173 @@
+#include "sim/world_spec.h"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "mapper/input_error.h"
+#include "mapper/map_io.h"
+#include "mapper/yaml_reader.h"
+#include "sim/map_image.h"
+
+namespace odolab::sim {
+namespace {
+
+using mapper::YamlValue;
+
+Vec2 ReadPoint(const YamlValue& value) {
+  const auto xy = value.Numbers<2>();
+  return {xy[0], xy[1]};
+}
+
+Polygon ReadPoints(const YamlValue& value) {
+  Polygon points;
+  for (const YamlValue& element : value.Elements()) points.push_back(ReadPoint(element));
+  return points;
+}
+
+// Reads a solid simple polygon: at least 3 points, no self-intersection, non-zero area.
+Polygon ReadSimplePolygon(const YamlValue& value) {
+  Polygon points = ReadPoints(value);
+  if (points.size() < 3) {
+    value.Fail("a polygon needs at least 3 points, got " + std::to_string(points.size()));
+  }
+  if (const auto crossing = FindSelfIntersection(points)) {
+    if (crossing->first == crossing->second) {
+      value.Fail("point " + std::to_string(crossing->first) + " repeats the next point");
+    }
+    value.Fail("the polygon intersects itself (edges " + std::to_string(crossing->first) + " and " +
+               std::to_string(crossing->second) + ")");
+  }
+  if (SignedArea(points) == 0.0) value.Fail("the polygon has zero area");
+  return points;
+}
+
+Obstacle ReadObstacle(const YamlValue& value, const std::string& base_dir) {
+  if (!value.IsMap()) value.Fail("expected a mapping with a 'type' key");
+  if (!value.Has("type")) value.Fail("missing key 'type' (circle, box, polygon, wall, map_image)");
+  const std::string type = value["type"].String();
+  Obstacle obstacle;
+  obstacle.line = value.line();
+  if (type == "circle") {
+    value.RequireMap({"type", "center", "radius", "label", "approximate"});
+    obstacle.shape = CircleObstacle{ReadPoint(value["center"]), value["radius"].Positive()};
+  } else if (type == "box") {
+    value.RequireMap({"type", "center", "size", "yaw", "label", "approximate"});
+    BoxObstacle box;
+    box.center = ReadPoint(value["center"]);
+    const auto size = value["size"].Numbers<2>();
+    if (!(size[0] > 0.0 && size[1] > 0.0)) value["size"].Fail("both sizes must be > 0");
+    box.size_m = {size[0], size[1]};
+    box.yaw_rad = value.DoubleOr("yaw", 0.0);
+    obstacle.shape = box;
+  } else if (type == "polygon") {
+    value.RequireMap({"type", "points", "label", "approximate"});
+    obstacle.shape = PolygonObstacle{ReadSimplePolygon(value["points"])};
+  } else if (type == "wall") {
+    value.RequireMap({"type", "points", "thickness", "closed", "label", "approximate"});
+    WallObstacle wall;
+    wall.points = ReadPoints(value["points"]);
+    if (value.Has("thickness")) wall.thickness_m = value["thickness"].Positive();
+    if (value.Has("closed")) wall.closed = value["closed"].Bool();
+    const std::size_t needed = wall.closed ? 3 : 2;
+    if (wall.points.size() < needed) {
+      value["points"].Fail(std::string("a ") + (wall.closed ? "closed" : "open") +
+                           " wall needs at least " + std::to_string(needed) + " points");
+    }
+    for (std::size_t i = 0; i + 1 < wall.points.size(); ++i) {
+      if (wall.points[i] == wall.points[i + 1]) {
+        value["points"].Fail("point " + std::to_string(i) + " repeats the next point");
+      }
+    }
+    obstacle.shape = wall;
+  } else if (type == "map_image") {
+    value.RequireMap({"type", "yaml", "label", "approximate"});
+    const YamlValue yaml_value = value["yaml"];
+    std::filesystem::path path = yaml_value.String();
+    if (path.is_relative()) path = std::filesystem::path(base_dir) / path;
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) {
+      yaml_value.Fail("map file '" + path.string() + "' does not exist");
+    }
+    MapImageObstacle image;
+    image.yaml_path = path.string();
+    // Errors inside the map's own files name those files.
+    const mapper::OccupancyValues map = mapper::ReadMapServer(image.yaml_path);
+    for (const std::int8_t cell : map.data) {
+      image.occupied_cells += cell == mapper::OccupancyValues::kOccupied;
+    }
+    image.rects = MergeOccupiedCells(map);
+    obstacle.shape = std::move(image);
+  } else {
+    value["type"].Fail("unknown obstacle type '" + type +
+                       "' (expected circle, box, polygon, wall or map_image)");
+  }
+  if (value.Has("label")) obstacle.label = value["label"].String();
+  if (value.Has("approximate")) obstacle.approximate = value["approximate"].Bool();
+  return obstacle;
+}
+
+}  // namespace
+
+WorldSpec ParseWorldSpec(const std::string& text, const std::string& file_label,
+                         const std::string& base_dir) {
+  const YamlValue root = YamlValue::LoadString(text, file_label);
+  root.RequireMap({"name", "floor", "spawn", "bounds", "obstacles", "surfaces"});
+
+  WorldSpec world;
+  world.source = file_label;
+  world.name = root["name"].String();
+  if (root.Has("floor")) {
+    const YamlValue floor = root["floor"];
+    floor.RequireMap({"mu"});
+    world.floor_mu = floor["mu"].Positive();
+  }
+  if (root.Has("spawn")) {
+    const auto spawn = root["spawn"].Numbers<3>();
+    world.spawn = {spawn[0], spawn[1], mapper::WrapAngle(spawn[2])};
+  }
+  if (root.Has("bounds")) {
+    const YamlValue bounds_value = root["bounds"];
+    const auto b = bounds_value.Numbers<4>();
+    if (!(b[2] > b[0] && b[3] > b[1])) {
+      bounds_value.Fail("expected [xmin, ymin, xmax, ymax] with xmax > xmin and ymax > ymin");
+    }
+    Aabb bounds;
+    bounds.min = {b[0], b[1]};
+    bounds.max = {b[2], b[3]};
+    world.bounds = bounds;
+  }
+  if (root.Has("obstacles")) {
+    for (const YamlValue& element : root["obstacles"].Elements()) {
+      world.obstacles.push_back(ReadObstacle(element, base_dir));
+    }
+  }
+  if (root.Has("surfaces")) {
+    for (const YamlValue& element : root["surfaces"].Elements()) {
+      element.RequireMap({"name", "mu", "polygon"});
+      FrictionZone zone;
+      zone.name = element["name"].String();
+      zone.mu = element["mu"].Positive();
+      zone.polygon = ReadSimplePolygon(element["polygon"]);
+      world.surfaces.push_back(std::move(zone));
+    }
+  }
+  return world;
+}
+
+WorldSpec LoadWorldSpec(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw mapper::InputError(path, 0, "", "cannot open world file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return ParseWorldSpec(text.str(), path, std::filesystem::path(path).parent_path().string());
+}
+
+double FrictionAt(const WorldSpec& world, const Vec2& point) {
+  for (auto it = world.surfaces.rbegin(); it != world.surfaces.rend(); ++it) {
+    if (PointInPolygon(point, it->polygon)) return it->mu;
+  }
+  return world.floor_mu;
+}
+
+}  // namespace odolab::sim

@@ -1,0 +1,38 @@
+include(GoogleTest)
+
+# Where tests find the shipped data and the optional shared data set (../shared beside the repo).
+set(ODOLAB_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "the shared/ folder beside the repo")
+
+function(odolab_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE odolab_tools GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    ODOLAB_TEST_WORLDS_DIR="${ODOLAB_WORLDS_DIR}"
+    ODOLAB_TEST_SHARED_DIR="${ODOLAB_SHARED_DIR}"
+    ODOLAB_TEST_BINARY="$<TARGET_FILE:odolab>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+odolab_test(sim_tests
+  sim/geometry_test.cc
+  sim/ground_truth_raster_test.cc
+  sim/lidar_test.cc
+  sim/map_image_test.cc
+  sim/ray_caster_test.cc
+  sim/rng_test.cc
+  sim/robot_spec_test.cc
+  sim/world_spec_test.cc
+)
+odolab_test(mapper_tests
+  mapper/map_io_test.cc
+  mapper/yaml_reader_test.cc
+)
+odolab_test(tools_tests
+  tools/cli_test.cc
+  tools/shipped_worlds_test.cc
+)
+add_dependencies(tools_tests odolab)
+
+if(ODOLAB_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

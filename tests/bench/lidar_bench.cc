@@ -1,0 +1,98 @@
+// LiDAR speed: one 360-beam LDS-01 scan, our RayCaster against Box2D's b2World::RayCast on the
+// same geometry, in turtlebot3_world and turtlebot3_house. One thread.
+//   build/lidar_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <vector>
+
+#include "sim/box2d_world.h"
+#include "sim/lidar.h"
+#include "sim/ray_caster.h"
+#include "sim/rng.h"
+#include "sim/robot_spec.h"
+#include "sim/world_geometry.h"
+#include "sim/world_spec.h"
+#include "tools/resolve.h"
+
+namespace {
+
+using odolab::sim::Vec2;
+
+// Scan origins spread over a world's free space, fixed by seed, so both casters see the same rays.
+struct Workload {
+  odolab::sim::WorldGeometry geometry;
+  std::vector<Vec2> origins;
+};
+
+Workload MakeWorkload(const std::string& world_name) {
+  Workload w;
+  w.geometry = odolab::sim::BuildWorldGeometry(
+      odolab::sim::LoadWorldSpec(odolab::tools::ResolveWorld(world_name)));
+  const odolab::sim::RayCaster caster(w.geometry);
+  odolab::sim::Rng rng(1, "bench");
+  while (w.origins.size() < 256) {
+    const Vec2 p(rng.Uniform(w.geometry.bounds.min.x(), w.geometry.bounds.max.x()),
+                 rng.Uniform(w.geometry.bounds.min.y(), w.geometry.bounds.max.y()));
+    // Keep origins that are in the free space the robot could reach: a return within 3.5 m.
+    if (!caster.IsInsideSolid(p) && std::isfinite(caster.Cast(p, {1, 0}, 3.5))) w.origins.push_back(p);
+  }
+  return w;
+}
+
+constexpr int kBeams = 360;
+constexpr double kRangeMax = 3.5;
+
+template <typename CastFn>
+void RunScans(benchmark::State& state, const Workload& w, CastFn cast) {
+  std::vector<Vec2> dirs;
+  for (int i = 0; i < kBeams; ++i) dirs.emplace_back(std::cos(i * M_PI / 180), std::sin(i * M_PI / 180));
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const Vec2& origin = w.origins[k++ % w.origins.size()];
+    double sum = 0.0;
+    for (const Vec2& d : dirs) {
+      const double r = cast(origin, d);
+      sum += std::isfinite(r) ? r : 0.0;
+    }
+    benchmark::DoNotOptimize(sum);
+  }
+  state.counters["rays_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * kBeams, benchmark::Counter::kIsRate);
+}
+
+void BM_ScanRayCaster(benchmark::State& state, const char* world) {
+  const Workload w = MakeWorkload(world);
+  const odolab::sim::RayCaster caster(w.geometry, getenv("CELL") ? atof(getenv("CELL")) : 0.25);
+  RunScans(state, w, [&](const Vec2& o, const Vec2& d) { return caster.Cast(o, d, kRangeMax); });
+}
+
+void BM_ScanBox2d(benchmark::State& state, const char* world) {
+  const Workload w = MakeWorkload(world);
+  const odolab::sim::Box2dWorld box2d(w.geometry);
+  RunScans(state, w, [&](const Vec2& o, const Vec2& d) { return box2d.RayCast(o, d, kRangeMax); });
+}
+
+// The whole LDS-01 model: ray casts plus the inside test, noise and conventions.
+void BM_ScanLidarModel(benchmark::State& state, const char* world) {
+  const Workload w = MakeWorkload(world);
+  const odolab::sim::RayCaster caster(w.geometry);
+  const odolab::sim::Lidar lidar(odolab::sim::LidarSpec{}, caster);
+  odolab::sim::Rng rng(1, "lidar");
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const Vec2& o = w.origins[k++ % w.origins.size()];
+    benchmark::DoNotOptimize(lidar.Scan({o.x() + 0.064, o.y(), 0.0}, 0.0, rng));
+  }
+  state.counters["rays_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * kBeams, benchmark::Counter::kIsRate);
+}
+
+BENCHMARK_CAPTURE(BM_ScanRayCaster, turtlebot3_world, "turtlebot3_world");
+BENCHMARK_CAPTURE(BM_ScanBox2d, turtlebot3_world, "turtlebot3_world");
+BENCHMARK_CAPTURE(BM_ScanLidarModel, turtlebot3_world, "turtlebot3_world");
+BENCHMARK_CAPTURE(BM_ScanRayCaster, turtlebot3_house, "turtlebot3_house");
+BENCHMARK_CAPTURE(BM_ScanBox2d, turtlebot3_house, "turtlebot3_house");
+BENCHMARK_CAPTURE(BM_ScanLidarModel, turtlebot3_house, "turtlebot3_house");
+
+}  // namespace

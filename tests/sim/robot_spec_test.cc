@@ -1,0 +1,68 @@
+// Tests for sim/robot_spec.h.
+#include "sim/robot_spec.h"
+
+#include <gtest/gtest.h>
+
+#include "mapper/input_error.h"
+#include "tools/resolve.h"
+
+namespace odolab::sim {
+namespace {
+
+TEST(RobotSpecTest, WafflePiPresetHasTheReferenceParameters) {
+  const RobotSpec robot = LoadRobotSpec(tools::ResolveRobot("waffle_pi"));
+  EXPECT_EQ(robot.name, "waffle_pi");
+  EXPECT_DOUBLE_EQ(robot.wheel_radius_left, 0.033);
+  EXPECT_DOUBLE_EQ(robot.wheel_radius_right, 0.033);
+  EXPECT_DOUBLE_EQ(robot.wheel_separation, 0.287);
+  EXPECT_DOUBLE_EQ(robot.nominal.wheel_radius, 0.033);
+  EXPECT_DOUBLE_EQ(robot.nominal.wheel_separation, 0.287);
+  EXPECT_EQ(robot.encoder.ticks_per_rev, 4096);
+  EXPECT_DOUBLE_EQ(robot.encoder.rate_hz, 30.0);
+  EXPECT_DOUBLE_EQ(robot.lidar.mount.x_m, -0.064);
+  EXPECT_EQ(robot.lidar.beams, 360);
+  EXPECT_DOUBLE_EQ(robot.lidar.range_min, 0.12);
+  EXPECT_DOUBLE_EQ(robot.lidar.range_max, 3.5);
+  EXPECT_DOUBLE_EQ(robot.lidar.rate_hz, 5.0);
+  EXPECT_EQ(robot.lidar.noise, RangeNoise::kGaussian);
+  EXPECT_DOUBLE_EQ(robot.lidar.noise_stddev, 0.01);
+  EXPECT_EQ(robot.casters.size(), 2u);
+}
+
+TEST(RobotSpecTest, BurgerPresetHasTheReferenceParameters) {
+  const RobotSpec robot = LoadRobotSpec(tools::ResolveRobot("burger"));
+  EXPECT_DOUBLE_EQ(robot.wheel_separation, 0.160);
+  EXPECT_DOUBLE_EQ(robot.lidar.mount.x_m, -0.032);
+  EXPECT_EQ(robot.casters.size(), 1u);
+}
+
+TEST(RobotSpecTest, BadValuesNameTheKey) {
+  const std::string base =
+      "name: r\nwheel_radius_left: 0.033\nwheel_radius_right: 0.033\nwheel_separation: 0.287\n"
+      "nominal: {wheel_radius: 0.033, wheel_separation: 0.287}\nmass: 1.5\nyaw_inertia: 0.01\n"
+      "footprint: [[0, 0], [1, 0], [0, 1]]\n";
+  EXPECT_NO_THROW(ParseRobotSpec(base, "r.yaml"));
+  try {
+    ParseRobotSpec(base + "lidar: {noise: loud}\n", "r.yaml");
+    ADD_FAILURE();
+  } catch (const mapper::InputError& e) {
+    EXPECT_EQ(e.key(), "lidar.noise");
+    EXPECT_EQ(e.line(), 9);
+  }
+  try {
+    ParseRobotSpec(base + "encoder: {ticks_per_rev: 0}\n", "r.yaml");
+    ADD_FAILURE();
+  } catch (const mapper::InputError& e) {
+    EXPECT_EQ(e.key(), "encoder.ticks_per_rev");
+  }
+  try {
+    ParseRobotSpec(base + "lidar: {range_min: 4.0}\n", "r.yaml");
+    ADD_FAILURE();
+  } catch (const mapper::InputError& e) {
+    EXPECT_EQ(e.key(), "lidar.range_max");
+  }
+  EXPECT_THROW(ParseRobotSpec(base + "wheel_radius: 0.03\n", "r.yaml"), mapper::InputError);
+}
+
+}  // namespace
+}  // namespace odolab::sim

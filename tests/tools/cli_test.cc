@@ -1,0 +1,144 @@
+// Tests for tools/odolab/main.cc: the CLI as a user runs it (exit codes, JSON, files).
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <string>
+
+#include "tests/temp_files.h"
+
+namespace {
+
+struct CliRun {
+  int status = -1;
+  std::string out;
+};
+
+// Runs odolab with 'args'; captures stdout, and stderr too unless 'stdout_only'.
+CliRun Odolab(const std::string& args, bool stdout_only = false) {
+  const std::string command =
+      std::string(ODOLAB_TEST_BINARY) + " " + args + (stdout_only ? " 2>/dev/null" : " 2>&1");
+  CliRun run;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return run;
+  std::array<char, 4096> buffer;
+  std::size_t n;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.out.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  run.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return run;
+}
+
+// Only stdout, for JSON.
+CliRun OdolabStdout(const std::string& args) {
+  return Odolab(args + " 2>/dev/null");
+}
+
+TEST(CliTest, ScanJsonHasTheDocumentedShape) {
+  const CliRun run = OdolabStdout("scan --world turtlebot3_world --pose 0.5,0,0 --no-noise --json");
+  ASSERT_EQ(run.status, 0) << run.out;
+  const nlohmann::json scan = nlohmann::json::parse(run.out);
+  for (const char* key : {"origin", "angle_min", "angle_increment", "range_min", "range_max",
+                          "time_increment", "ranges"}) {
+    EXPECT_TRUE(scan.contains(key)) << key;
+  }
+  // origin is the LiDAR's pose: 0.064 m behind base_link.
+  EXPECT_NEAR(scan["origin"][0].get<double>(), 0.436, 1e-12);
+  EXPECT_EQ(scan["ranges"].size(), 360u);
+  // Beam 0 meets pillar (1.1, 0) r 0.15 at x = 0.95: 0.514 m from the sensor.
+  EXPECT_NEAR(scan["ranges"][0].get<double>(), 0.514, 1e-6);
+  EXPECT_NEAR(scan["angle_increment"].get<double>(), M_PI / 180.0, 1e-15);
+}
+
+TEST(CliTest, NoReturnIsNullInJson) {
+  const CliRun run = OdolabStdout("scan --world empty --pose 0,0,0 --json");
+  ASSERT_EQ(run.status, 0) << run.out;
+  const nlohmann::json scan = nlohmann::json::parse(run.out);
+  for (const auto& range : scan["ranges"]) EXPECT_TRUE(range.is_null());
+  const CliRun zero = OdolabStdout("scan --world empty --pose 0,0,0 --json --no-return zero");
+  for (const auto& range : nlohmann::json::parse(zero.out)["ranges"]) EXPECT_EQ(range, 0.0);
+}
+
+TEST(CliTest, NoisyScansRepeatForTheSameSeed) {
+  const CliRun a = OdolabStdout("scan --world turtlebot3_house --pose -3,1,0.3 --seed 5 --json");
+  const CliRun b = OdolabStdout("scan --world turtlebot3_house --pose -3,1,0.3 --seed 5 --json");
+  const CliRun c = OdolabStdout("scan --world turtlebot3_house --pose -3,1,0.3 --seed 6 --json");
+  EXPECT_EQ(a.out, b.out);
+  EXPECT_NE(a.out, c.out);
+}
+
+TEST(CliTest, BadInputExitsWithStatus2AndOneClearMessage) {
+  const struct {
+    std::string args;
+    std::string expected;
+  } cases[] = {
+      {"scan --world nowhere --pose 0,0,0 --json", "--world: no world named 'nowhere'"},
+      {"scan --world empty --pose 0,0 --json", "--pose: expected X,Y,YAW"},
+      {"scan --world empty --pose a,b,c --json", "--pose: expected X,Y,YAW"},
+      {"scan --world empty --pose 0,0,nan --json", "--pose"},
+      {"scan --world empty --pose 0,0,0 --robot wheelbarrow", "--robot: no robot named"},
+      {"scan --world empty --pose 0,0,0 --no-return maybe", "--no-return"},
+      {"scan --pose 0,0,0", "--world is required"},
+      {"render --world empty --out x.png --pixels-per-m -3", "--pixels-per-m"},
+      {"frobnicate", "frobnicate"},
+  };
+  for (const auto& c : cases) {
+    const CliRun run = Odolab(c.args);
+    EXPECT_EQ(run.status, 2) << c.args << "\n" << run.out;
+    EXPECT_NE(run.out.find(c.expected), std::string::npos) << c.args << "\n" << run.out;
+    EXPECT_EQ(run.out.find("terminate"), std::string::npos) << run.out;
+  }
+}
+
+TEST(CliTest, BadWorldFileNamesFileLineAndKey) {
+  const auto dir = odolab::testing::FreshDir();
+  const std::string path = odolab::testing::WriteFile(
+      dir / "typo.yaml", "name: t\nobstacles:\n  - {type: circle, center: [0, 0], radus: 1}\n");
+  const std::string out = (dir / "x.png").string();
+  const CliRun run = Odolab("render --world " + path + " --out " + out);
+  EXPECT_EQ(run.status, 2);
+  EXPECT_NE(run.out.find(path + ":3: obstacles[0].radus: unknown key"), std::string::npos)
+      << run.out;
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(CliTest, RenderWritesDecodablePictures) {
+  const auto dir = odolab::testing::FreshDir();
+  const std::string world = (dir / "world.png").string();
+  const std::string truth = (dir / "truth.png").string();
+  ASSERT_EQ(Odolab("render --world turtlebot3_world --out " + world + " --scan").status, 0);
+  ASSERT_EQ(Odolab("render --world turtlebot3_world --out " + truth + " --truth 0.05").status, 0);
+  const cv::Mat picture = cv::imread(world);
+  ASSERT_FALSE(picture.empty());
+  EXPECT_GT(picture.cols, 500);
+  const cv::Mat raster = cv::imread(truth, cv::IMREAD_UNCHANGED);
+  ASSERT_FALSE(raster.empty());
+  EXPECT_EQ(raster.cols, 170);  // bounds [-3.5, 5.0] at 0.05 m
+  EXPECT_EQ(raster.rows, 140);  // bounds [-3.5, 3.5]
+  // The spawn cell (0.5, 0) is free (254); row 0 is the top (y = 3.5).
+  EXPECT_EQ(raster.at<std::uint8_t>(70, 80), 254);
+  // Pillar (0, 0) covers its cell: column 70, row 70 - 1.
+  EXPECT_EQ(raster.at<std::uint8_t>(69, 70), 0);
+  // Beyond the outer wall, in the corner: outside (205).
+  EXPECT_EQ(raster.at<std::uint8_t>(2, 2), 205);
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    EXPECT_EQ(entry.path().string().find(".tmp"), std::string::npos) << "left a temporary file";
+  }
+}
+
+TEST(CliTest, DemoWritesItsPicturesAndSummary) {
+  const auto dir = odolab::testing::FreshDir();
+  const CliRun run = Odolab("demo --out " + dir.string());
+  ASSERT_EQ(run.status, 0) << run.out;
+  for (const char* name : {"world.png", "scan.png"}) {
+    EXPECT_FALSE(cv::imread((dir / name).string()).empty()) << name;
+  }
+  const nlohmann::json scan = nlohmann::json::parse(std::ifstream(dir / "scan.json"));
+  EXPECT_EQ(scan["ranges"].size(), 360u);
+  EXPECT_TRUE(std::filesystem::exists(dir / "summary.md"));
+}
+
+}  // namespace

@@ -1,0 +1,19 @@
+# tools: composes sim and mapper — rendering, the calibration harness, the scenario runner, and
+# the odolab CLI (whose main only parses flags and calls library code).
+add_library(odolab_tools
+  atomic_file.cc
+  demo.cc
+  scene.cc
+  render/raster_image.cc
+  render/top_down.cc
+  resolve.cc
+  scan_json.cc
+)
+target_compile_definitions(odolab_tools PRIVATE ODOLAB_WORLDS_DIR="${ODOLAB_WORLDS_DIR}")
+target_link_libraries(odolab_tools
+  PUBLIC odolab_sim odolab_mapper opencv::core nlohmann_json::nlohmann_json
+  PRIVATE opencv::imgproc opencv::imgcodecs)
+
+add_executable(odolab odolab/main.cc)
+target_link_libraries(odolab PRIVATE odolab_tools CLI11::CLI11)
+set_target_properties(odolab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

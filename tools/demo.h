@@ -1,0 +1,24 @@
+// The main job (`odolab demo`): the lab end to end on the shipped defaults.
+#ifndef ODOLAB_TOOLS_DEMO_H_
+#define ODOLAB_TOOLS_DEMO_H_
+
+#include <cstdint>
+#include <ostream>
+#include <string>
+
+namespace odolab::tools {
+
+struct DemoOptions {
+  std::string out_dir = "out";
+  std::string world = "turtlebot3_world";
+  std::string robot = "waffle_pi";
+  std::uint64_t seed = 1;
+};
+
+// Writes into options.out_dir: world.png (the world with the robot at its spawn), scan.png (one
+// LiDAR scan from there), scan.json and summary.md; reports progress on 'log'.
+void RunDemo(const DemoOptions& options, std::ostream& log);
+
+}  // namespace odolab::tools
+
+#endif  // ODOLAB_TOOLS_DEMO_H_

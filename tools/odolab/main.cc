@@ -1,0 +1,199 @@
+// odolab: the command line. Flags in, library call, files out — no logic here.
+// Exit status: 0 success, 1 failure, 2 bad input (a file, a flag).
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <cstdio>
+#include <iostream>
+#include <optional>
+#include <sstream>
+#include <string>
+
+#include "mapper/input_error.h"
+#include "sim/ground_truth_raster.h"
+#include "sim/lidar.h"
+#include "sim/rng.h"
+#include "tools/atomic_file.h"
+#include "tools/demo.h"
+#include "tools/render/raster_image.h"
+#include "tools/render/top_down.h"
+#include "tools/scan_json.h"
+#include "tools/scene.h"
+
+namespace {
+
+using odolab::mapper::InputError;
+using odolab::mapper::Pose2;
+
+constexpr int kExitFailure = 1;
+constexpr int kExitBadInput = 2;
+
+// Parses "X,Y,YAW" (metres, metres, radians) given to 'flag'.
+Pose2 ParsePose(const std::string& text, const std::string& flag) {
+  std::istringstream in(text);
+  double values[3];
+  char comma1 = 0, comma2 = 0;
+  in >> values[0] >> comma1 >> values[1] >> comma2 >> values[2];
+  if (!in || comma1 != ',' || comma2 != ',' || !(in >> std::ws).eof()) {
+    throw InputError(flag, 0, "", "expected X,Y,YAW (metres, metres, radians), got '" + text + "'");
+  }
+  for (const double v : values) {
+    if (!std::isfinite(v)) throw InputError(flag, 0, "", "values must be finite, got '" + text + "'");
+  }
+  return {values[0], values[1], odolab::mapper::WrapAngle(values[2])};
+}
+
+struct ScanFlags {
+  std::string world;
+  std::string robot = "waffle_pi";
+  std::string pose;
+  std::uint64_t seed = 1;
+  bool no_noise = false;
+  std::string no_return;
+  bool json = false;
+};
+
+int RunScan(const ScanFlags& flags) {
+  odolab::tools::Scene scene = odolab::tools::LoadScene(flags.world, flags.robot);
+  const Pose2 pose = ParsePose(flags.pose, "--pose");
+  if (flags.no_noise) scene.robot.lidar.noise = odolab::sim::RangeNoise::kNone;
+  if (flags.no_return == "zero") scene.robot.lidar.no_return = odolab::sim::NoReturn::kZero;
+  const odolab::sim::Lidar lidar(scene.robot.lidar, *scene.caster);
+  odolab::sim::Rng rng(flags.seed, "lidar");
+  const odolab::mapper::LaserScan scan = lidar.Scan(pose, 0.0, rng);
+  const Pose2 sensor = lidar.SensorPose(pose);
+  if (flags.json) {
+    std::cout << odolab::tools::ScanToJson(scan, sensor).dump() << "\n";
+    return 0;
+  }
+  int hits = 0;
+  for (const float r : scan.ranges_m) hits += std::isfinite(r) && r >= scan.range_min_m;
+  std::printf("scan of %zu beams from LiDAR pose (%.4f, %.4f, %.4f): %d returns\n",
+              scan.ranges_m.size(), sensor.x_m, sensor.y_m, sensor.yaw_rad, hits);
+  for (std::size_t i = 0; i < scan.ranges_m.size(); i += 30) {
+    std::printf("  beam %3zu  %7.2f deg  %s\n", i, i * scan.angle_increment_rad * 180.0 / M_PI,
+                std::isfinite(scan.ranges_m[i]) ? std::to_string(scan.ranges_m[i]).c_str()
+                                                : "no return");
+  }
+  return 0;
+}
+
+struct RenderFlags {
+  std::string world;
+  std::string robot = "waffle_pi";
+  std::string out;
+  std::string pose;
+  bool scan = false;
+  std::uint64_t seed = 1;
+  double pixels_per_m = 100.0;
+  double truth_resolution = 0.0;
+};
+
+int RunRender(const RenderFlags& flags) {
+  const odolab::tools::Scene scene = odolab::tools::LoadScene(flags.world, flags.robot);
+  if (flags.truth_resolution > 0.0) {
+    const Pose2& spawn = scene.world.spawn;
+    const odolab::sim::GroundTruthRaster raster = odolab::sim::RasterizeWorld(
+        scene.geometry, flags.truth_resolution, {spawn.x_m, spawn.y_m});
+    odolab::tools::WriteImageAtomically(flags.out, odolab::tools::RasterImage(raster));
+    std::cerr << "wrote " << flags.out << " (" << raster.width << " x " << raster.height
+              << " cells of " << flags.truth_resolution << " m)\n";
+    return 0;
+  }
+  const Pose2 pose = flags.pose.empty() ? scene.world.spawn : ParsePose(flags.pose, "--pose");
+  odolab::tools::TopDownOptions options;
+  options.pixels_per_m = flags.pixels_per_m;
+  std::optional<odolab::mapper::LaserScan> scan;
+  const odolab::sim::Lidar lidar(scene.robot.lidar, *scene.caster);
+  if (flags.scan) {
+    odolab::sim::Rng rng(flags.seed, "lidar");
+    scan = lidar.Scan(pose, 0.0, rng);
+  }
+  const cv::Mat image = odolab::tools::RenderTopDown(
+      scene.world, scene.geometry, odolab::tools::RobotOverlay{pose, &scene.robot},
+      scan ? &*scan : nullptr, lidar.SensorPose(pose), options);
+  odolab::tools::WriteImageAtomically(flags.out, image);
+  std::cerr << "wrote " << flags.out << " (" << image.cols << " x " << image.rows << " px)\n";
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"odolab: a TurtleBot3 simulator with a LiDAR mapper and a calibration harness"};
+  app.require_subcommand(1);
+
+  odolab::tools::DemoOptions demo;
+  CLI::App* demo_cmd = app.add_subcommand("demo", "the lab end to end on the shipped defaults");
+  demo_cmd->add_option("--out", demo.out_dir, "output folder")->capture_default_str();
+  demo_cmd->add_option("--seed", demo.seed, "run seed")->capture_default_str();
+
+  ScanFlags scan;
+  CLI::App* scan_cmd = app.add_subcommand("scan", "one LiDAR scan from a base_link pose");
+  scan_cmd->add_option("--world", scan.world, "world name or .yaml path")->required();
+  scan_cmd->add_option("--pose", scan.pose, "base_link pose X,Y,YAW (m, m, rad)")->required();
+  scan_cmd->add_option("--robot", scan.robot, "robot preset name or path")->capture_default_str();
+  scan_cmd->add_option("--seed", scan.seed, "noise seed")->capture_default_str();
+  scan_cmd->add_flag("--no-noise", scan.no_noise, "exact ranges");
+  scan_cmd->add_option("--no-return", scan.no_return, "no-return value: inf (default) or zero")
+      ->check(CLI::IsMember({"inf", "zero"}));
+  scan_cmd->add_flag("--json", scan.json, "print the scan as one JSON object");
+
+  RenderFlags render;
+  CLI::App* render_cmd = app.add_subcommand("render", "a top-down picture of a world");
+  render_cmd->add_option("--world", render.world, "world name or .yaml path")->required();
+  render_cmd->add_option("--out", render.out, "output image (.png)")->required();
+  render_cmd->add_option("--robot", render.robot, "robot preset name or path")
+      ->capture_default_str();
+  render_cmd->add_option("--pose", render.pose, "robot base_link pose X,Y,YAW (default: spawn)");
+  render_cmd->add_flag("--scan", render.scan, "draw one LiDAR scan from the robot");
+  render_cmd->add_option("--seed", render.seed, "noise seed for --scan")->capture_default_str();
+  render_cmd->add_option("--pixels-per-m", render.pixels_per_m, "scale")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  render_cmd->add_option("--truth", render.truth_resolution,
+                         "write the ground-truth raster at this cell size (m) instead")
+      ->check(CLI::PositiveNumber);
+
+  // An unknown command gets a message naming it (CLI11 would only say one is required).
+  if (argc > 1 && argv[1][0] != '-') {
+    bool known = false;
+    std::string names;
+    for (const CLI::App* command : app.get_subcommands({})) {
+      known = known || command->get_name() == argv[1];
+      names += (names.empty() ? "" : ", ") + command->get_name();
+    }
+    if (!known) {
+      std::cerr << "odolab: error: unknown command '" << argv[1] << "' (commands: " << names
+                << ")\n";
+      return kExitBadInput;
+    }
+  }
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "odolab: error: " << e.what() << "\n";
+    std::cerr << "Run with --help for usage.\n";
+    return kExitBadInput;
+  }
+
+  try {
+    if (*demo_cmd) {
+      odolab::tools::RunDemo(demo, std::cerr);
+      return 0;
+    }
+    if (*scan_cmd) return RunScan(scan);
+    if (*render_cmd) return RunRender(render);
+  } catch (const InputError& e) {
+    std::cerr << "odolab: error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "odolab: failed: " << e.what() << "\n";
+    return kExitFailure;
+  }
+  return kExitFailure;
+}
