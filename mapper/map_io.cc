@@ -11,8 +11,8 @@ namespace odolab::mapper {
 
 OccupancyValues ReadMapServer(const std::string& yaml_path) {
   const YamlValue root = YamlValue::LoadFile(yaml_path);
-  root.RequireMap({"image", "resolution", "origin", "occupied_thresh", "free_thresh", "negate",
-                   "mode"});
+  root.RequireMap(
+      {"image", "resolution", "origin", "occupied_thresh", "free_thresh", "negate", "mode"});
 
   OccupancyValues map;
   map.resolution_m = root["resolution"].Positive();
@@ -74,7 +74,8 @@ OccupancyValues ReadMapServer(const std::string& yaml_path) {
       std::int8_t value = OccupancyValues::kUnknown;
       if (mode == "raw") {
         const long raw = std::lround(shade * 255.0);
-        value = (raw >= 0 && raw <= 100) ? static_cast<std::int8_t>(raw) : OccupancyValues::kUnknown;
+        value =
+            (raw >= 0 && raw <= 100) ? static_cast<std::int8_t>(raw) : OccupancyValues::kUnknown;
       } else if (mode == "scale" && has_alpha && pixel[channels - 1] != 255) {
         value = OccupancyValues::kUnknown;
       } else if (occ > occupied_thresh) {

@@ -7,6 +7,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <Eigen/Core>
 #include <array>
 #include <cstdint>
 #include <initializer_list>
@@ -67,6 +68,11 @@ class YamlValue {
     return out;
   }
   std::vector<double> NumberList() const;
+  // A point [x, y] of finite numbers.
+  Eigen::Vector2d Point2() const {
+    const auto xy = Numbers<2>();
+    return {xy[0], xy[1]};
+  }
 
   // Range checks that fail with the value in the message.
   double Positive() const;     // > 0

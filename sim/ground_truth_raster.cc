@@ -53,11 +53,8 @@ GroundTruthRaster RasterizeWorld(const WorldGeometry& geometry, const Vec2& orig
     }
   }
   for (const Disc& disc : geometry.discs) {
-    Aabb box;
-    box.Extend(disc.center - Vec2::Constant(disc.radius_m));
-    box.Extend(disc.center + Vec2::Constant(disc.radius_m));
     int x0, y0, x1, y1;
-    cells_of(box, x0, y0, x1, y1);
+    cells_of(disc.bounds(), x0, y0, x1, y1);
     for (int iy = y0; iy <= y1; ++iy) {
       for (int ix = x0; ix <= x1; ++ix) {
         if (CircleTouchesBox(disc.center, disc.radius_m, cell_lo(ix, iy), cell_hi(ix, iy))) {
@@ -92,8 +89,10 @@ GroundTruthRaster RasterizeWorld(const WorldGeometry& geometry, const Vec2& orig
 GroundTruthRaster RasterizeWorld(const WorldGeometry& geometry, double resolution_m,
                                  const Vec2& free_seed) {
   const Aabb& bounds = geometry.bounds;
-  const int width = std::max(1, static_cast<int>(std::ceil((bounds.max.x() - bounds.min.x()) / resolution_m)));
-  const int height = std::max(1, static_cast<int>(std::ceil((bounds.max.y() - bounds.min.y()) / resolution_m)));
+  const int width =
+      std::max(1, static_cast<int>(std::ceil((bounds.max.x() - bounds.min.x()) / resolution_m)));
+  const int height =
+      std::max(1, static_cast<int>(std::ceil((bounds.max.y() - bounds.min.y()) / resolution_m)));
   return RasterizeWorld(geometry, bounds.min, width, height, resolution_m, free_seed);
 }
 

@@ -14,7 +14,18 @@ constexpr double kDatasheetFarFraction = 0.035;
 
 }  // namespace
 
-Lidar::Lidar(const LidarSpec& spec, const RayCaster& caster) : spec_(spec), caster_(caster) {}
+Lidar::Lidar(const LidarSpec& spec, const RayCaster& caster) : spec_(spec), caster_(caster) {
+  local_dirs_.reserve(spec_.beams);
+  for (int i = 0; i < spec_.beams; ++i) {
+    const double angle = spec_.angle_min + i * spec_.angle_increment();
+    local_dirs_.emplace_back(std::cos(angle), std::sin(angle));
+  }
+}
+
+Vec2 Lidar::BeamDirection(int beam, const Vec2& yaw) const {
+  const Vec2& local = local_dirs_[beam];
+  return {yaw.x() * local.x() - yaw.y() * local.y(), yaw.y() * local.x() + yaw.x() * local.y()};
+}
 
 mapper::Pose2 Lidar::SensorPose(const mapper::Pose2& base_pose) const {
   return base_pose.Compose(spec_.mount);
@@ -23,8 +34,8 @@ mapper::Pose2 Lidar::SensorPose(const mapper::Pose2& base_pose) const {
 double Lidar::TrueRange(int beam, const mapper::Pose2& sensor_pose) const {
   const Vec2 origin(sensor_pose.x_m, sensor_pose.y_m);
   if (caster_.IsInsideSolid(origin)) return 0.0;
-  const double angle = sensor_pose.yaw_rad + spec_.angle_min + beam * spec_.angle_increment();
-  return caster_.Cast(origin, Vec2(std::cos(angle), std::sin(angle)), spec_.range_max);
+  const Vec2 yaw(std::cos(sensor_pose.yaw_rad), std::sin(sensor_pose.yaw_rad));
+  return caster_.Cast(origin, BeamDirection(beam, yaw), spec_.range_max);
 }
 
 double Lidar::NoiseStddev(double range_m) const {
@@ -71,15 +82,15 @@ mapper::LaserScan Lidar::Scan(const mapper::Pose2& base_pose, double stamp_s, Rn
   scan.ranges_m.resize(spec_.beams);
   const mapper::Pose2 sensor = SensorPose(base_pose);
   const Vec2 origin(sensor.x_m, sensor.y_m);
-  const bool inside = caster_.IsInsideSolid(origin);
-  for (int i = 0; i < spec_.beams; ++i) {
-    double range = 0.0;
-    if (!inside) {
-      const double angle = sensor.yaw_rad + spec_.angle_min + i * spec_.angle_increment();
-      range = caster_.Cast(origin, Vec2(std::cos(angle), std::sin(angle)), spec_.range_max);
-    }
-    scan.ranges_m[i] = Report(range, rng);
+  ranges_.assign(spec_.beams, 0.0);
+  if (!caster_.IsInsideSolid(origin)) {
+    const Vec2 yaw(std::cos(sensor.yaw_rad), std::sin(sensor.yaw_rad));
+    world_dirs_.resize(spec_.beams);
+    for (int i = 0; i < spec_.beams; ++i) world_dirs_[i] = BeamDirection(i, yaw);
+    caster_.CastFan(origin, sensor.yaw_rad + spec_.angle_min, spec_.angle_increment(), world_dirs_,
+                    spec_.range_max, ranges_, fan_scratch_);
   }
+  for (int i = 0; i < spec_.beams; ++i) scan.ranges_m[i] = Report(ranges_[i], rng);
   return scan;
 }
 

@@ -11,8 +11,12 @@
 //   otherwise -> r plus noise, clamped to [range_min, range_max] (as Gazebo's ray sensor does)
 // Exactly one normal variate is drawn per beam whenever noise is on, so the noise stream never
 // depends on what the beams hit.
+//
+// A Lidar keeps scratch space for its ray casts: use one per thread.
 #ifndef ODOLAB_SIM_LIDAR_H_
 #define ODOLAB_SIM_LIDAR_H_
+
+#include <vector>
 
 #include "mapper/types.h"
 #include "sim/ray_caster.h"
@@ -51,9 +55,16 @@ class Lidar {
  private:
   // Converts a true range to the reported value, drawing noise from 'rng' as documented above.
   float Report(double true_range_m, Rng& rng) const;
+  // Returns the world direction of beam 'beam' for a sensor heading of 'yaw' = (cos, sin).
+  Vec2 BeamDirection(int beam, const Vec2& yaw) const;
 
   LidarSpec spec_;
   const RayCaster& caster_;
+  std::vector<Vec2> local_dirs_;  // beam directions in base_scan, computed once
+  // Scratch for Scan (which is logically const).
+  mutable std::vector<Vec2> world_dirs_;
+  mutable std::vector<double> ranges_;
+  mutable RayCaster::FanScratch fan_scratch_;
 };
 
 }  // namespace odolab::sim

@@ -18,8 +18,7 @@ RayCaster::RayCaster(const WorldGeometry& geometry, double cell_size_m)
     }
   }
   for (const Disc& disc : geometry.discs) {
-    extent.Extend(disc.center - Vec2::Constant(disc.radius_m));
-    extent.Extend(disc.center + Vec2::Constant(disc.radius_m));
+    extent.Extend(disc.bounds());
     circles_.push_back({disc.center.x(), disc.center.y(), disc.radius_m * disc.radius_m});
   }
   origin_x_ = extent.min.x();
@@ -37,60 +36,42 @@ RayCaster::RayCaster(const WorldGeometry& geometry, double cell_size_m)
          Vec2::Constant(kCellSlackM);
     hi = lo + Vec2::Constant(cell_size_ + 2 * kCellSlackM);
   };
-  const auto cell_range = [&](const Aabb& box, int& x0, int& y0, int& x1, int& y1) {
-    const auto index = [&](double v, double origin, int n) {
-      return std::clamp(static_cast<int>(std::floor((v - origin) / cell_size_)), 0, n - 1);
-    };
-    x0 = std::max(0, index(box.min.x(), origin_x_, nx_) - 1);
-    y0 = std::max(0, index(box.min.y(), origin_y_, ny_) - 1);
-    x1 = std::min(nx_ - 1, index(box.max.x(), origin_x_, nx_) + 1);
-    y1 = std::min(ny_ - 1, index(box.max.y(), origin_y_, ny_) + 1);
-  };
 
-  // Bucket the boundary primitives by the cells they touch (two passes: count, then fill).
+  // Bucket the boundary primitives by the cells they touch.
   std::vector<std::vector<std::uint32_t>> buckets(static_cast<std::size_t>(nx_) * ny_);
   std::vector<std::vector<std::uint32_t>> solid_buckets(buckets.size());
+  const auto add_to_cells = [&](const Aabb& box, const auto& touches, std::uint32_t item,
+                                std::vector<std::vector<std::uint32_t>>& to) {
+    int x0, y0, x1, y1;
+    CellRange(box, x0, y0, x1, y1);
+    for (int iy = y0; iy <= y1; ++iy) {
+      for (int ix = x0; ix <= x1; ++ix) {
+        Vec2 lo, hi;
+        cell_box(ix, iy, lo, hi);
+        if (touches(lo, hi)) to[CellIndex(ix, iy)].push_back(item);
+      }
+    }
+  };
   for (std::uint32_t s = 0; s < segments_.size(); ++s) {
     const Segment& seg = segments_[s];
     const Vec2 a(seg.ax, seg.ay);
     const Vec2 b(seg.ax + seg.ex, seg.ay + seg.ey);
-    Aabb box;
-    box.Extend(a);
-    box.Extend(b);
-    int x0, y0, x1, y1;
-    cell_range(box, x0, y0, x1, y1);
-    for (int iy = y0; iy <= y1; ++iy) {
-      for (int ix = x0; ix <= x1; ++ix) {
-        Vec2 lo, hi;
-        cell_box(ix, iy, lo, hi);
-        if (SegmentTouchesBox(a, b, lo, hi)) buckets[CellIndex(ix, iy)].push_back(s);
-      }
-    }
+    add_to_cells(
+        BoundsOf({a, b}),
+        [&](const Vec2& lo, const Vec2& hi) { return SegmentTouchesBox(a, b, lo, hi); }, s,
+        buckets);
   }
   for (std::uint32_t c = 0; c < circles_.size(); ++c) {
     const Disc& disc = geometry.discs[c];
-    Aabb box;
-    box.Extend(disc.center - Vec2::Constant(disc.radius_m));
-    box.Extend(disc.center + Vec2::Constant(disc.radius_m));
-    int x0, y0, x1, y1;
-    cell_range(box, x0, y0, x1, y1);
-    for (int iy = y0; iy <= y1; ++iy) {
-      for (int ix = x0; ix <= x1; ++ix) {
-        Vec2 lo, hi;
-        cell_box(ix, iy, lo, hi);
-        if (CircleTouchesBox(disc.center, disc.radius_m, lo, hi)) {
-          buckets[CellIndex(ix, iy)].push_back(c | kCircleBit);
-          solid_buckets[CellIndex(ix, iy)].push_back(c | kCircleBit);
-        }
-      }
-    }
+    const auto touches = [&](const Vec2& lo, const Vec2& hi) {
+      return CircleTouchesBox(disc.center, disc.radius_m, lo, hi);
+    };
+    add_to_cells(disc.bounds(), touches, c | kCircleBit, buckets);
+    add_to_cells(disc.bounds(), touches, c | kCircleBit, solid_buckets);
   }
   for (std::uint32_t p = 0; p < polygons_.size(); ++p) {
-    int x0, y0, x1, y1;
-    cell_range(BoundsOf(polygons_[p]), x0, y0, x1, y1);
-    for (int iy = y0; iy <= y1; ++iy) {
-      for (int ix = x0; ix <= x1; ++ix) solid_buckets[CellIndex(ix, iy)].push_back(p);
-    }
+    add_to_cells(
+        BoundsOf(polygons_[p]), [](const Vec2&, const Vec2&) { return true; }, p, solid_buckets);
   }
   const auto compress = [](const std::vector<std::vector<std::uint32_t>>& in,
                            std::vector<std::uint32_t>& begin, std::vector<std::uint32_t>& items) {
@@ -131,6 +112,16 @@ RayCaster::RayCaster(const WorldGeometry& geometry, double cell_size_m)
     }
     frontier = std::move(next);
   }
+}
+
+void RayCaster::CellRange(const Aabb& box, int& x0, int& y0, int& x1, int& y1) const {
+  const auto index = [&](double v, double origin, int n) {
+    return std::clamp(static_cast<int>(std::floor((v - origin) / cell_size_)), 0, n - 1);
+  };
+  x0 = std::max(0, index(box.min.x(), origin_x_, nx_) - 1);
+  y0 = std::max(0, index(box.min.y(), origin_y_, ny_) - 1);
+  x1 = std::min(nx_ - 1, index(box.max.x(), origin_x_, nx_) + 1);
+  y1 = std::min(ny_ - 1, index(box.max.y(), origin_y_, ny_) + 1);
 }
 
 double RayCaster::Cast(const Vec2& origin, const Vec2& dir, double max_range_m) const {
@@ -236,6 +227,118 @@ double RayCaster::Cast(const Vec2& origin, const Vec2& dir, double max_range_m) 
   return best <= max_range_m ? best : kInfinity;
 }
 
+void RayCaster::CastFan(const Vec2& origin, double first_angle_rad, double increment_rad,
+                        std::span<const Vec2> dirs, double max_range_m, std::span<double> out,
+                        FanScratch& scratch) const {
+  const int n = static_cast<int>(dirs.size());
+  std::fill(out.begin(), out.begin() + n, kInfinity);
+  if (n == 0) return;
+  if (scratch.seen_segment.size() != segments_.size() ||
+      scratch.seen_circle.size() != circles_.size() || ++scratch.query == 0) {
+    scratch.seen_segment.assign(segments_.size(), 0);
+    scratch.seen_circle.assign(circles_.size(), 0);
+    scratch.query = 1;
+  }
+  const std::uint32_t query = scratch.query;
+  const double ox = origin.x();
+  const double oy = origin.y();
+  const double two_pi = 2.0 * M_PI;
+
+  // Calls test(k) for every beam k whose angle may lie in [start, start + width] (width <= pi),
+  // with one beam of slack each side: the exact intersection decides.
+  const auto for_beams_in = [&](double start, double width, const auto& test) {
+    double s = std::fmod(start - first_angle_rad, two_pi);
+    if (s < 0.0) s += two_pi;
+    for (const double offset : {0.0, -two_pi}) {
+      const int lo = std::max(0, static_cast<int>(std::ceil((s + offset) / increment_rad)) - 1);
+      const int hi =
+          std::min(n - 1, static_cast<int>(std::floor((s + offset + width) / increment_rad)) + 1);
+      for (int k = lo; k <= hi; ++k) test(k);
+    }
+  };
+  const auto all_beams = [&](const auto& test) {
+    for (int k = 0; k < n; ++k) test(k);
+  };
+
+  Aabb reach;
+  reach.Extend(origin - Vec2::Constant(max_range_m));
+  reach.Extend(origin + Vec2::Constant(max_range_m));
+  int x0, y0, x1, y1;
+  CellRange(reach, x0, y0, x1, y1);
+  const double max_range_squared = max_range_m * max_range_m;
+  for (int iy = y0; iy <= y1; ++iy) {
+    for (int ix = x0; ix <= x1; ++ix) {
+      const int cell = CellIndex(ix, iy);
+      for (std::uint32_t k = cell_begin_[cell], end = cell_begin_[cell + 1]; k < end; ++k) {
+        const std::uint32_t item = items_[k];
+        if (item & kCircleBit) {
+          const std::uint32_t index = item & ~kCircleBit;
+          if (scratch.seen_circle[index] == query) continue;
+          scratch.seen_circle[index] = query;
+          const Circle& c = circles_[index];
+          const double fx = ox - c.cx;
+          const double fy = oy - c.cy;
+          const double distance_squared = fx * fx + fy * fy;
+          const double radius = std::sqrt(c.radius_squared);
+          if (std::sqrt(distance_squared) - radius > max_range_m) continue;
+          // The same arithmetic as Cast, so both give identical ranges.
+          const auto test = [&](int beam) {
+            const double dx = dirs[beam].x();
+            const double dy = dirs[beam].y();
+            const double b = fx * dx + fy * dy;
+            const double cc = distance_squared - c.radius_squared;
+            const double disc = b * b - cc;
+            if (disc < 0.0) return;
+            const double root = std::sqrt(disc);
+            const double t = cc > 0.0 ? -b - root : -b + root;
+            if (t >= 0.0 && t < out[beam]) out[beam] = t;
+          };
+          if (distance_squared <= c.radius_squared) {
+            all_beams(test);  // inside or on the circle: every beam meets it
+          } else {
+            const double half = std::asin(radius / std::sqrt(distance_squared));
+            for_beams_in(std::atan2(-fy, -fx) - half, 2.0 * half, test);
+          }
+        } else {
+          if (scratch.seen_segment[item] == query) continue;
+          scratch.seen_segment[item] = query;
+          const Segment& s = segments_[item];
+          const Vec2 a(s.ax, s.ay);
+          const Vec2 b(s.ax + s.ex, s.ay + s.ey);
+          if (PointSegmentDistanceSquared(origin, a, b) > max_range_squared) continue;
+          const double ax = s.ax - ox;
+          const double ay = s.ay - oy;
+          const auto test = [&](int beam) {
+            const double dx = dirs[beam].x();
+            const double dy = dirs[beam].y();
+            const double denom = dx * s.ey - dy * s.ex;
+            if (denom == 0.0) return;
+            const double t = (ax * s.ey - ay * s.ex) / denom;
+            const double u = (ax * dy - ay * dx) / denom;
+            if (t >= 0.0 && u >= 0.0 && u <= 1.0 && t < out[beam]) out[beam] = t;
+          };
+          // The segment subtends the angle from its first endpoint (seen counter-clockwise) to
+          // the other, under pi. Seen edge-on from a point of its line, only a ray along the line
+          // could meet it (no hit, as in Cast), unless the origin lies on it (every beam: t = 0).
+          const Vec2 pa(ax, ay);
+          const Vec2 pb = b - origin;
+          const double cross = Cross(pa, pb);
+          if (cross == 0.0) {
+            if (pa.dot(pb) <= 0.0) all_beams(test);
+            continue;
+          }
+          const Vec2& first = cross > 0.0 ? pa : pb;
+          for_beams_in(std::atan2(first.y(), first.x()), std::atan2(std::abs(cross), pa.dot(pb)),
+                       test);
+        }
+      }
+    }
+  }
+  for (int k = 0; k < n; ++k) {
+    if (out[k] > max_range_m) out[k] = kInfinity;
+  }
+}
+
 bool RayCaster::IsInsideSolid(const Vec2& point) const {
   const double fx = (point.x() - origin_x_) / cell_size_;
   const double fy = (point.y() - origin_y_) / cell_size_;
@@ -260,8 +363,8 @@ double CastBruteForce(const WorldGeometry& geometry, const Vec2& origin, const V
   double best = kInfinity;
   for (const Polygon& polygon : geometry.polygons) {
     for (std::size_t i = 0; i < polygon.size(); ++i) {
-      best = std::min(best, RaySegmentDistance(origin, dir, polygon[i],
-                                               polygon[(i + 1) % polygon.size()]));
+      best = std::min(
+          best, RaySegmentDistance(origin, dir, polygon[i], polygon[(i + 1) % polygon.size()]));
     }
   }
   for (const Disc& disc : geometry.discs) {

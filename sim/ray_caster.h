@@ -13,6 +13,7 @@
 #define ODOLAB_SIM_RAY_CASTER_H_
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "sim/geometry.h"
@@ -33,6 +34,22 @@ class RayCaster {
   // distance to a boundary of it; callers check IsInsideSolid first.
   double Cast(const Vec2& origin, const Vec2& dir, double max_range_m) const;
 
+  // Which primitives one CastFan call has already looked at; reuse one per thread.
+  struct FanScratch {
+    std::vector<std::uint32_t> seen_segment;
+    std::vector<std::uint32_t> seen_circle;
+    std::uint32_t query = 0;
+  };
+
+  // Casts a fan of rays from one origin, as a LiDAR revolution does: out[k] receives what
+  // Cast(origin, dirs[k], max_range_m) returns. dirs[k] must point at first_angle_rad +
+  // k * increment_rad (increment_rad > 0; within rounding). Instead of walking cells per ray, it
+  // visits each primitive within range once and tests it only against the beams inside the
+  // angle it subtends.
+  void CastFan(const Vec2& origin, double first_angle_rad, double increment_rad,
+               std::span<const Vec2> dirs, double max_range_m, std::span<double> out,
+               FanScratch& scratch) const;
+
   // Returns true if 'point' lies inside any solid.
   bool IsInsideSolid(const Vec2& point) const;
 
@@ -51,6 +68,9 @@ class RayCaster {
   static constexpr std::uint32_t kCircleBit = 0x80000000u;
 
   int CellIndex(int ix, int iy) const { return iy * nx_ + ix; }
+  // The cells [x0, x1] x [y0, y1] that 'box' overlaps, grown by one cell each way against
+  // rounding and clamped to the grid.
+  void CellRange(const Aabb& box, int& x0, int& y0, int& x1, int& y1) const;
 
   std::vector<Segment> segments_;
   std::vector<Circle> circles_;

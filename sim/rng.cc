@@ -1,7 +1,6 @@
 #include "sim/rng.h"
 
 #include <cmath>
-#include <numbers>
 
 namespace odolab::sim {
 namespace {
@@ -48,11 +47,24 @@ std::uint64_t Rng::NextU64() {
 
 double Rng::Uniform() { return static_cast<double>(NextU64() >> 11) * 0x1.0p-53; }
 
+// Marsaglia & Bray, "A convenient method for generating normal variables", SIAM Review 6(3),
+// 1964: a point uniform in the unit disc (by rejection, 21 % of draws) gives two independent
+// normals with one logarithm and one square root and no trigonometry.
 double Rng::Normal() {
-  // Box-Muller with u1 in (0, 1] so that the logarithm is finite.
-  const double u1 = 1.0 - Uniform();
-  const double u2 = Uniform();
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
+  if (has_spare_normal_) {
+    has_spare_normal_ = false;
+    return spare_normal_;
+  }
+  double u, v, s;
+  do {
+    u = 2.0 * Uniform() - 1.0;
+    v = 2.0 * Uniform() - 1.0;
+    s = u * u + v * v;
+  } while (s >= 1.0 || s == 0.0);
+  const double scale = std::sqrt(-2.0 * std::log(s) / s);
+  spare_normal_ = v * scale;
+  has_spare_normal_ = true;
+  return u * scale;
 }
 
 }  // namespace odolab::sim

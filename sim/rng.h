@@ -3,8 +3,9 @@
 // xoshiro256** (Blackman & Vigna, "Scrambled linear pseudorandom number generators", 2021),
 // seeded through splitmix64. Each component draws from its own named stream
 // (Rng(seed, "lidar")), so adding draws in one component never shifts another's numbers.
-// Normal variates use the Box-Muller transform written out here, because
-// std::normal_distribution differs between standard libraries.
+// Normal variates use Marsaglia's polar method written out here (it makes them in pairs and keeps
+// the second for the next call), because std::normal_distribution differs between standard
+// libraries.
 #ifndef ODOLAB_SIM_RNG_H_
 #define ODOLAB_SIM_RNG_H_
 
@@ -32,6 +33,8 @@ class Rng {
 
  private:
   std::array<std::uint64_t, 4> state_{};
+  bool has_spare_normal_ = false;
+  double spare_normal_ = 0.0;
 };
 
 }  // namespace odolab::sim

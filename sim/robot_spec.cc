@@ -1,8 +1,6 @@
 #include "sim/robot_spec.h"
 
-#include <fstream>
 #include <numbers>
-#include <sstream>
 
 #include "mapper/input_error.h"
 #include "mapper/yaml_reader.h"
@@ -11,11 +9,6 @@ namespace odolab::sim {
 namespace {
 
 using mapper::YamlValue;
-
-Vec2 ReadPoint(const YamlValue& value) {
-  const auto xy = value.Numbers<2>();
-  return {xy[0], xy[1]};
-}
 
 LidarSpec ReadLidar(const YamlValue& value) {
   value.RequireMap({"mount", "beams", "angle_min", "range_min", "range_max", "rate_hz", "noise",
@@ -67,13 +60,14 @@ double LidarSpec::angle_increment() const { return 2.0 * std::numbers::pi / beam
 
 double LidarSpec::time_increment() const { return 1.0 / (rate_hz * beams); }
 
-RobotSpec ParseRobotSpec(const std::string& text, const std::string& file_label) {
-  const YamlValue root = YamlValue::LoadString(text, file_label);
+namespace {
+
+RobotSpec RobotFromYaml(const YamlValue& root) {
   root.RequireMap({"name", "wheel_radius_left", "wheel_radius_right", "wheel_separation",
                    "wheel_width", "nominal", "mass", "yaw_inertia", "center_of_mass", "footprint",
                    "casters", "motor", "encoder", "lidar"});
   RobotSpec robot;
-  robot.source = file_label;
+  robot.source = root.file();
   robot.name = root["name"].String();
   robot.wheel_radius_left = root["wheel_radius_left"].Positive();
   robot.wheel_radius_right = root["wheel_radius_right"].Positive();
@@ -87,22 +81,23 @@ RobotSpec ParseRobotSpec(const std::string& text, const std::string& file_label)
 
   robot.mass = root["mass"].Positive();
   robot.yaw_inertia = root["yaw_inertia"].Positive();
-  if (root.Has("center_of_mass")) robot.center_of_mass = ReadPoint(root["center_of_mass"]);
+  if (root.Has("center_of_mass")) robot.center_of_mass = root["center_of_mass"].Point2();
 
   const YamlValue footprint = root["footprint"];
-  for (const YamlValue& point : footprint.Elements()) robot.footprint.push_back(ReadPoint(point));
+  for (const YamlValue& point : footprint.Elements()) robot.footprint.push_back(point.Point2());
   if (robot.footprint.size() < 3) footprint.Fail("a footprint needs at least 3 points");
   if (FindSelfIntersection(robot.footprint)) footprint.Fail("the footprint intersects itself");
   if (root.Has("casters")) {
     for (const YamlValue& point : root["casters"].Elements()) {
-      robot.casters.push_back(ReadPoint(point));
+      robot.casters.push_back(point.Point2());
     }
   }
 
   if (root.Has("motor")) {
     const YamlValue motor = root["motor"];
     motor.RequireMap({"max_wheel_speed", "max_torque", "max_acceleration"});
-    if (motor.Has("max_wheel_speed")) robot.motor.max_wheel_speed = motor["max_wheel_speed"].Positive();
+    if (motor.Has("max_wheel_speed"))
+      robot.motor.max_wheel_speed = motor["max_wheel_speed"].Positive();
     if (motor.Has("max_torque")) robot.motor.max_torque = motor["max_torque"].Positive();
     if (motor.Has("max_acceleration")) {
       robot.motor.max_acceleration = motor["max_acceleration"].Positive();
@@ -122,12 +117,14 @@ RobotSpec ParseRobotSpec(const std::string& text, const std::string& file_label)
   return robot;
 }
 
+}  // namespace
+
+RobotSpec ParseRobotSpec(const std::string& text, const std::string& file_label) {
+  return RobotFromYaml(YamlValue::LoadString(text, file_label));
+}
+
 RobotSpec LoadRobotSpec(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw mapper::InputError(path, 0, "", "cannot open robot file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return ParseRobotSpec(text.str(), path);
+  return RobotFromYaml(YamlValue::LoadFile(path));
 }
 
 }  // namespace odolab::sim

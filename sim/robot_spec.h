@@ -19,9 +19,9 @@ struct NominalKinematics {
 };
 
 struct MotorSpec {
-  double max_wheel_speed = 8.063;   // rad/s (77 rpm: the Waffle Pi firmware cap at 12 V)
-  double max_torque = 3.0;          // N m at the wheel (XM430-W210 stall torque at 12 V)
-  double max_acceleration = 30.3;   // rad/s^2 (Gazebo's wheelAcceleration 1 m/s^2 at r = 0.033)
+  double max_wheel_speed = 8.063;  // rad/s (77 rpm: the Waffle Pi firmware cap at 12 V)
+  double max_torque = 3.0;         // N m at the wheel (XM430-W210 stall torque at 12 V)
+  double max_acceleration = 30.3;  // rad/s^2 (Gazebo's wheelAcceleration 1 m/s^2 at r = 0.033)
 };
 
 struct EncoderSpec {
@@ -57,7 +57,7 @@ struct LidarSpec {
 
 struct RobotSpec {
   std::string name;
-  std::string source;  // the file it came from, for messages
+  std::string source;                 // the file it came from, for messages
   double wheel_radius_left = 0.033;   // m, true
   double wheel_radius_right = 0.033;  // m, true
   double wheel_separation = 0.287;    // m, true

@@ -50,8 +50,9 @@ WorldGeometry BuildWorldGeometry(const WorldSpec& world) {
             }
           } else if constexpr (std::is_same_v<T, MapImageObstacle>) {
             for (const Aabb& rect : shape.rects) {
-              AddCcw({rect.min, {rect.max.x(), rect.min.y()}, rect.max, {rect.min.x(), rect.max.y()}},
-                     geometry.polygons);
+              AddCcw(
+                  {rect.min, {rect.max.x(), rect.min.y()}, rect.max, {rect.min.x(), rect.max.y()}},
+                  geometry.polygons);
             }
           }
         },
@@ -63,10 +64,7 @@ WorldGeometry BuildWorldGeometry(const WorldSpec& world) {
   } else {
     Aabb bounds;
     for (const Polygon& polygon : geometry.polygons) bounds.Extend(BoundsOf(polygon));
-    for (const Disc& disc : geometry.discs) {
-      bounds.Extend(disc.center - Vec2::Constant(disc.radius_m));
-      bounds.Extend(disc.center + Vec2::Constant(disc.radius_m));
-    }
+    for (const Disc& disc : geometry.discs) bounds.Extend(disc.bounds());
     const Vec2 spawn(world.spawn.x_m, world.spawn.y_m);
     if (bounds.empty()) {
       bounds.Extend(spawn - Vec2::Constant(kEmptyWorldHalfExtentM));

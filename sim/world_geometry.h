@@ -13,6 +13,13 @@ namespace odolab::sim {
 struct Disc {
   Vec2 center{0.0, 0.0};
   double radius_m = 0.0;
+
+  Aabb bounds() const {
+    Aabb box;
+    box.Extend(center - Vec2::Constant(radius_m));
+    box.Extend(center + Vec2::Constant(radius_m));
+    return box;
+  }
 };
 
 struct WorldGeometry {

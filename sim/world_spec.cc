@@ -1,8 +1,6 @@
 #include "sim/world_spec.h"
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "mapper/input_error.h"
 #include "mapper/map_io.h"
@@ -14,14 +12,9 @@ namespace {
 
 using mapper::YamlValue;
 
-Vec2 ReadPoint(const YamlValue& value) {
-  const auto xy = value.Numbers<2>();
-  return {xy[0], xy[1]};
-}
-
 Polygon ReadPoints(const YamlValue& value) {
   Polygon points;
-  for (const YamlValue& element : value.Elements()) points.push_back(ReadPoint(element));
+  for (const YamlValue& element : value.Elements()) points.push_back(element.Point2());
   return points;
 }
 
@@ -50,11 +43,11 @@ Obstacle ReadObstacle(const YamlValue& value, const std::string& base_dir) {
   obstacle.line = value.line();
   if (type == "circle") {
     value.RequireMap({"type", "center", "radius", "label", "approximate"});
-    obstacle.shape = CircleObstacle{ReadPoint(value["center"]), value["radius"].Positive()};
+    obstacle.shape = CircleObstacle{value["center"].Point2(), value["radius"].Positive()};
   } else if (type == "box") {
     value.RequireMap({"type", "center", "size", "yaw", "label", "approximate"});
     BoxObstacle box;
-    box.center = ReadPoint(value["center"]);
+    box.center = value["center"].Point2();
     const auto size = value["size"].Numbers<2>();
     if (!(size[0] > 0.0 && size[1] > 0.0)) value["size"].Fail("both sizes must be > 0");
     box.size_m = {size[0], size[1]};
@@ -107,15 +100,11 @@ Obstacle ReadObstacle(const YamlValue& value, const std::string& base_dir) {
   return obstacle;
 }
 
-}  // namespace
-
-WorldSpec ParseWorldSpec(const std::string& text, const std::string& file_label,
-                         const std::string& base_dir) {
-  const YamlValue root = YamlValue::LoadString(text, file_label);
+WorldSpec WorldFromYaml(const YamlValue& root, const std::string& base_dir) {
   root.RequireMap({"name", "floor", "spawn", "bounds", "obstacles", "surfaces"});
 
   WorldSpec world;
-  world.source = file_label;
+  world.source = root.file();
   world.name = root["name"].String();
   if (root.Has("floor")) {
     const YamlValue floor = root["floor"];
@@ -155,12 +144,16 @@ WorldSpec ParseWorldSpec(const std::string& text, const std::string& file_label,
   return world;
 }
 
+}  // namespace
+
+WorldSpec ParseWorldSpec(const std::string& text, const std::string& file_label,
+                         const std::string& base_dir) {
+  return WorldFromYaml(YamlValue::LoadString(text, file_label), base_dir);
+}
+
 WorldSpec LoadWorldSpec(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw mapper::InputError(path, 0, "", "cannot open world file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return ParseWorldSpec(text.str(), path, std::filesystem::path(path).parent_path().string());
+  return WorldFromYaml(YamlValue::LoadFile(path),
+                       std::filesystem::path(path).parent_path().string());
 }
 
 double FrictionAt(const WorldSpec& world, const Vec2& point) {

@@ -39,9 +39,9 @@ struct WallObstacle {
 
 // A ROS map_server map whose occupied pixels become geometry, merged into rectangles.
 struct MapImageObstacle {
-  std::string yaml_path;      // resolved path of the map's YAML
-  std::vector<Aabb> rects;    // merged occupied pixels, world frame
-  int occupied_cells = 0;     // occupied pixels before merging
+  std::string yaml_path;    // resolved path of the map's YAML
+  std::vector<Aabb> rects;  // merged occupied pixels, world frame
+  int occupied_cells = 0;   // occupied pixels before merging
 };
 
 struct Obstacle {
@@ -61,9 +61,9 @@ struct FrictionZone {
 
 struct WorldSpec {
   std::string name;
-  std::string source;       // the file it came from, for messages
-  double floor_mu = 0.8;    // default wheel-floor friction coefficient
-  mapper::Pose2 spawn;      // default robot base_link pose
+  std::string source;          // the file it came from, for messages
+  double floor_mu = 0.8;       // default wheel-floor friction coefficient
+  mapper::Pose2 spawn;         // default robot base_link pose
   std::optional<Aabb> bounds;  // the extent of the place; computed from the geometry when absent
   std::vector<Obstacle> obstacles;
   std::vector<FrictionZone> surfaces;

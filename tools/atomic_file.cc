@@ -30,7 +30,8 @@ void WriteFileAtomically(const std::string& path, const std::string& contents) {
   std::filesystem::rename(temporary, path, ec);
   if (ec) {
     std::remove(temporary.c_str());
-    throw std::runtime_error("cannot rename '" + temporary + "' to '" + path + "': " + ec.message());
+    throw std::runtime_error("cannot rename '" + temporary + "' to '" + path +
+                             "': " + ec.message());
   }
 }
 

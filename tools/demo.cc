@@ -53,8 +53,8 @@ void RunDemo(const DemoOptions& options, std::ostream& log) {
           << "| nearest return | " << nearest << " m |\n\n"
           << "![world](world.png)\n\n![scan](scan.png)\n";
   WriteFileAtomically((out / "summary.md").string(), summary.str());
-  log << "wrote " << (out / "summary.md").string() << ": " << hits << " of "
-      << scan.ranges_m.size() << " beams returned\n";
+  log << "wrote " << (out / "summary.md").string() << ": " << hits << " of " << scan.ranges_m.size()
+      << " beams returned\n";
 }
 
 }  // namespace odolab::tools

@@ -32,7 +32,8 @@ std::string Resolve(const std::string& name_or_path, const std::string& subdir,
   const fs::path path = fs::path(WorldsDir()) / subdir / (name_or_path + ".yaml");
   if (!fs::is_regular_file(path, ec)) {
     std::string names;
-    for (const std::string& name : ShippedNames(subdir)) names += (names.empty() ? "" : ", ") + name;
+    for (const std::string& name : ShippedNames(subdir))
+      names += (names.empty() ? "" : ", ") + name;
     throw mapper::InputError(flag, 0, "",
                              "no " + what + " named '" + name_or_path + "' (shipped: " + names +
                                  "; or give a path to a .yaml file)");

@@ -35,7 +35,8 @@ Workload MakeWorkload(const std::string& world_name) {
     const Vec2 p(rng.Uniform(w.geometry.bounds.min.x(), w.geometry.bounds.max.x()),
                  rng.Uniform(w.geometry.bounds.min.y(), w.geometry.bounds.max.y()));
     // Keep origins that are in the free space the robot could reach: a return within 3.5 m.
-    if (!caster.IsInsideSolid(p) && std::isfinite(caster.Cast(p, {1, 0}, 3.5))) w.origins.push_back(p);
+    if (!caster.IsInsideSolid(p) && std::isfinite(caster.Cast(p, {1, 0}, 3.5)))
+      w.origins.push_back(p);
   }
   return w;
 }
@@ -46,7 +47,8 @@ constexpr double kRangeMax = 3.5;
 template <typename CastFn>
 void RunScans(benchmark::State& state, const Workload& w, CastFn cast) {
   std::vector<Vec2> dirs;
-  for (int i = 0; i < kBeams; ++i) dirs.emplace_back(std::cos(i * M_PI / 180), std::sin(i * M_PI / 180));
+  for (int i = 0; i < kBeams; ++i)
+    dirs.emplace_back(std::cos(i * M_PI / 180), std::sin(i * M_PI / 180));
   std::size_t k = 0;
   for (auto _ : state) {
     const Vec2& origin = w.origins[k++ % w.origins.size()];
@@ -57,13 +59,13 @@ void RunScans(benchmark::State& state, const Workload& w, CastFn cast) {
     }
     benchmark::DoNotOptimize(sum);
   }
-  state.counters["rays_per_s"] =
-      benchmark::Counter(static_cast<double>(state.iterations()) * kBeams, benchmark::Counter::kIsRate);
+  state.counters["rays_per_s"] = benchmark::Counter(
+      static_cast<double>(state.iterations()) * kBeams, benchmark::Counter::kIsRate);
 }
 
 void BM_ScanRayCaster(benchmark::State& state, const char* world) {
   const Workload w = MakeWorkload(world);
-  const odolab::sim::RayCaster caster(w.geometry, getenv("CELL") ? atof(getenv("CELL")) : 0.25);
+  const odolab::sim::RayCaster caster(w.geometry);
   RunScans(state, w, [&](const Vec2& o, const Vec2& d) { return caster.Cast(o, d, kRangeMax); });
 }
 
@@ -71,6 +73,25 @@ void BM_ScanBox2d(benchmark::State& state, const char* world) {
   const Workload w = MakeWorkload(world);
   const odolab::sim::Box2dWorld box2d(w.geometry);
   RunScans(state, w, [&](const Vec2& o, const Vec2& d) { return box2d.RayCast(o, d, kRangeMax); });
+}
+
+// The same 360 rays as one fan from the shared origin (RayCaster::CastFan), as a scan casts them.
+void BM_ScanRayCasterFan(benchmark::State& state, const char* world) {
+  const Workload w = MakeWorkload(world);
+  const odolab::sim::RayCaster caster(w.geometry);
+  std::vector<Vec2> dirs;
+  for (int i = 0; i < kBeams; ++i)
+    dirs.emplace_back(std::cos(i * M_PI / 180), std::sin(i * M_PI / 180));
+  std::vector<double> ranges(kBeams);
+  odolab::sim::RayCaster::FanScratch scratch;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    caster.CastFan(w.origins[k++ % w.origins.size()], 0.0, M_PI / 180, dirs, kRangeMax, ranges,
+                   scratch);
+    benchmark::DoNotOptimize(ranges.data());
+  }
+  state.counters["rays_per_s"] = benchmark::Counter(
+      static_cast<double>(state.iterations()) * kBeams, benchmark::Counter::kIsRate);
 }
 
 // The whole LDS-01 model: ray casts plus the inside test, noise and conventions.
@@ -84,14 +105,16 @@ void BM_ScanLidarModel(benchmark::State& state, const char* world) {
     const Vec2& o = w.origins[k++ % w.origins.size()];
     benchmark::DoNotOptimize(lidar.Scan({o.x() + 0.064, o.y(), 0.0}, 0.0, rng));
   }
-  state.counters["rays_per_s"] =
-      benchmark::Counter(static_cast<double>(state.iterations()) * kBeams, benchmark::Counter::kIsRate);
+  state.counters["rays_per_s"] = benchmark::Counter(
+      static_cast<double>(state.iterations()) * kBeams, benchmark::Counter::kIsRate);
 }
 
 BENCHMARK_CAPTURE(BM_ScanRayCaster, turtlebot3_world, "turtlebot3_world");
+BENCHMARK_CAPTURE(BM_ScanRayCasterFan, turtlebot3_world, "turtlebot3_world");
 BENCHMARK_CAPTURE(BM_ScanBox2d, turtlebot3_world, "turtlebot3_world");
 BENCHMARK_CAPTURE(BM_ScanLidarModel, turtlebot3_world, "turtlebot3_world");
 BENCHMARK_CAPTURE(BM_ScanRayCaster, turtlebot3_house, "turtlebot3_house");
+BENCHMARK_CAPTURE(BM_ScanRayCasterFan, turtlebot3_house, "turtlebot3_house");
 BENCHMARK_CAPTURE(BM_ScanBox2d, turtlebot3_house, "turtlebot3_house");
 BENCHMARK_CAPTURE(BM_ScanLidarModel, turtlebot3_house, "turtlebot3_house");
 

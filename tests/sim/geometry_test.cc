@@ -26,7 +26,8 @@ TEST(GeometryTest, FindsTheCrossingOfABowtie) {
 TEST(GeometryTest, SimplePolygonsHaveNoSelfIntersection) {
   EXPECT_FALSE(FindSelfIntersection({{0, 0}, {1, 0}, {0.5, 0.8}}));
   // A concave "C" shape.
-  EXPECT_FALSE(FindSelfIntersection({{0, 0}, {3, 0}, {3, 1}, {1, 1}, {1, 2}, {3, 2}, {3, 3}, {0, 3}}));
+  EXPECT_FALSE(
+      FindSelfIntersection({{0, 0}, {3, 0}, {3, 1}, {1, 1}, {1, 2}, {3, 2}, {3, 3}, {0, 3}}));
 }
 
 TEST(GeometryTest, RepeatedVertexAndFoldBackAreNotSimple) {

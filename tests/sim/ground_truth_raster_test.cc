@@ -28,7 +28,8 @@ obstacles:
   - {type: box, center: [-1.25, -0.75], size: [0.5, 0.5]}
 )",
                                          "room.yaml", ".");
-  const GroundTruthRaster raster = RasterizeWorld(BuildWorldGeometry(world), kResolution, {0.5, 0.5});
+  const GroundTruthRaster raster =
+      RasterizeWorld(BuildWorldGeometry(world), kResolution, {0.5, 0.5});
   ASSERT_EQ(raster.width, 100);
   ASSERT_EQ(raster.height, 80);
   int free = 0, occupied = 0, outside = 0;
@@ -53,7 +54,8 @@ obstacles:
                                          "ring.yaml", ".");
   const GroundTruthRaster raster = RasterizeWorld(BuildWorldGeometry(world), kResolution, {0, 0});
   const auto cell_at = [&](double x, double y) {
-    return raster.at(static_cast<int>((x + 3) / kResolution), static_cast<int>((y + 3) / kResolution));
+    return raster.at(static_cast<int>((x + 3) / kResolution),
+                     static_cast<int>((y + 3) / kResolution));
   };
   EXPECT_EQ(cell_at(0, 0), TruthCell::kFree);
   EXPECT_EQ(cell_at(1.0, 0.2), TruthCell::kOccupied);
@@ -122,7 +124,8 @@ TEST(GroundTruthRasterTest, Turtlebot3WorldAgreesWithItsGeometry) {
   // The arena: the wall's inner hexagon (circumradius 2.9329, vertices on the x axis).
   const double R = 2.9329;
   Polygon arena;
-  for (int k = 0; k < 6; ++k) arena.emplace_back(R * std::cos(k * M_PI / 3), R * std::sin(k * M_PI / 3));
+  for (int k = 0; k < 6; ++k)
+    arena.emplace_back(R * std::cos(k * M_PI / 3), R * std::sin(k * M_PI / 3));
   double taken = 9 * M_PI * 0.15 * 0.15;  // the pillars lie wholly inside
   for (const Polygon& solid : geometry.polygons) {
     taken += std::abs(SignedArea(ClipConvex(solid, arena)));  // head and limbs; walls give ~0

@@ -23,7 +23,8 @@ OccupancyValues MapFromRows(const std::vector<std::string>& rows) {
   map.data.assign(map.width * map.height, OccupancyValues::kFree);
   for (int r = 0; r < map.height; ++r) {
     for (int c = 0; c < map.width; ++c) {
-      if (rows[r][c] == '#') map.data[(map.height - 1 - r) * map.width + c] = OccupancyValues::kOccupied;
+      if (rows[r][c] == '#')
+        map.data[(map.height - 1 - r) * map.width + c] = OccupancyValues::kOccupied;
     }
   }
   return map;
@@ -100,7 +101,8 @@ TEST(MapImageTest, RandomMapsAreTiledExactlyByFewerRectangles) {
       }
     }
     for (int s = 0; s < 20; ++s) {
-      map.data[static_cast<int>(rng.Uniform(0, map.width * map.height))] = OccupancyValues::kOccupied;
+      map.data[static_cast<int>(rng.Uniform(0, map.width * map.height))] =
+          OccupancyValues::kOccupied;
     }
     const auto occupied = OccupiedCells(map);
     const std::vector<Aabb> rects = MergeOccupiedCells(map);

@@ -65,12 +65,12 @@ TEST(RayCasterTest, NothingWithinRangeIsInfinity) {
 
 TEST(RayCasterTest, InsideSolidIsDetected) {
   const RayCaster caster(Geometry(kRoom));
-  EXPECT_TRUE(caster.IsInsideSolid({1.0, 0.5}));      // pillar centre
-  EXPECT_TRUE(caster.IsInsideSolid({2.03, 0.0}));     // in the wall
-  EXPECT_TRUE(caster.IsInsideSolid({-1.0, -0.5}));    // box centre
+  EXPECT_TRUE(caster.IsInsideSolid({1.0, 0.5}));    // pillar centre
+  EXPECT_TRUE(caster.IsInsideSolid({2.03, 0.0}));   // in the wall
+  EXPECT_TRUE(caster.IsInsideSolid({-1.0, -0.5}));  // box centre
   EXPECT_FALSE(caster.IsInsideSolid({0.0, 0.0}));
-  EXPECT_FALSE(caster.IsInsideSolid({1.0, 0.76}));    // just outside the pillar
-  EXPECT_FALSE(caster.IsInsideSolid({100.0, 0.0}));   // off the grid
+  EXPECT_FALSE(caster.IsInsideSolid({1.0, 0.76}));   // just outside the pillar
+  EXPECT_FALSE(caster.IsInsideSolid({100.0, 0.0}));  // off the grid
 }
 
 // The fast traversal must return exactly what testing every primitive returns.
@@ -127,6 +127,52 @@ TEST(RayCasterTest, AxisAlignedRaysAlongCellBoundaries) {
       const Vec2 origin(0.0, y);
       EXPECT_EQ(caster.Cast(origin, dir, 3.5), CastBruteForce(geometry, origin, dir, 3.5))
           << origin.transpose() << " dir " << dir.transpose();
+    }
+  }
+}
+
+// The fan path must return exactly what one Cast per ray returns: full turns and partial fans,
+// any first angle (wrapping past 2 pi), any range.
+TEST(RayCasterTest, CastFanMatchesCastPerRay) {
+  for (const char* name : {"turtlebot3_world", "turtlebot3_house", "office_corridors"}) {
+    SCOPED_TRACE(name);
+    const WorldGeometry geometry = BuildWorldGeometry(LoadWorldSpec(tools::ResolveWorld(name)));
+    const RayCaster caster(geometry);
+    RayCaster::FanScratch scratch;
+    Rng rng(21, "fan");
+    for (int trial = 0; trial < 400; ++trial) {
+      const Vec2 origin(rng.Uniform(geometry.bounds.min.x(), geometry.bounds.max.x()),
+                        rng.Uniform(geometry.bounds.min.y(), geometry.bounds.max.y()));
+      const int beams = trial % 2 == 0 ? 360 : 1 + static_cast<int>(rng.Uniform(0, 200));
+      const double increment = trial % 2 == 0 ? 2 * M_PI / 360 : rng.Uniform(0.001, 0.03);
+      const double first = rng.Uniform(-10.0, 10.0);
+      const double max_range = rng.Uniform(0.2, 6.0);
+      std::vector<Vec2> dirs;
+      for (int k = 0; k < beams; ++k) {
+        dirs.emplace_back(std::cos(first + k * increment), std::sin(first + k * increment));
+      }
+      std::vector<double> fan(beams);
+      caster.CastFan(origin, first, increment, dirs, max_range, fan, scratch);
+      for (int k = 0; k < beams; ++k) {
+        ASSERT_EQ(fan[k], caster.Cast(origin, dirs[k], max_range))
+            << "trial " << trial << " beam " << k << " origin " << origin.transpose();
+      }
+    }
+  }
+}
+
+TEST(RayCasterTest, CastFanFromOnASurfaceOrInsideACircle) {
+  const WorldGeometry geometry = Geometry(kRoom);
+  const RayCaster caster(geometry);
+  RayCaster::FanScratch scratch;
+  for (const Vec2& origin : {Vec2(1.0, 0.5), Vec2(1.0, 0.75), Vec2(0.0, 1.5), Vec2(2.0, 0.0)}) {
+    std::vector<Vec2> dirs;
+    for (int k = 0; k < 360; ++k)
+      dirs.emplace_back(std::cos(k * M_PI / 180), std::sin(k * M_PI / 180));
+    std::vector<double> fan(360);
+    caster.CastFan(origin, 0.0, M_PI / 180, dirs, 3.5, fan, scratch);
+    for (int k = 0; k < 360; ++k) {
+      ASSERT_EQ(fan[k], caster.Cast(origin, dirs[k], 3.5)) << origin.transpose() << " beam " << k;
     }
   }
 }

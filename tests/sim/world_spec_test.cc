@@ -85,8 +85,8 @@ TEST(WorldSpecTest, DuplicateKeysAreErrors) {
 
 TEST(WorldSpecTest, MissingRequiredKeysAreErrors) {
   ExpectError("floor: {mu: 0.8}\n", 1, "name", "missing");
-  ExpectError("name: x\nobstacles:\n  - {type: circle, center: [0, 0]}\n", 3,
-              "obstacles[0].radius", "missing");
+  ExpectError("name: x\nobstacles:\n  - {type: circle, center: [0, 0]}\n", 3, "obstacles[0].radius",
+              "missing");
   ExpectError("name: x\nobstacles:\n  - {center: [0, 0], radius: 1}\n", 3, "obstacles[0]",
               "missing key 'type'");
 }
@@ -116,17 +116,17 @@ TEST(WorldSpecTest, BadPolygonsAreErrors) {
       "obstacles[0].points", "intersects itself (edges 0 and 2)");
   ExpectError("name: x\nobstacles:\n  - {type: polygon, points: [[0, 0], [1, 1], [2, 2]]}\n", 3,
               "obstacles[0].points", "intersects itself");
-  ExpectError("name: x\nsurfaces:\n  - {name: s, mu: 0.1, polygon: [[0, 0], [1, 1], [1, 0], [0, 1]]}\n",
-              3, "surfaces[0].polygon", "intersects itself");
+  ExpectError(
+      "name: x\nsurfaces:\n  - {name: s, mu: 0.1, polygon: [[0, 0], [1, 1], [1, 0], [0, 1]]}\n", 3,
+      "surfaces[0].polygon", "intersects itself");
   ExpectError("name: x\nspawn: [0, 0]\n", 2, "spawn", "expected a list of 3 numbers, got 2");
 }
 
 TEST(WorldSpecTest, BadWallsAreErrors) {
-  ExpectError(
-      "name: x\nobstacles:\n  - {type: wall, points: [[0, 0], [1, 0]], thickness: -0.1}\n", 3,
-      "obstacles[0].thickness", "must be > 0");
-  ExpectError("name: x\nobstacles:\n  - {type: wall, points: [[0, 0]]}\n", 3,
-              "obstacles[0].points", "at least 2 points");
+  ExpectError("name: x\nobstacles:\n  - {type: wall, points: [[0, 0], [1, 0]], thickness: -0.1}\n",
+              3, "obstacles[0].thickness", "must be > 0");
+  ExpectError("name: x\nobstacles:\n  - {type: wall, points: [[0, 0]]}\n", 3, "obstacles[0].points",
+              "at least 2 points");
   ExpectError("name: x\nobstacles:\n  - {type: wall, points: [[0, 0], [1, 0]], closed: true}\n", 3,
               "obstacles[0].points", "at least 3 points");
 }

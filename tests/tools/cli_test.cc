@@ -33,9 +33,7 @@ CliRun Odolab(const std::string& args, bool stdout_only = false) {
 }
 
 // Only stdout, for JSON.
-CliRun OdolabStdout(const std::string& args) {
-  return Odolab(args + " 2>/dev/null");
-}
+CliRun OdolabStdout(const std::string& args) { return Odolab(args + " 2>/dev/null"); }
 
 TEST(CliTest, ScanJsonHasTheDocumentedShape) {
   const CliRun run = OdolabStdout("scan --world turtlebot3_world --pose 0.5,0,0 --no-noise --json");
@@ -59,7 +57,8 @@ TEST(CliTest, NoReturnIsNullInJson) {
   const nlohmann::json scan = nlohmann::json::parse(run.out);
   for (const auto& range : scan["ranges"]) EXPECT_TRUE(range.is_null());
   const CliRun zero = OdolabStdout("scan --world empty --pose 0,0,0 --json --no-return zero");
-  for (const auto& range : nlohmann::json::parse(zero.out)["ranges"]) EXPECT_EQ(range, 0.0);
+  const nlohmann::json zero_scan = nlohmann::json::parse(zero.out);
+  for (const auto& range : zero_scan["ranges"]) EXPECT_EQ(range, 0.0);
 }
 
 TEST(CliTest, NoisyScansRepeatForTheSameSeed) {

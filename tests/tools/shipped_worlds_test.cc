@@ -14,8 +14,8 @@ namespace {
 
 TEST(ShippedWorldsTest, EveryWorldAndRobotLoads) {
   const std::vector<std::string> worlds = ShippedNames(".");
-  for (const char* name : {"turtlebot3_world", "turtlebot3_house", "calibration_hall",
-                                 "office_corridors", "empty"}) {
+  for (const char* name :
+       {"turtlebot3_world", "turtlebot3_house", "calibration_hall", "office_corridors", "empty"}) {
     EXPECT_NE(std::find(worlds.begin(), worlds.end(), name), worlds.end()) << name;
   }
   for (const std::string& name : worlds) {
@@ -65,7 +65,7 @@ TEST(ShippedWorldsTest, CalibrationHallHasRoomAndFrictionZones) {
   const sim::WorldGeometry geometry = sim::BuildWorldGeometry(hall);
   EXPECT_GE(geometry.bounds.max.x() - geometry.bounds.min.x(), 25.0);
   EXPECT_GE(geometry.bounds.max.y() - geometry.bounds.min.y(), 25.0);
-  EXPECT_DOUBLE_EQ(sim::FrictionAt(hall, {0, 0}), 0.8);    // tile
+  EXPECT_DOUBLE_EQ(sim::FrictionAt(hall, {0, 0}), 0.8);      // tile
   EXPECT_DOUBLE_EQ(sim::FrictionAt(hall, {0, -6.5}), 0.05);  // ice
   EXPECT_DOUBLE_EQ(sim::FrictionAt(hall, {0, 6.5}), 0.5);    // carpet
   // A 10 m straight run from the spawn stays on tile, far from the walls.

@@ -37,7 +37,8 @@ Pose2 ParsePose(const std::string& text, const std::string& flag) {
     throw InputError(flag, 0, "", "expected X,Y,YAW (metres, metres, radians), got '" + text + "'");
   }
   for (const double v : values) {
-    if (!std::isfinite(v)) throw InputError(flag, 0, "", "values must be finite, got '" + text + "'");
+    if (!std::isfinite(v))
+      throw InputError(flag, 0, "", "values must be finite, got '" + text + "'");
   }
   return {values[0], values[1], odolab::mapper::WrapAngle(values[2])};
 }
@@ -70,9 +71,9 @@ int RunScan(const ScanFlags& flags) {
   std::printf("scan of %zu beams from LiDAR pose (%.4f, %.4f, %.4f): %d returns\n",
               scan.ranges_m.size(), sensor.x_m, sensor.y_m, sensor.yaw_rad, hits);
   for (std::size_t i = 0; i < scan.ranges_m.size(); i += 30) {
-    std::printf("  beam %3zu  %7.2f deg  %s\n", i, i * scan.angle_increment_rad * 180.0 / M_PI,
-                std::isfinite(scan.ranges_m[i]) ? std::to_string(scan.ranges_m[i]).c_str()
-                                                : "no return");
+    std::printf(
+        "  beam %3zu  %7.2f deg  %s\n", i, i * scan.angle_increment_rad * 180.0 / M_PI,
+        std::isfinite(scan.ranges_m[i]) ? std::to_string(scan.ranges_m[i]).c_str() : "no return");
   }
   return 0;
 }
@@ -92,8 +93,8 @@ int RunRender(const RenderFlags& flags) {
   const odolab::tools::Scene scene = odolab::tools::LoadScene(flags.world, flags.robot);
   if (flags.truth_resolution > 0.0) {
     const Pose2& spawn = scene.world.spawn;
-    const odolab::sim::GroundTruthRaster raster = odolab::sim::RasterizeWorld(
-        scene.geometry, flags.truth_resolution, {spawn.x_m, spawn.y_m});
+    const odolab::sim::GroundTruthRaster raster =
+        odolab::sim::RasterizeWorld(scene.geometry, flags.truth_resolution, {spawn.x_m, spawn.y_m});
     odolab::tools::WriteImageAtomically(flags.out, odolab::tools::RasterImage(raster));
     std::cerr << "wrote " << flags.out << " (" << raster.width << " x " << raster.height
               << " cells of " << flags.truth_resolution << " m)\n";
@@ -150,8 +151,9 @@ int main(int argc, char** argv) {
   render_cmd->add_option("--pixels-per-m", render.pixels_per_m, "scale")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  render_cmd->add_option("--truth", render.truth_resolution,
-                         "write the ground-truth raster at this cell size (m) instead")
+  render_cmd
+      ->add_option("--truth", render.truth_resolution,
+                   "write the ground-truth raster at this cell size (m) instead")
       ->check(CLI::PositiveNumber);
 
   // An unknown command gets a message naming it (CLI11 would only say one is required).

@@ -20,10 +20,11 @@ const cv::Scalar kNoReturn(235, 225, 225);
 const cv::Scalar kHit(0, 0, 220);
 const cv::Scalar kText(30, 30, 30);
 
-// Floor tint for a friction coefficient: slippery floors bluer.
+// Floor tint for a friction coefficient (BGR): slippery blue, medium tan, grippy green.
 cv::Scalar ZoneColour(double mu) {
-  const double t = std::clamp(mu, 0.0, 1.0);
-  return cv::Scalar(255, 215 + 30 * t, 190 + 50 * t);
+  if (mu < 0.2) return cv::Scalar(250, 222, 185);
+  if (mu < 0.7) return cv::Scalar(185, 220, 245);
+  return cv::Scalar(205, 240, 205);
 }
 
 void FillPolygon(cv::Mat& image, const PixelFrame& frame, const sim::Polygon& polygon,
@@ -124,8 +125,8 @@ cv::Mat RenderTopDown(const sim::WorldSpec& world, const sim::WorldGeometry& geo
     for (const sim::Polygon& polygon : parts.polygons) FillPolygon(image, frame, polygon, colour);
     for (const sim::Disc& disc : parts.discs) {
       cv::circle(image, frame.ToFixed(disc.center),
-                 static_cast<int>(std::lround(disc.radius_m * frame.pixels_per_m() *
-                                              (1 << PixelFrame::kShift))),
+                 static_cast<int>(
+                     std::lround(disc.radius_m * frame.pixels_per_m() * (1 << PixelFrame::kShift))),
                  colour, cv::FILLED, cv::LINE_AA, PixelFrame::kShift);
     }
   }
@@ -134,7 +135,8 @@ cv::Mat RenderTopDown(const sim::WorldSpec& world, const sim::WorldGeometry& geo
   if (scan != nullptr) {
     const sim::Vec2 origin(scan_origin.x_m, scan_origin.y_m);
     for (std::size_t i = 0; i < scan->ranges_m.size(); ++i) {
-      const double angle = scan_origin.yaw_rad + scan->angle_min_rad + i * scan->angle_increment_rad;
+      const double angle =
+          scan_origin.yaw_rad + scan->angle_min_rad + i * scan->angle_increment_rad;
       const sim::Vec2 dir(std::cos(angle), std::sin(angle));
       const float range = scan->ranges_m[i];
       const bool valid = std::isfinite(range) && range >= scan->range_min_m;
@@ -145,7 +147,8 @@ cv::Mat RenderTopDown(const sim::WorldSpec& world, const sim::WorldGeometry& geo
     for (std::size_t i = 0; i < scan->ranges_m.size(); ++i) {
       const float range = scan->ranges_m[i];
       if (!(std::isfinite(range) && range >= scan->range_min_m)) continue;
-      const double angle = scan_origin.yaw_rad + scan->angle_min_rad + i * scan->angle_increment_rad;
+      const double angle =
+          scan_origin.yaw_rad + scan->angle_min_rad + i * scan->angle_increment_rad;
       const sim::Vec2 hit = origin + range * sim::Vec2(std::cos(angle), std::sin(angle));
       cv::circle(image, frame.ToFixed(hit), 2 << PixelFrame::kShift, kHit, cv::FILLED, cv::LINE_AA,
                  PixelFrame::kShift);
@@ -166,7 +169,15 @@ cv::Mat RenderTopDown(const sim::WorldSpec& world, const sim::WorldGeometry& geo
                     PixelFrame::kShift, 0.3);
   }
 
-  PutLabel(image, world.name, cv::Point(12, 24), 0.6);
+  if (std::any_of(world.obstacles.begin(), world.obstacles.end(),
+                  [](const sim::Obstacle& o) { return o.approximate; })) {
+    const cv::Point at(image.cols - 300, image.rows - 14);
+    cv::rectangle(image, at + cv::Point(0, -12), at + cv::Point(14, 2), kApproximate, cv::FILLED);
+    PutLabel(image, "shape approximated (mesh-only)", at + cv::Point(20, 0));
+  }
+  char title[160];
+  std::snprintf(title, sizeof title, "%s   (floor mu=%.2g)", world.name.c_str(), world.floor_mu);
+  PutLabel(image, title, cv::Point(12, 24), 0.6);
   DrawScaleBar(image, frame);
   return image;
 }

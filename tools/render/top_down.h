@@ -48,9 +48,8 @@ struct RobotOverlay {
 // Returns a BGR picture of 'world' with optional robot and scan (rays drawn from the scan's
 // sensor pose 'scan_origin').
 cv::Mat RenderTopDown(const sim::WorldSpec& world, const sim::WorldGeometry& geometry,
-                      const std::optional<RobotOverlay>& robot,
-                      const mapper::LaserScan* scan, const mapper::Pose2& scan_origin,
-                      const TopDownOptions& options = {});
+                      const std::optional<RobotOverlay>& robot, const mapper::LaserScan* scan,
+                      const mapper::Pose2& scan_origin, const TopDownOptions& options = {});
 
 // Draws a scale bar of a round length (1, 2 or 5 x 10^k m) in the lower-left corner.
 void DrawScaleBar(cv::Mat& image, const PixelFrame& frame);

@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# Regenerates the pictures the README shows (tools/docs/*.png) with the built odolab.
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+odolab=./build/odolab
+out=tools/docs
+$odolab render --world turtlebot3_world --out $out/turtlebot3_world_scan.png --scan --pixels-per-m 80
+$odolab render --world turtlebot3_house --out $out/turtlebot3_house_scan.png --scan --pose -3,1,0.3 \
+  --pixels-per-m 50
+$odolab render --world office_corridors --out $out/office_corridors.png --pixels-per-m 40
+$odolab render --world calibration_hall --out $out/calibration_hall.png --pixels-per-m 20
+$odolab render --world turtlebot3_world --out $out/turtlebot3_world_truth.png --truth 0.02

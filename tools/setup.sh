@@ -1,0 +1,78 @@
+#!/usr/bin/env bash
+# odolab's one set-up script: installs the Debian 12 packages that are missing, builds, and runs.
+#
+#   bash tools/setup.sh demo      install, build (Release), run `odolab demo --out out`
+#   bash tools/setup.sh test      install, build (warnings are errors), run every test (ctest)
+#   bash tools/setup.sh sanitize  the tests again under AddressSanitizer + UBSan (build-asan/)
+#   bash tools/setup.sh bench     install, build, run the benchmarks
+#   bash tools/setup.sh install   only install what is missing
+#
+# The README's two commands and .ci/run all call this script, so they cannot drift apart.
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+
+PACKAGES=(
+  cmake g++ make pkg-config
+  libbox2d-dev libeigen3-dev
+  libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-videoio-dev
+  libosmesa6-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
+  libgtest-dev libbenchmark-dev
+)
+JOBS=$(nproc 2>/dev/null || echo 2)
+
+install_missing() {
+  local missing=() package
+  for package in "${PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" ||
+      missing+=("$package")
+  done
+  ((${#missing[@]})) || return 0
+  echo "setup: installing ${missing[*]}" >&2
+  local sudo=()
+  [[ $(id -u) -eq 0 ]] || sudo=(sudo)
+  "${sudo[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends \
+    "${missing[@]}" >&2
+}
+
+# build DIR [cmake options...]
+build() {
+  local dir=$1
+  shift
+  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
+  cmake --build "$dir" -j "$JOBS"
+}
+
+command=${1:-}
+shift || true
+case "$command" in
+  install)
+    install_missing
+    ;;
+  demo)
+    install_missing
+    build build
+    ./build/odolab demo --out out "$@"
+    ;;
+  test)
+    install_missing
+    build build -DODOLAB_WERROR=ON
+    ctest --test-dir build --output-on-failure -j "$JOBS" "$@"
+    ;;
+  sanitize)
+    install_missing
+    build build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DODOLAB_SANITIZE=ON -DODOLAB_WERROR=ON \
+      -DODOLAB_BUILD_BENCHMARKS=OFF
+    ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+      ctest --test-dir build-asan --output-on-failure -j "$JOBS" "$@"
+    ;;
+  bench)
+    install_missing
+    build build
+    ./build/lidar_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true "$@"
+    ;;
+  *)
+    sed -n '2,10p' "$0" >&2
+    exit 2
+    ;;
+esac
