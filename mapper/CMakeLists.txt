@@ -6,6 +6,7 @@ target_include_directories(odolab_types INTERFACE ${PROJECT_SOURCE_DIR})
 
 add_library(odolab_mapper
   map_io.cc
+  odometry.cc
   yaml_reader.cc
 )
 target_link_libraries(odolab_mapper

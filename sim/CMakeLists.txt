@@ -1,6 +1,8 @@
 # sim: the world as it really is (truth). Box2D lives here and only here, behind box2d_world.cc.
 add_library(odolab_sim
   box2d_world.cc
+  drive_dynamics.cc
+  friction_field.cc
   geometry.cc
   ground_truth_raster.cc
   lidar.cc
@@ -8,6 +10,7 @@ add_library(odolab_sim
   ray_caster.cc
   rng.cc
   robot_spec.cc
+  simulator.cc
   world_geometry.cc
   world_spec.cc
 )

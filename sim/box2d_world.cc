@@ -26,6 +26,7 @@ class ClosestHit : public b2RayCastCallback {
 struct Box2dWorld::Impl {
   b2World world{b2Vec2(0.0f, 0.0f)};  // top-down: no gravity in the plane
   int fixtures = 0;
+  b2Body* robot = nullptr;
 };
 
 Box2dWorld::Box2dWorld(const WorldGeometry& geometry) : impl_(std::make_unique<Impl>()) {
@@ -69,5 +70,48 @@ double Box2dWorld::RayCast(const Vec2& origin, const Vec2& dir, double max_range
 }
 
 int Box2dWorld::static_fixture_count() const { return impl_->fixtures; }
+
+void Box2dWorld::CreateRobot(const Polygon& footprint, double mass_kg, double yaw_inertia_kgm2,
+                             const Vec2& com_body) {
+  b2BodyDef body_def;
+  body_def.type = b2_dynamicBody;
+  body_def.allowSleep = false;
+  impl_->robot = impl_->world.CreateBody(&body_def);
+  std::vector<b2Vec2> points;
+  for (const Vec2& p : footprint)
+    points.emplace_back(static_cast<float>(p.x()), static_cast<float>(p.y()));
+  b2PolygonShape shape;
+  shape.Set(points.data(), static_cast<int32>(points.size()));
+  b2FixtureDef fixture;
+  fixture.shape = &shape;
+  fixture.density = 1.0f;   // replaced by the mass data below
+  fixture.friction = 0.3f;  // plastic chassis on painted walls
+  fixture.restitution = 0.0f;
+  impl_->robot->CreateFixture(&fixture);
+  b2MassData mass;
+  mass.mass = static_cast<float>(mass_kg);
+  mass.center.Set(static_cast<float>(com_body.x()), static_cast<float>(com_body.y()));
+  // Box2D wants the inertia about the body origin (base_link).
+  mass.I = static_cast<float>(yaw_inertia_kgm2 + mass_kg * com_body.squaredNorm());
+  impl_->robot->SetMassData(&mass);
+}
+
+Box2dWorld::RobotBodyState Box2dWorld::StepRobot(const RobotBodyState& state, double dt_s) {
+  b2Body* body = impl_->robot;
+  body->SetTransform(b2Vec2(static_cast<float>(state.base.x_m), static_cast<float>(state.base.y_m)),
+                     static_cast<float>(state.base.yaw_rad));
+  body->SetLinearVelocity(b2Vec2(static_cast<float>(state.com_velocity.x()),
+                                 static_cast<float>(state.com_velocity.y())));
+  body->SetAngularVelocity(static_cast<float>(state.yaw_rate));
+  // 8 velocity and 3 position iterations: Box2D's recommended values.
+  impl_->world.Step(static_cast<float>(dt_s), 8, 3);
+  RobotBodyState out;
+  const b2Vec2 p = body->GetPosition();
+  out.base = {p.x, p.y, mapper::WrapAngle(body->GetAngle())};
+  const b2Vec2 v = body->GetLinearVelocity();
+  out.com_velocity = {v.x, v.y};
+  out.yaw_rate = body->GetAngularVelocity();
+  return out;
+}
 
 }  // namespace odolab::sim

@@ -8,6 +8,7 @@
 
 #include <memory>
 
+#include "mapper/types.h"
 #include "sim/geometry.h"
 #include "sim/world_geometry.h"
 
@@ -25,6 +26,21 @@ class Box2dWorld {
   double RayCast(const Vec2& origin, const Vec2& dir, double max_range_m) const;
 
   int static_fixture_count() const;
+
+  // The robot: one dynamic body whose origin is base_link, with the convex 'footprint' (at most
+  // 8 points, base_link frame), the given mass, yaw inertia about the centre of mass, and centre
+  // of mass (base_link frame). Call once.
+  void CreateRobot(const Polygon& footprint, double mass_kg, double yaw_inertia_kgm2,
+                   const Vec2& com_body);
+
+  struct RobotBodyState {
+    mapper::Pose2 base;           // base_link pose
+    Vec2 com_velocity{0.0, 0.0};  // world frame
+    double yaw_rate = 0.0;
+  };
+  // Places the robot at 'state', lets Box2D advance it by 'dt_s' against the static world
+  // (contacts, continuous collision: no tunnelling), and returns where it ends up.
+  RobotBodyState StepRobot(const RobotBodyState& state, double dt_s);
 
  private:
   struct Impl;

@@ -358,6 +358,22 @@ bool RayCaster::IsInsideSolid(const Vec2& point) const {
   return false;
 }
 
+bool RayCaster::AnySolidNear(const Vec2& center, double radius_m) const {
+  Aabb box;
+  box.Extend(center - Vec2::Constant(radius_m));
+  box.Extend(center + Vec2::Constant(radius_m));
+  int x0, y0, x1, y1;
+  CellRange(box, x0, y0, x1, y1);
+  for (int iy = y0; iy <= y1; ++iy) {
+    for (int ix = x0; ix <= x1; ++ix) {
+      const int cell = CellIndex(ix, iy);
+      if (cell_begin_[cell] != cell_begin_[cell + 1]) return true;
+    }
+  }
+  // Off the grid there is nothing; a robot inside a solid is near it too.
+  return IsInsideSolid(center);
+}
+
 double CastBruteForce(const WorldGeometry& geometry, const Vec2& origin, const Vec2& dir,
                       double max_range_m) {
   double best = kInfinity;

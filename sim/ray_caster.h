@@ -53,6 +53,10 @@ class RayCaster {
   // Returns true if 'point' lies inside any solid.
   bool IsInsideSolid(const Vec2& point) const;
 
+  // Returns false only if no solid boundary comes within 'radius_m' of 'center' (conservative:
+  // it may say true when one is merely near).
+  bool AnySolidNear(const Vec2& center, double radius_m) const;
+
   std::size_t segment_count() const { return segments_.size(); }
   std::size_t circle_count() const { return circles_.size(); }
 

@@ -64,8 +64,9 @@ namespace {
 
 RobotSpec RobotFromYaml(const YamlValue& root) {
   root.RequireMap({"name", "wheel_radius_left", "wheel_radius_right", "wheel_separation",
-                   "wheel_width", "nominal", "mass", "yaw_inertia", "center_of_mass", "footprint",
-                   "casters", "motor", "encoder", "lidar"});
+                   "wheel_width", "wheel_inertia", "caster_friction", "stiction_speed", "nominal",
+                   "mass", "yaw_inertia", "center_of_mass", "footprint", "casters", "motor",
+                   "encoder", "lidar"});
   RobotSpec robot;
   robot.source = root.file();
   robot.name = root["name"].String();
@@ -73,6 +74,9 @@ RobotSpec RobotFromYaml(const YamlValue& root) {
   robot.wheel_radius_right = root["wheel_radius_right"].Positive();
   robot.wheel_separation = root["wheel_separation"].Positive();
   if (root.Has("wheel_width")) robot.wheel_width = root["wheel_width"].Positive();
+  if (root.Has("wheel_inertia")) robot.wheel_inertia = root["wheel_inertia"].Positive();
+  if (root.Has("caster_friction")) robot.caster_friction = root["caster_friction"].NonNegative();
+  if (root.Has("stiction_speed")) robot.stiction_speed = root["stiction_speed"].Positive();
 
   const YamlValue nominal = root["nominal"];
   nominal.RequireMap({"wheel_radius", "wheel_separation"});
@@ -95,7 +99,11 @@ RobotSpec RobotFromYaml(const YamlValue& root) {
 
   if (root.Has("motor")) {
     const YamlValue motor = root["motor"];
-    motor.RequireMap({"max_wheel_speed", "max_torque", "max_acceleration"});
+    motor.RequireMap(
+        {"max_wheel_speed", "max_torque", "max_acceleration", "gain", "integral_gain"});
+    if (motor.Has("gain")) robot.motor.gain = motor["gain"].Positive();
+    if (motor.Has("integral_gain"))
+      robot.motor.integral_gain = motor["integral_gain"].NonNegative();
     if (motor.Has("max_wheel_speed"))
       robot.motor.max_wheel_speed = motor["max_wheel_speed"].Positive();
     if (motor.Has("max_torque")) robot.motor.max_torque = motor["max_torque"].Positive();

@@ -18,10 +18,15 @@ struct NominalKinematics {
   double wheel_separation = 0.287;  // m, wheel centre to wheel centre
 };
 
+// Each wheel's motor is a velocity servo, as a Dynamixel in velocity mode (a PI loop): the goal
+// speed moves toward the commanded speed at most max_acceleration, and the torque
+// gain * e + integral_gain * (integral of e), e = goal - speed, is capped at max_torque.
 struct MotorSpec {
   double max_wheel_speed = 8.063;  // rad/s (77 rpm: the Waffle Pi firmware cap at 12 V)
   double max_torque = 3.0;         // N m at the wheel (XM430-W210 stall torque at 12 V)
   double max_acceleration = 30.3;  // rad/s^2 (Gazebo's wheelAcceleration 1 m/s^2 at r = 0.033)
+  double gain = 0.5;               // N m per rad/s of speed error (a stiff servo)
+  double integral_gain = 5.0;      // N m per rad of accumulated speed error (0.1 s time constant)
 };
 
 struct EncoderSpec {
@@ -62,6 +67,9 @@ struct RobotSpec {
   double wheel_radius_right = 0.033;  // m, true
   double wheel_separation = 0.287;    // m, true
   double wheel_width = 0.018;         // m
+  double wheel_inertia = 1.0e-3;      // kg m^2 about the axle: wheel plus reflected gearmotor rotor
+  double caster_friction = 0.1;       // sliding friction coefficient of the casters (capped by mu)
+  double stiction_speed = 0.002;      // m/s: regularised Coulomb friction saturates over this slip
   NominalKinematics nominal;
   double mass = 1.554;                 // kg
   double yaw_inertia = 1.4612727e-02;  // kg m^2 about the centre of mass

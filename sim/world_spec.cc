@@ -108,8 +108,15 @@ WorldSpec WorldFromYaml(const YamlValue& root, const std::string& base_dir) {
   world.name = root["name"].String();
   if (root.Has("floor")) {
     const YamlValue floor = root["floor"];
-    floor.RequireMap({"mu"});
+    floor.RequireMap({"mu", "mu_trial_stddev", "mu_spatial_stddev", "mu_spatial_scale"});
     world.floor_mu = floor["mu"].Positive();
+    if (floor.Has("mu_trial_stddev"))
+      world.mu_trial_stddev = floor["mu_trial_stddev"].NonNegative();
+    if (floor.Has("mu_spatial_stddev")) {
+      world.mu_spatial_stddev = floor["mu_spatial_stddev"].NonNegative();
+    }
+    if (floor.Has("mu_spatial_scale"))
+      world.mu_spatial_scale_m = floor["mu_spatial_scale"].Positive();
   }
   if (root.Has("spawn")) {
     const auto spawn = root["spawn"].Numbers<3>();

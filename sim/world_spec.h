@@ -61,8 +61,13 @@ struct FrictionZone {
 
 struct WorldSpec {
   std::string name;
-  std::string source;          // the file it came from, for messages
-  double floor_mu = 0.8;       // default wheel-floor friction coefficient
+  std::string source;     // the file it came from, for messages
+  double floor_mu = 0.8;  // default wheel-floor friction coefficient
+  // Seeded variation of every friction coefficient (floor and zones), as relative standard
+  // deviations: once per run (trial to trial), and over space on a lattice of the given spacing.
+  double mu_trial_stddev = 0.0;
+  double mu_spatial_stddev = 0.0;
+  double mu_spatial_scale_m = 0.5;
   mapper::Pose2 spawn;         // default robot base_link pose
   std::optional<Aabb> bounds;  // the extent of the place; computed from the geometry when absent
   std::vector<Obstacle> obstacles;

@@ -19,7 +19,9 @@ odolab_test(sim_tests
   sim/lidar_test.cc
   sim/map_image_test.cc
   sim/ray_caster_test.cc
+  sim/drive_dynamics_test.cc
   sim/rng_test.cc
+  sim/simulator_test.cc
   sim/robot_spec_test.cc
   sim/world_spec_test.cc
 )

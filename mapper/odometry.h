@@ -1,0 +1,71 @@
+// Wheel odometry: encoder ticks to a planar pose estimate, with the robot software's nominal
+// wheel radius and separation (which may differ from the truth: that is what calibration finds).
+//
+// Integration of one step in which the wheels travel ds_l and ds_r (ds = (ds_r + ds_l) / 2,
+// dtheta = (ds_r - ds_l) / b):
+//   kEuler     x += ds cos(theta)                  (heading at the start of the step)
+//   kMidpoint  x += ds cos(theta + dtheta / 2)     (second-order; the TurtleBot3 firmware, RK2)
+//   kExactArc  x += ds sin(dtheta) / dtheta ...    (the circular arc, as ROS diff_drive_controller)
+// On a constant-curvature path the position error per unit distance is about dtheta / 2 for
+// Euler, dtheta^2 / 24 for the midpoint rule, and 0 for the exact arc.
+#ifndef ODOLAB_MAPPER_ODOMETRY_H_
+#define ODOLAB_MAPPER_ODOMETRY_H_
+
+#include <cstdint>
+
+#include "mapper/types.h"
+
+namespace odolab::mapper {
+
+enum class Integration { kEuler, kMidpoint, kExactArc };
+
+struct OdometryOptions {
+  double wheel_radius_m = 0.033;      // nominal (TurtleBot3 WHEEL_RADIUS)
+  double wheel_separation_m = 0.287;  // nominal (Waffle Pi WHEEL_SEPARATION)
+  int ticks_per_rev = 4096;
+  Integration integration = Integration::kMidpoint;
+};
+
+// Returns the signed number of ticks from 'from' to 'to' of an int32 counter that may have
+// wrapped around once in between (the shorter way round).
+inline std::int64_t TickDelta(std::int32_t from, std::int32_t to) {
+  return static_cast<std::int32_t>(static_cast<std::uint32_t>(to) -
+                                   static_cast<std::uint32_t>(from));
+}
+
+// Returns 'pose' advanced by a step in which the left and right wheels roll ds_left_m and
+// ds_right_m on wheels 'separation_m' apart.
+Pose2 IntegrateStep(const Pose2& pose, double ds_left_m, double ds_right_m, double separation_m,
+                    Integration integration);
+
+// Dead reckoning from a stream of EncoderSample: the first sample sets the baseline.
+class Odometry {
+ public:
+  explicit Odometry(const OdometryOptions& options, const Pose2& start = {});
+
+  // Folds in one sample; returns the pose after it.
+  const Pose2& Update(const EncoderSample& sample);
+  // Starts again from 'pose' at the next sample (the baseline is kept).
+  void ResetPose(const Pose2& pose) { pose_ = pose; }
+
+  const Pose2& pose() const { return pose_; }
+  // Ticks counted since the first sample, unwrapped (64-bit).
+  std::int64_t left_ticks() const { return left_total_; }
+  std::int64_t right_ticks() const { return right_total_; }
+  // Wheel angles turned since the first sample, radians.
+  double left_angle_rad() const;
+  double right_angle_rad() const;
+  const OdometryOptions& options() const { return options_; }
+
+ private:
+  OdometryOptions options_;
+  Pose2 pose_;
+  bool has_baseline_ = false;
+  EncoderSample last_;
+  std::int64_t left_total_ = 0;
+  std::int64_t right_total_ = 0;
+};
+
+}  // namespace odolab::mapper
+
+#endif  // ODOLAB_MAPPER_ODOMETRY_H_

@@ -1,0 +1,191 @@
+#include "sim/drive_dynamics.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace odolab::sim {
+namespace {
+
+using Vector5 = Eigen::Matrix<double, 5, 1>;
+using Matrix5 = Eigen::Matrix<double, 5, 5>;
+
+Vec2 Rotate(const Vec2& v, double c, double s) {
+  return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
+}
+
+// The accelerations [dvx, dvy, dyaw_rate, dwheel_l, dwheel_r] at velocity 'u'.
+Vector5 Accelerations(const DriveModel& model, const Vector5& u, const DriveInputs& inputs,
+                      double c, double s, DriveForces* forces) {
+  const Vec2 velocity(u[0], u[1]);
+  const double yaw_rate = u[2];
+  Vec2 total_force(0.0, 0.0);  // world
+  double torque = 0.0;         // about the centre of mass
+  Vector5 acceleration = Vector5::Zero();
+
+  // The velocity of body point 'p_body' in base_link axes, and its lever arm (world) about the
+  // centre of mass.
+  const auto point_velocity_body = [&](const Vec2& p_body, Vec2& arm_world) {
+    arm_world = Rotate(p_body - model.com_body, c, s);
+    const Vec2 v_world(velocity.x() - yaw_rate * arm_world.y(),
+                       velocity.y() + yaw_rate * arm_world.x());
+    return Vec2(c * v_world.x() + s * v_world.y(), -s * v_world.x() + c * v_world.y());
+  };
+  const auto apply = [&](const Vec2& force_body, const Vec2& arm_world) {
+    const Vec2 force_world = Rotate(force_body, c, s);
+    total_force += force_world;
+    torque += Cross(arm_world, force_world);
+  };
+
+  for (int w = 0; w < 2; ++w) {
+    Vec2 arm;
+    const Vec2 v_contact = point_velocity_body(model.wheel_contact_body[w], arm);
+    const double rim_speed = model.wheel_radius_m[w] * u[3 + w];
+    const Vec2 sliding(v_contact.x() - rim_speed, v_contact.y());
+    const Vec2 force = RegularizedFriction(sliding, inputs.wheel_mu[w] * model.wheel_normal_n[w],
+                                           model.stiction_speed_mps);
+    apply(force, arm);
+    const double motor = std::clamp(
+        model.servo_gain * (inputs.wheel_setpoint[w] - u[3 + w]) + inputs.servo_integral_nm[w],
+        -model.max_torque_nm, model.max_torque_nm);
+    acceleration[3 + w] = (motor - model.wheel_radius_m[w] * force.x()) / model.wheel_inertia_kgm2;
+    if (forces != nullptr) {
+      forces->wheel_force_body[w] = force;
+      forces->motor_torque[w] = motor;
+      forces->slip_speed[w] = rim_speed - v_contact.x();
+    }
+  }
+  for (std::size_t k = 0; k < model.caster_body.size(); ++k) {
+    Vec2 arm;
+    const Vec2 v_contact = point_velocity_body(model.caster_body[k], arm);
+    const double mu = std::min(model.caster_friction, inputs.caster_mu[k]);
+    apply(RegularizedFriction(v_contact, mu * model.caster_normal_n, model.stiction_speed_mps),
+          arm);
+  }
+  acceleration[0] = total_force.x() / model.mass_kg;
+  acceleration[1] = total_force.y() / model.mass_kg;
+  acceleration[2] = torque / model.yaw_inertia_kgm2;
+  return acceleration;
+}
+
+Vector5 Pack(const DriveState& state) {
+  Vector5 u;
+  u << state.com_velocity.x(), state.com_velocity.y(), state.yaw_rate, state.wheel_speed[0],
+      state.wheel_speed[1];
+  return u;
+}
+
+}  // namespace
+
+Vec2 RegularizedFriction(const Vec2& sliding_velocity, double max_force, double stiction_speed) {
+  const double speed = sliding_velocity.norm();
+  // tanh(x) / x -> 1 as x -> 0: the linear (viscous) regime below the stiction speed.
+  const double x = speed / stiction_speed;
+  const double scale = x < 1e-8 ? 1.0 / stiction_speed : std::tanh(x) / speed;
+  return -max_force * scale * sliding_velocity;
+}
+
+DriveModel MakeDriveModel(const RobotSpec& robot, double gravity_mps2) {
+  DriveModel model;
+  model.mass_kg = robot.mass;
+  model.yaw_inertia_kgm2 = robot.yaw_inertia;
+  model.com_body = robot.center_of_mass;
+  model.wheel_radius_m = {robot.wheel_radius_left, robot.wheel_radius_right};
+  model.wheel_contact_body = {Vec2(0.0, 0.5 * robot.wheel_separation),
+                              Vec2(0.0, -0.5 * robot.wheel_separation)};
+  model.wheel_inertia_kgm2 = robot.wheel_inertia;
+  model.caster_body = robot.casters;
+  model.caster_friction = robot.caster_friction;
+  model.stiction_speed_mps = robot.stiction_speed;
+  model.servo_gain = robot.motor.gain;
+  model.servo_integral_gain = robot.motor.integral_gain;
+  model.max_torque_nm = robot.motor.max_torque;
+
+  // Static loads: the casters (taken as one support at their centroid) carry the share of the
+  // weight that balances the moment of the centre of mass about the wheel axle (x = 0); the
+  // wheels share the rest by the lever of the centre of mass across the track.
+  const double weight = robot.mass * gravity_mps2;
+  double caster_load = 0.0;
+  if (!robot.casters.empty()) {
+    Vec2 centroid(0.0, 0.0);
+    for (const Vec2& c : robot.casters) centroid += c / static_cast<double>(robot.casters.size());
+    caster_load = weight * robot.center_of_mass.x() / centroid.x();
+  } else if (robot.center_of_mass.x() != 0.0) {
+    throw std::invalid_argument("without casters the centre of mass must lie on the wheel axle");
+  }
+  const double wheel_load = weight - caster_load;
+  const double left_share = 0.5 + robot.center_of_mass.y() / robot.wheel_separation;
+  model.wheel_normal_n = {wheel_load * left_share, wheel_load * (1.0 - left_share)};
+  model.caster_normal_n = robot.casters.empty() ? 0.0 : caster_load / robot.casters.size();
+  if (caster_load < 0.0 || model.wheel_normal_n[0] < 0.0 || model.wheel_normal_n[1] < 0.0) {
+    throw std::invalid_argument(
+        "the centre of mass lies outside the wheels' and casters' support (a negative load)");
+  }
+  return model;
+}
+
+DriveForces EvaluateForces(const DriveModel& model, const DriveState& state,
+                           const DriveInputs& inputs) {
+  DriveForces forces;
+  Accelerations(model, Pack(state), inputs, std::cos(inputs.yaw_rad), std::sin(inputs.yaw_rad),
+                &forces);
+  return forces;
+}
+
+DriveState StepDrive(const DriveModel& model, const DriveState& state, const DriveInputs& inputs,
+                     double dt_s) {
+  const double c = std::cos(inputs.yaw_rad);
+  const double s = std::sin(inputs.yaw_rad);
+  const Vector5 u0 = Pack(state);
+  // Backward Euler, u = u0 + dt f(u), solved by Newton's method from u0. Friction that opposes
+  // sliding and a servo that opposes its error are dissipative, so backward Euler is stable for
+  // any dt; Newton converges in two or three iterations (one when nothing changes, and a robot
+  // at rest with no command stays exactly at rest: g(u0) = 0).
+  // Scales: velocities are compared in m/s (wheel speeds times their radius, yaw rate times
+  // 0.1 m), so one tolerance serves all.
+  Vector5 scale;
+  scale << 1.0, 1.0, 0.1, model.wheel_radius_m[0], model.wheel_radius_m[1];
+  constexpr double kToleranceMps = 1e-10;
+  constexpr int kMaxIterations = 12;
+  Vector5 u = u0;
+  Vector5 f = Accelerations(model, u, inputs, c, s, nullptr);
+  Vector5 residual = u - u0 - dt_s * f;
+  for (int iteration = 0; iteration < kMaxIterations; ++iteration) {
+    if (residual.cwiseProduct(scale).lpNorm<Eigen::Infinity>() < kToleranceMps) break;
+    // Jacobian of f by forward differences, each velocity perturbed by a small fraction of the
+    // stiction speed (the scale on which the forces change).
+    const double h = 1e-4 * model.stiction_speed_mps;
+    Matrix5 jacobian;
+    for (int k = 0; k < 5; ++k) {
+      const double step = h / scale[k];
+      Vector5 plus = u;
+      plus[k] += step;
+      jacobian.col(k) = (Accelerations(model, plus, inputs, c, s, nullptr) - f) / step;
+    }
+    const Vector5 delta = (Matrix5::Identity() - dt_s * jacobian).partialPivLu().solve(-residual);
+    // Damped step: halve it while it does not reduce the residual (the friction curve's knee can
+    // make a full Newton step overshoot).
+    double fraction = 1.0;
+    const double norm = residual.cwiseProduct(scale).norm();
+    for (int halving = 0; halving < 8; ++halving) {
+      const Vector5 trial = u + fraction * delta;
+      const Vector5 trial_f = Accelerations(model, trial, inputs, c, s, nullptr);
+      const Vector5 trial_residual = trial - u0 - dt_s * trial_f;
+      if (trial_residual.cwiseProduct(scale).norm() < norm || halving == 7) {
+        u = trial;
+        f = trial_f;
+        residual = trial_residual;
+        break;
+      }
+      fraction *= 0.5;
+    }
+  }
+  DriveState out;
+  out.com_velocity = {u[0], u[1]};
+  out.yaw_rate = u[2];
+  out.wheel_speed = {u[3], u[4]};
+  return out;
+}
+
+}  // namespace odolab::sim

@@ -1,0 +1,210 @@
+#include "sim/simulator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace odolab::sim {
+namespace {
+
+// How far beyond the footprint's circumscribed circle a solid must be for the step to skip
+// Box2D: the robot cannot reach it within one step at any speed it can drive.
+constexpr double kContactMarginM = 0.05;
+
+WorldGeometry CheckedGeometry(const WorldSpec& world) { return BuildWorldGeometry(world); }
+
+mapper::Pose2 Interpolate(const mapper::Pose2& a, const mapper::Pose2& b, double f) {
+  return {a.x_m + f * (b.x_m - a.x_m), a.y_m + f * (b.y_m - a.y_m),
+          mapper::WrapAngle(a.yaw_rad + f * mapper::WrapAngle(b.yaw_rad - a.yaw_rad))};
+}
+
+}  // namespace
+
+Simulator::Simulator(const WorldSpec& world, const RobotSpec& robot, const SimOptions& options,
+                     std::uint64_t seed, const std::optional<mapper::Pose2>& start)
+    : world_(world),
+      robot_(robot),
+      options_(options),
+      geometry_(CheckedGeometry(world_)),
+      caster_(std::make_unique<RayCaster>(geometry_)),
+      box2d_(std::make_unique<Box2dWorld>(geometry_)),
+      model_(MakeDriveModel(robot_, options.gravity_mps2)),
+      friction_(world_, seed),
+      lidar_(robot_.lidar, *caster_),
+      lidar_rng_(seed, "lidar") {
+  if (!(options_.dt_s > 0.0) || options_.dt_s > 1.0 / robot_.encoder.rate_hz ||
+      options_.dt_s > 1.0 / options_.control_rate_hz ||
+      options_.dt_s > 1.0 / robot_.lidar.rate_hz) {
+    throw std::invalid_argument(
+        "dt must be positive and no longer than one encoder, control and LiDAR period");
+  }
+  if (robot_.footprint.size() > 8) {
+    throw std::invalid_argument("the footprint may have at most 8 points (Box2D polygons)");
+  }
+  box2d_->CreateRobot(robot_.footprint, robot_.mass, robot_.yaw_inertia, robot_.center_of_mass);
+  for (const Vec2& p : robot_.footprint)
+    footprint_radius_m_ = std::max(footprint_radius_m_, p.norm());
+
+  const mapper::Pose2 base = start.value_or(world_.spawn);
+  yaw_rad_ = base.yaw_rad;
+  const double c = std::cos(yaw_rad_);
+  const double s = std::sin(yaw_rad_);
+  const Vec2& com = robot_.center_of_mass;
+  com_position_ = {base.x_m + c * com.x() - s * com.y(), base.y_m + s * com.x() + c * com.y()};
+  inputs_.caster_mu.assign(robot_.casters.size(), world_.floor_mu);
+  filling_ = lidar_.EmptyScan(0.0);
+  filling_.ranges_m.assign(robot_.lidar.beams, 0.0f);
+  completed_ = filling_;
+}
+
+Simulator::~Simulator() = default;
+
+mapper::Pose2 Simulator::pose() const {
+  const double c = std::cos(yaw_rad_);
+  const double s = std::sin(yaw_rad_);
+  const Vec2& com = robot_.center_of_mass;
+  return {com_position_.x() - (c * com.x() - s * com.y()),
+          com_position_.y() - (s * com.x() + c * com.y()), mapper::WrapAngle(yaw_rad_)};
+}
+
+std::int32_t Simulator::Ticks(double angle_rad, std::int32_t initial) const {
+  // Whole ticks of the true rotation; the int32 register wraps around as the firmware's does.
+  const auto counted = static_cast<std::int64_t>(
+      std::floor(angle_rad / (2.0 * std::numbers::pi) * robot_.encoder.ticks_per_rev));
+  return static_cast<std::int32_t>(static_cast<std::uint32_t>(initial) +
+                                   static_cast<std::uint32_t>(counted));
+}
+
+mapper::EncoderSample Simulator::encoders() const {
+  return {time_s_, Ticks(wheel_angle_[kLeft], options_.initial_left_ticks),
+          Ticks(wheel_angle_[kRight], options_.initial_right_ticks)};
+}
+
+void Simulator::MotorControl(const Twist& command) {
+  const double r = robot_.nominal.wheel_radius;
+  const double half_track = 0.5 * robot_.nominal.wheel_separation;
+  double left = (command.linear_mps - command.angular_radps * half_track) / r;
+  double right = (command.linear_mps + command.angular_radps * half_track) / r;
+  // Keep the commanded curvature when a wheel would exceed the speed limit.
+  const double largest = std::max(std::abs(left), std::abs(right));
+  if (largest > robot_.motor.max_wheel_speed) {
+    const double scale = robot_.motor.max_wheel_speed / largest;
+    left *= scale;
+    right *= scale;
+  }
+  wheel_target_ = {left, right};
+}
+
+void Simulator::FireBeams(double t0, const mapper::Pose2& p0, double t1, const mapper::Pose2& p1,
+                          StepEvents& events) {
+  const int beams = robot_.lidar.beams;
+  const double time_increment = robot_.lidar.time_increment();
+  for (;; ++next_beam_) {
+    const double fire_time = static_cast<double>(next_beam_) * time_increment;
+    if (fire_time >= t1) break;
+    const mapper::Pose2 pose_then = Interpolate(p0, p1, (fire_time - t0) / (t1 - t0));
+    const int beam = static_cast<int>(next_beam_ % beams);
+    if (beam == 0) {
+      filling_.stamp_s = fire_time;
+      filling_start_pose_ = pose_then;
+    }
+    filling_.ranges_m[beam] = lidar_.MeasureBeam(beam, pose_then, lidar_rng_);
+    if (beam == beams - 1) {
+      std::swap(filling_, completed_);
+      events.scan = &completed_;
+      events.scan_start_pose = filling_start_pose_;
+    }
+  }
+}
+
+StepEvents Simulator::Step(const Twist& command) {
+  StepEvents events;
+  const double dt = options_.dt_s;
+  const double t0 = static_cast<double>(step_count_) * dt;
+  const double t1 = static_cast<double>(step_count_ + 1) * dt;
+  const mapper::Pose2 pose0 = pose();
+
+  // Motor control ticks due at the start of this step.
+  if (static_cast<double>(next_control_tick_) / options_.control_rate_hz < t1) {
+    MotorControl(command);
+    while (static_cast<double>(next_control_tick_) / options_.control_rate_hz < t1) {
+      ++next_control_tick_;
+    }
+  }
+
+  // Servo goals ramp toward the targets at the acceleration limit.
+  const double max_change = robot_.motor.max_acceleration * dt;
+  for (int w = 0; w < 2; ++w) {
+    wheel_setpoint_[w] +=
+        std::clamp(wheel_target_[w] - wheel_setpoint_[w], -max_change, max_change);
+  }
+
+  // Friction under each contact.
+  const double c = std::cos(yaw_rad_);
+  const double s = std::sin(yaw_rad_);
+  const auto world_point = [&](const Vec2& body) {
+    return Vec2(pose0.x_m + c * body.x() - s * body.y(), pose0.y_m + s * body.x() + c * body.y());
+  };
+  for (int w = 0; w < 2; ++w)
+    inputs_.wheel_mu[w] = friction_.MuAt(world_point(model_.wheel_contact_body[w]));
+  for (std::size_t k = 0; k < robot_.casters.size(); ++k) {
+    inputs_.caster_mu[k] = friction_.MuAt(world_point(robot_.casters[k]));
+  }
+  inputs_.yaw_rad = yaw_rad_;
+  inputs_.wheel_setpoint = wheel_setpoint_;
+  // The servos' integral terms, explicitly (a slow loop), clamped against wind-up.
+  for (int w = 0; w < 2; ++w) {
+    inputs_.servo_integral_nm[w] = std::clamp(
+        inputs_.servo_integral_nm[w] +
+            model_.servo_integral_gain * (wheel_setpoint_[w] - drive_.wheel_speed[w]) * dt,
+        -model_.max_torque_nm, model_.max_torque_nm);
+  }
+
+  // Wheels and chassis velocities, implicitly; then positions with the new velocities.
+  const std::array<double, 2> angle0 = wheel_angle_;
+  drive_ = StepDrive(model_, drive_, inputs_, dt);
+  for (int w = 0; w < 2; ++w) wheel_angle_[w] += drive_.wheel_speed[w] * dt;
+  const double reach = footprint_radius_m_ + drive_.com_velocity.norm() * dt + kContactMarginM;
+  if (caster_->AnySolidNear({pose0.x_m, pose0.y_m}, reach)) {
+    // Near a solid: Box2D moves the body and resolves any contact.
+    const Box2dWorld::RobotBodyState after =
+        box2d_->StepRobot({pose0, drive_.com_velocity, drive_.yaw_rate}, dt);
+    const double moved_c = std::cos(after.base.yaw_rad);
+    const double moved_s = std::sin(after.base.yaw_rad);
+    const Vec2& com = robot_.center_of_mass;
+    yaw_rad_ = yaw_rad_ + mapper::WrapAngle(after.base.yaw_rad - yaw_rad_);
+    com_position_ = {after.base.x_m + moved_c * com.x() - moved_s * com.y(),
+                     after.base.y_m + moved_s * com.x() + moved_c * com.y()};
+    const bool touched = (after.com_velocity - drive_.com_velocity).norm() > 1e-6 ||
+                         std::abs(after.yaw_rate - drive_.yaw_rate) > 1e-6;
+    contact_steps_ += touched;
+    drive_.com_velocity = after.com_velocity;
+    drive_.yaw_rate = after.yaw_rate;
+  } else {
+    com_position_ += drive_.com_velocity * dt;
+    yaw_rad_ += drive_.yaw_rate * dt;
+  }
+  ++step_count_;
+  time_s_ = t1;
+  const mapper::Pose2 pose1 = pose();
+
+  // Encoder (and truth) samples due in [t0, t1), at their exact times.
+  const double sample_time = static_cast<double>(next_encoder_sample_) / robot_.encoder.rate_hz;
+  if (sample_time < t1) {
+    const double f = (sample_time - t0) / dt;
+    events.encoder =
+        mapper::EncoderSample{sample_time,
+                              Ticks(angle0[kLeft] + f * (wheel_angle_[kLeft] - angle0[kLeft]),
+                                    options_.initial_left_ticks),
+                              Ticks(angle0[kRight] + f * (wheel_angle_[kRight] - angle0[kRight]),
+                                    options_.initial_right_ticks)};
+    events.truth = TruthSample{sample_time, Interpolate(pose0, pose1, f)};
+    ++next_encoder_sample_;
+  }
+
+  if (options_.lidar_enabled) FireBeams(t0, pose0, t1, pose1, events);
+  return events;
+}
+
+}  // namespace odolab::sim

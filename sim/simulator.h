@@ -1,0 +1,142 @@
+// Simulator: everything that changes during a run (the role of MuJoCo's mjData), advanced by a
+// fixed step and reading no clock. WorldSpec and RobotSpec stay fixed.
+//
+// Each Step(command) advances exactly options.dt_s and, on the schedule of real hardware:
+//   - motor control (30 Hz, as the TurtleBot3 firmware): the latched twist command is turned
+//     into wheel goal speeds with the robot software's NOMINAL radius and separation, scaled
+//     down together if one would exceed the motor's speed limit;
+//   - every step: each wheel's servo and ground contact (sim/drive_dynamics.h) and the chassis,
+//     integrated in double precision; near a solid, Box2D resolves the contact (no tunnelling);
+//   - encoder samples (30 Hz): cumulative int32 ticks of each wheel's TRUE rotation, which wrap
+//     around, at exact sample times (wheel angles interpolated within the step);
+//   - LiDAR beams (360 per revolution at 5 Hz): each fires at its own time from the pose the
+//     robot has then (interpolated within the step), so a moving robot's scan is skewed.
+// The ground truth (the true base_link pose) is sampled with the encoders.
+//
+// Deterministic: the same seed and build give identical outputs. Randomness comes from the
+// "lidar" and "friction" streams of the seed.
+#ifndef ODOLAB_SIM_SIMULATOR_H_
+#define ODOLAB_SIM_SIMULATOR_H_
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <optional>
+
+#include "mapper/types.h"
+#include "sim/box2d_world.h"
+#include "sim/drive_dynamics.h"
+#include "sim/friction_field.h"
+#include "sim/lidar.h"
+#include "sim/ray_caster.h"
+#include "sim/rng.h"
+#include "sim/robot_spec.h"
+#include "sim/world_geometry.h"
+#include "sim/world_spec.h"
+
+namespace odolab::sim {
+
+struct SimOptions {
+  double dt_s = 0.005;  // physics step; the contact solve is implicit, so any dt works
+  double gravity_mps2 = 9.81;
+  double control_rate_hz = 30.0;        // CONTROL_MOTOR_SPEED_FREQUENCY of the TurtleBot3 firmware
+  bool lidar_enabled = true;            // calibration runs switch it off for speed
+  std::int32_t initial_left_ticks = 0;  // where the encoder counters start
+  std::int32_t initial_right_ticks = 0;
+};
+
+// A cmd_vel: forward speed and yaw rate in base_link.
+struct Twist {
+  double linear_mps = 0.0;
+  double angular_radps = 0.0;
+};
+
+struct TruthSample {
+  double stamp_s = 0.0;
+  mapper::Pose2 pose;  // true base_link pose in the world
+};
+
+// What happened during one step. Pointers stay valid until the next Step.
+struct StepEvents {
+  std::optional<mapper::EncoderSample> encoder;
+  std::optional<TruthSample> truth;         // at the encoder sample's time
+  const mapper::LaserScan* scan = nullptr;  // a revolution that completed during the step
+  mapper::Pose2 scan_start_pose;            // true base_link pose when its first beam fired
+};
+
+class Simulator {
+ public:
+  // Starts the robot at rest at 'start' (the world's spawn if absent). Throws
+  // std::invalid_argument if the options or the robot cannot be simulated.
+  Simulator(const WorldSpec& world, const RobotSpec& robot, const SimOptions& options,
+            std::uint64_t seed, const std::optional<mapper::Pose2>& start = std::nullopt);
+  ~Simulator();
+  Simulator(const Simulator&) = delete;
+  Simulator& operator=(const Simulator&) = delete;
+
+  // Advances the simulation by options.dt_s with 'command' latched for motor control.
+  StepEvents Step(const Twist& command);
+
+  double time_s() const { return time_s_; }
+  // The true base_link pose now.
+  mapper::Pose2 pose() const;
+  const DriveState& drive_state() const { return drive_; }
+  // True wheel rotation since the start, radians (left, right).
+  double wheel_angle_rad(int side) const { return wheel_angle_[side]; }
+  // The encoder counters now.
+  mapper::EncoderSample encoders() const;
+  // Wheel goal speeds set by the last motor-control tick, rad/s.
+  const std::array<double, 2>& wheel_targets() const { return wheel_target_; }
+  // Steps in which Box2D resolved a contact with a solid.
+  std::int64_t contact_steps() const { return contact_steps_; }
+
+  const WorldSpec& world() const { return world_; }
+  const RobotSpec& robot() const { return robot_; }
+  const WorldGeometry& geometry() const { return geometry_; }
+  const RayCaster& caster() const { return *caster_; }
+  const FrictionField& friction() const { return friction_; }
+  const SimOptions& options() const { return options_; }
+
+ private:
+  // Turns the latched command into wheel goal speeds (the firmware's inverse kinematics).
+  void MotorControl(const Twist& command);
+  std::int32_t Ticks(double angle_rad, std::int32_t initial) const;
+  // Fires the LiDAR beams due in (t0, t1], interpolating the pose from p0 to p1.
+  void FireBeams(double t0, const mapper::Pose2& p0, double t1, const mapper::Pose2& p1,
+                 StepEvents& events);
+
+  const WorldSpec world_;
+  const RobotSpec robot_;
+  const SimOptions options_;
+  const WorldGeometry geometry_;
+  std::unique_ptr<RayCaster> caster_;
+  std::unique_ptr<Box2dWorld> box2d_;
+  const DriveModel model_;
+  FrictionField friction_;
+  Lidar lidar_;
+  Rng lidar_rng_;
+  double footprint_radius_m_ = 0.0;
+
+  // State.
+  std::int64_t step_count_ = 0;
+  double time_s_ = 0.0;
+  Vec2 com_position_{0.0, 0.0};  // world
+  double yaw_rad_ = 0.0;
+  DriveState drive_;
+  std::array<double, 2> wheel_angle_{};
+  std::array<double, 2> wheel_target_{};    // from motor control
+  std::array<double, 2> wheel_setpoint_{};  // acceleration-limited servo goal
+  DriveInputs inputs_;
+  std::int64_t next_control_tick_ = 0;
+  std::int64_t next_encoder_sample_ = 0;
+  std::int64_t next_beam_ = 0;  // index over all beams ever fired
+  std::int64_t contact_steps_ = 0;
+  // LiDAR double buffer: one revolution being filled, one completed.
+  mapper::LaserScan filling_;
+  mapper::LaserScan completed_;
+  mapper::Pose2 filling_start_pose_;
+};
+
+}  // namespace odolab::sim
+
+#endif  // ODOLAB_SIM_SIMULATOR_H_

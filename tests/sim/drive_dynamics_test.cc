@@ -1,0 +1,94 @@
+// Tests for sim/drive_dynamics.h.
+#include "sim/drive_dynamics.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sim/robot_spec.h"
+#include "tools/resolve.h"
+
+namespace odolab::sim {
+namespace {
+
+class DriveDynamicsTest : public ::testing::Test {
+ protected:
+  DriveDynamicsTest()
+      : robot_(LoadRobotSpec(tools::ResolveRobot("waffle_pi"))), model_(MakeDriveModel(robot_)) {
+    inputs_.wheel_mu = {0.8, 0.8};
+    inputs_.caster_mu.assign(robot_.casters.size(), 0.8);
+  }
+  RobotSpec robot_;
+  DriveModel model_;
+  DriveInputs inputs_;
+};
+
+TEST_F(DriveDynamicsTest, StaticLoadsBalanceTheWeight) {
+  const double weight = robot_.mass * 9.81;
+  const double casters = model_.caster_normal_n * robot_.casters.size();
+  EXPECT_NEAR(model_.wheel_normal_n[kLeft] + model_.wheel_normal_n[kRight] + casters, weight, 1e-9);
+  // Moments about the axle: the casters at x = -0.177 balance the centre of mass at x = -0.064.
+  EXPECT_NEAR(casters * -0.177, weight * -0.064, 1e-9);
+  EXPECT_DOUBLE_EQ(model_.wheel_normal_n[kLeft], model_.wheel_normal_n[kRight]);
+}
+
+TEST_F(DriveDynamicsTest, CentreOfMassOutsideTheSupportIsRejected) {
+  RobotSpec robot = robot_;
+  robot.center_of_mass = {0.05, 0.0};  // ahead of the axle: the casters would have to pull up
+  EXPECT_THROW(MakeDriveModel(robot), std::invalid_argument);
+}
+
+TEST_F(DriveDynamicsTest, FrictionIsCappedAtMuNAndOpposesSliding) {
+  const Vec2 fast = RegularizedFriction({0.0, 2.0}, 5.0, 0.002);
+  EXPECT_NEAR(fast.y(), -5.0, 1e-9);
+  EXPECT_DOUBLE_EQ(fast.x(), 0.0);
+  // Below the stiction speed it is linear (viscous), with slope mu N / v_s.
+  const Vec2 slow = RegularizedFriction({1e-6, 0.0}, 5.0, 0.002);
+  EXPECT_NEAR(slow.x(), -5.0 * 1e-6 / 0.002, 1e-6 * 5.0 * 1e-6 / 0.002);
+  EXPECT_EQ(RegularizedFriction({0.0, 0.0}, 5.0, 0.002), Vec2(0.0, 0.0));
+}
+
+TEST_F(DriveDynamicsTest, AtRestWithNoCommandNothingMovesExactly) {
+  DriveState state;
+  for (int i = 0; i < 1000; ++i) state = StepDrive(model_, state, inputs_, 0.01);
+  EXPECT_EQ(state.com_velocity, Vec2(0.0, 0.0));
+  EXPECT_EQ(state.yaw_rate, 0.0);
+  EXPECT_EQ(state.wheel_speed[kLeft], 0.0);
+}
+
+// The step is implicit: even 50 ms steps against a contact stiffness whose explicit limit is
+// under a millisecond settle to the same cruise without oscillating.
+TEST_F(DriveDynamicsTest, LargeStepsStayStableAndConverge) {
+  inputs_.wheel_setpoint = {6.0, 6.0};
+  for (const double dt : {0.0005, 0.005, 0.05}) {
+    DriveState state;
+    double previous_slip = 0.0;
+    int sign_changes = 0;
+    for (double t = 0.0; t < 3.0; t += dt) {
+      state = StepDrive(model_, state, inputs_, dt);
+      const double slip = EvaluateForces(model_, state, inputs_).slip_speed[kLeft];
+      ASSERT_TRUE(std::isfinite(slip));
+      if (t > 0.5 && slip * previous_slip < 0.0) ++sign_changes;
+      previous_slip = slip;
+    }
+    EXPECT_EQ(sign_changes, 0) << "dt " << dt;
+    // Cruise: the wheel turns at what the proportional servo reaches against the casters' drag,
+    // and the robot rolls at r * omega less the tyre's creep (under a mm/s).
+    EXPECT_NEAR(state.com_velocity.x(), 0.033 * state.wheel_speed[kLeft], 1e-3) << "dt " << dt;
+    EXPECT_NEAR(state.wheel_speed[kLeft], 6.0, 0.05) << "dt " << dt;
+  }
+}
+
+TEST_F(DriveDynamicsTest, OnIceTheWheelsSpinUp) {
+  inputs_.wheel_mu = {0.05, 0.05};
+  inputs_.caster_mu.assign(robot_.casters.size(), 0.05);
+  inputs_.wheel_setpoint = {6.0, 6.0};
+  DriveState state;
+  for (int i = 0; i < 20; ++i) state = StepDrive(model_, state, inputs_, 0.005);
+  // 0.1 s in: the rims move far faster than the chassis, which gains at most mu g per second.
+  EXPECT_GT(0.033 * state.wheel_speed[kLeft], 3.0 * state.com_velocity.x());
+  EXPECT_LT(state.com_velocity.x(), 0.05 * 9.81 * 0.1 + 1e-6);
+}
+
+}  // namespace
+}  // namespace odolab::sim

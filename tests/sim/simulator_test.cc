@@ -1,0 +1,328 @@
+// Tests for sim/simulator.h: the TurtleBot3's physics against closed-form kinematics and the
+// lab's expected tick counts.
+#include "sim/simulator.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+
+#include "mapper/odometry.h"
+#include "sim/world_spec.h"
+#include "tools/resolve.h"
+
+namespace odolab::sim {
+namespace {
+
+using mapper::Pose2;
+
+WorldSpec HallWithMu(double mu) {
+  WorldSpec world = LoadWorldSpec(tools::ResolveWorld("calibration_hall"));
+  world.floor_mu = mu;
+  world.surfaces.clear();
+  return world;
+}
+
+RobotSpec WafflePi() { return LoadRobotSpec(tools::ResolveRobot("waffle_pi")); }
+
+SimOptions NoLidar(double dt = 0.005) {
+  SimOptions options;
+  options.dt_s = dt;
+  options.lidar_enabled = false;
+  return options;
+}
+
+// Runs 'command(t)' for 'duration_s', then 2 s of standstill; integrates the ideal (no-slip,
+// exact-arc) kinematics of the true wheel angles alongside, step by step.
+struct DriveRun {
+  Pose2 start;
+  Pose2 end;
+  Pose2 ideal;  // where the wheel angles say the robot is
+  std::int64_t left_ticks = 0;
+  std::int64_t right_ticks = 0;
+  std::vector<Pose2> path;  // truth at the encoder samples
+};
+
+DriveRun Drive(Simulator& sim, double duration_s, const std::function<Twist(double)>& command) {
+  DriveRun run;
+  run.start = sim.pose();
+  run.ideal = run.start;
+  const mapper::EncoderSample first = sim.encoders();
+  double left0 = sim.wheel_angle_rad(kLeft);
+  double right0 = sim.wheel_angle_rad(kRight);
+  const RobotSpec& robot = sim.robot();
+  const double total = duration_s + 2.0;
+  while (sim.time_s() < total - 1e-9) {
+    const double t = sim.time_s();
+    const StepEvents events = sim.Step(t < duration_s ? command(t) : Twist{});
+    const double left = sim.wheel_angle_rad(kLeft);
+    const double right = sim.wheel_angle_rad(kRight);
+    run.ideal = mapper::IntegrateStep(run.ideal, robot.wheel_radius_left * (left - left0),
+                                      robot.wheel_radius_right * (right - right0),
+                                      robot.wheel_separation, mapper::Integration::kExactArc);
+    left0 = left;
+    right0 = right;
+    if (events.truth) run.path.push_back(events.truth->pose);
+  }
+  run.end = sim.pose();
+  const mapper::EncoderSample last = sim.encoders();
+  run.left_ticks = mapper::TickDelta(first.left_ticks, last.left_ticks);
+  run.right_ticks = mapper::TickDelta(first.right_ticks, last.right_ticks);
+  return run;
+}
+
+double Distance(const Pose2& a, const Pose2& b) { return std::hypot(a.x_m - b.x_m, a.y_m - b.y_m); }
+
+// A gentle straight run: the servos' acceleration limit at a tenth of the preset's.
+RobotSpec Gentle(RobotSpec robot) {
+  robot.motor.max_acceleration /= 10.0;
+  return robot;
+}
+
+TEST(SimulatorTest, NoSlipLimitMatchesTheWheelKinematicsWithinAMillimetre) {
+  Simulator sim(HallWithMu(2.0), Gentle(WafflePi()), NoLidar(), 1);
+  const DriveRun run = Drive(sim, 5.0, [](double) { return Twist{0.2, 0.0}; });
+  EXPECT_NEAR(Distance(run.start, run.end), 1.0, 0.02);  // about 1 m
+  EXPECT_LT(Distance(run.end, run.ideal), 1e-3);
+  EXPECT_LT(std::abs(mapper::WrapAngle(run.end.yaw_rad - run.ideal.yaw_rad)), 1e-4);
+}
+
+TEST(SimulatorTest, SteadyCruiseHasAlmostNoSlip) {
+  Simulator sim(HallWithMu(0.8), WafflePi(), NoLidar(), 1);
+  for (int i = 0; i < 600; ++i) sim.Step({0.2, 0.0});  // 3 s
+  const DriveForces forces = EvaluateForces(MakeDriveModel(sim.robot()), sim.drive_state(), [&] {
+    DriveInputs in;
+    in.wheel_mu = {0.8, 0.8};
+    in.caster_mu = {0.8, 0.8};
+    return in;
+  }());
+  // Creep against the casters' drag only: well under a millimetre per second.
+  EXPECT_LT(std::abs(forces.slip_speed[kLeft]), 1e-3);
+  EXPECT_NEAR(sim.drive_state().com_velocity.norm(), 0.2, 1e-3);
+}
+
+// The lab's expected ticks: 4096 x / (2 pi r) per wheel for a straight run of x metres. In the
+// no-slip limit (high mu, casters that barely drag) the counts match them to 1e-4.
+TEST(SimulatorTest, TenMetresStraightGiveTheLabsTickCount) {
+  RobotSpec robot = Gentle(WafflePi());
+  robot.caster_friction = 0.01;
+  Simulator sim(HallWithMu(2.0), robot, NoLidar(), 1);
+  const DriveRun run = Drive(sim, 50.0, [](double) { return Twist{0.2, 0.0}; });
+  const double x_true = Distance(run.start, run.end);
+  EXPECT_NEAR(x_true, 10.0, 0.1);
+  const double expected = 4096.0 * x_true / (2.0 * M_PI * 0.033);
+  EXPECT_NEAR(197545.0 * x_true / 10.0, expected, 1.0);  // the lab's number, to the tick
+  EXPECT_NEAR(run.left_ticks, expected, 1e-4 * expected);
+  EXPECT_NEAR(run.right_ticks, expected, 1e-4 * expected);
+}
+
+// With the preset's sliding casters (mu 0.1) the tyres creep to pull them: the encoders run
+// ahead of the truth by the closed-form creep of regularised friction, v_s atanh(F / mu N) / v,
+// with F each wheel's half of the casters' drag.
+TEST(SimulatorTest, CasterDragMakesTheTyresCreepByTheClosedFormAmount) {
+  const RobotSpec robot = Gentle(WafflePi());
+  const double mu = 2.0;
+  Simulator sim(HallWithMu(mu), robot, NoLidar(), 1);
+  const DriveRun run = Drive(sim, 50.0, [](double) { return Twist{0.2, 0.0}; });
+  const double x_true = Distance(run.start, run.end);
+  const DriveModel model = MakeDriveModel(robot);
+  const double drag_per_wheel = 0.5 * robot.caster_friction * model.caster_normal_n * 2.0;
+  const double creep =
+      robot.stiction_speed * std::atanh(drag_per_wheel / (mu * model.wheel_normal_n[kLeft])) / 0.2;
+  const double expected = 4096.0 * x_true / (2.0 * M_PI * 0.033) * (1.0 + creep);
+  EXPECT_GT(creep, 1e-4);  // large enough to be seen against the 1e-5 tick quantisation
+  EXPECT_NEAR(run.left_ticks, expected, 5e-5 * expected);
+  EXPECT_NEAR(run.right_ticks, expected, 5e-5 * expected);
+}
+
+// Ten in-place turns: each wheel rolls 10 pi s for a wheel separation s, which is
+// 4096 * 10 pi s / (2 pi r) = 20480 s / r ticks (178,114 for s = 0.287 m, r = 0.033 m; the right
+// wheel forward, the left backward), in the no-slip limit.
+TEST(SimulatorTest, TenTurnsInPlaceGiveTheLabsTickCount) {
+  RobotSpec robot = Gentle(WafflePi());
+  robot.caster_friction = 0.01;  // the no-slip limit: casters that barely drag
+  Simulator sim(HallWithMu(2.0), robot, NoLidar(), 1);
+  // 1 rad/s for 20 pi seconds is ten turns (the ramps are symmetric).
+  double yaw_turned = 0.0;
+  double last_yaw = sim.pose().yaw_rad;
+  const double duration = 20.0 * M_PI;
+  while (sim.time_s() < duration + 3.0) {
+    sim.Step(sim.time_s() < duration ? Twist{0.0, 1.0} : Twist{});
+    yaw_turned += mapper::WrapAngle(sim.pose().yaw_rad - last_yaw);
+    last_yaw = sim.pose().yaw_rad;
+  }
+  const double turns = yaw_turned / (2.0 * M_PI);
+  EXPECT_NEAR(turns, 10.0, 0.05);
+  EXPECT_NEAR(20480.0 * 0.287 / 0.033, 178114.0, 1.0);  // the lab's number, to the tick
+  const double expected = 20480.0 * 0.287 / 0.033 * turns / 10.0;
+  const mapper::EncoderSample ticks = sim.encoders();
+  EXPECT_NEAR(ticks.right_ticks, expected, 2e-3 * expected);
+  EXPECT_NEAR(-ticks.left_ticks, expected, 2e-3 * expected);
+}
+
+TEST(SimulatorTest, UnequalWheelsDriveThePredictedArc) {
+  RobotSpec robot = Gentle(WafflePi());
+  robot.wheel_radius_left = 0.0325;
+  robot.wheel_radius_right = 0.0335;
+  Simulator sim(HallWithMu(2.0), robot, NoLidar(), 1);
+  // Equal commands: the wheels turn equally, the right one covers 0.0335 / 0.0325 as much.
+  const DriveRun run = Drive(sim, 30.0, [](double) { return Twist{0.2, 0.0}; });
+  const double predicted = 0.5 * robot.wheel_separation * (0.0335 + 0.0325) / (0.0335 - 0.0325);
+  EXPECT_NEAR(predicted, 9.471, 1e-3);
+  // The circle through three points of the path (start, middle, end).
+  const Pose2& a = run.path.front();
+  const Pose2& b = run.path[run.path.size() / 2];
+  const Pose2& c = run.path.back();
+  const double ab = Distance(a, b), bc = Distance(b, c), ca = Distance(c, a);
+  const double area =
+      0.5 * std::abs((b.x_m - a.x_m) * (c.y_m - a.y_m) - (c.x_m - a.x_m) * (b.y_m - a.y_m));
+  const double radius = ab * bc * ca / (4.0 * area);
+  EXPECT_NEAR(radius, predicted, 0.02 * predicted);
+  EXPECT_GT(run.end.yaw_rad, 0.3);  // it curved left (the right wheel is bigger)
+}
+
+TEST(SimulatorTest, HardAccelerationOnIceMakesTheEncodersOverCount) {
+  Simulator sim(HallWithMu(0.05), WafflePi(), NoLidar(), 1);
+  const DriveRun run = Drive(sim, 3.0, [](double) { return Twist{0.26, 0.0}; });
+  const double encoder_distance =
+      0.5 * (run.left_ticks + run.right_ticks) * 2.0 * M_PI * 0.033 / 4096.0;
+  const double true_distance = Distance(run.start, run.end);
+  EXPECT_GT(encoder_distance, true_distance * 1.02) << encoder_distance << " vs " << true_distance;
+}
+
+TEST(SimulatorTest, InPlaceTurnsWithCasterDragOverCount) {
+  Simulator sim(HallWithMu(0.8), WafflePi(), NoLidar(), 1);
+  double yaw_turned = 0.0;
+  double last_yaw = sim.pose().yaw_rad;
+  while (sim.time_s() < 4.0 * M_PI + 2.0) {
+    sim.Step(sim.time_s() < 4.0 * M_PI ? Twist{0.0, 1.0} : Twist{});
+    yaw_turned += mapper::WrapAngle(sim.pose().yaw_rad - last_yaw);
+    last_yaw = sim.pose().yaw_rad;
+  }
+  // The ticks the true turn would take without slip, and the ones counted.
+  const double no_slip = yaw_turned * 0.5 * 0.287 / 0.033 * 4096.0 / (2.0 * M_PI);
+  const mapper::EncoderSample ticks = sim.encoders();
+  EXPECT_GT(ticks.right_ticks, no_slip * 1.001);
+  EXPECT_GT(-ticks.left_ticks, no_slip * 1.001);
+}
+
+TEST(SimulatorTest, AtRestForAMinuteItDoesNotDrift) {
+  Simulator sim(LoadWorldSpec(tools::ResolveWorld("turtlebot3_world")), WafflePi(), NoLidar(), 1);
+  const Pose2 start = sim.pose();
+  while (sim.time_s() < 60.0) sim.Step({});
+  EXPECT_LT(Distance(start, sim.pose()), 1e-6);
+  EXPECT_LT(std::abs(sim.pose().yaw_rad - start.yaw_rad), 1e-6);
+  EXPECT_EQ(sim.encoders().left_ticks, 0);
+}
+
+TEST(SimulatorTest, DrivingIntoAWallNeitherTunnelsNorBreaks) {
+  // turtlebot3_world's flat wall face at y = 2.54; drive at it at full speed from y = 1.6.
+  Simulator sim(LoadWorldSpec(tools::ResolveWorld("turtlebot3_world")), WafflePi(), NoLidar(), 1,
+                Pose2{0.55, 1.6, M_PI / 2});
+  double max_y = -1e9;
+  while (sim.time_s() < 10.0) {
+    sim.Step({0.26, 0.0});
+    const Pose2 p = sim.pose();
+    ASSERT_TRUE(std::isfinite(p.x_m) && std::isfinite(p.y_m) && std::isfinite(p.yaw_rad));
+    max_y = std::max(max_y, p.y_m);
+  }
+  // The footprint's front is 0.077 m ahead of base_link: it stops at the wall, with Box2D's skin.
+  EXPECT_LT(max_y, 2.54 - 0.077 + 0.02);
+  EXPECT_GT(max_y, 2.54 - 0.077 - 0.02);
+  EXPECT_GT(sim.contact_steps(), 100);
+  // The wheels kept turning against the wall: the encoders ran on past the true travel.
+  EXPECT_GT(sim.encoders().left_ticks * 2.0 * M_PI * 0.033 / 4096.0, 2.0);
+}
+
+// The contact solve is implicit: the same manoeuvre at 1, 2, 5 and 10 ms steps lands in the same
+// place (to a millimetre over 2 m of driving and a turn).
+TEST(SimulatorTest, ResultsConvergeAcrossStepSizes) {
+  std::vector<Pose2> ends;
+  for (const double dt : {0.001, 0.002, 0.005, 0.01}) {
+    Simulator sim(HallWithMu(0.8), WafflePi(), NoLidar(dt), 1);
+    const DriveRun run = Drive(sim, 12.0, [](double t) {
+      return t < 5.0 ? Twist{0.2, 0.0} : (t < 8.0 ? Twist{0.0, 0.8} : Twist{0.2, 0.3});
+    });
+    ends.push_back(run.end);
+  }
+  for (std::size_t k = 1; k < ends.size(); ++k) {
+    EXPECT_LT(Distance(ends[k], ends[0]), 2e-3) << k;
+    EXPECT_LT(std::abs(mapper::WrapAngle(ends[k].yaw_rad - ends[0].yaw_rad)), 2e-3) << k;
+  }
+}
+
+TEST(SimulatorTest, EncoderCountersWrapAroundLikeInt32) {
+  SimOptions options = NoLidar();
+  options.initial_left_ticks = 2147483647 - 1000;
+  options.initial_right_ticks = -2147483647 + 1000;
+  Simulator sim(HallWithMu(0.8), WafflePi(), options, 1);
+  mapper::EncoderSample first = sim.encoders();
+  std::int64_t left = 0;
+  std::int64_t right = 0;
+  while (sim.time_s() < 3.0) {
+    const StepEvents events = sim.Step({0.2, -0.5});
+    if (events.encoder) {
+      left += mapper::TickDelta(first.left_ticks, events.encoder->left_ticks);
+      right += mapper::TickDelta(first.right_ticks, events.encoder->right_ticks);
+      first = *events.encoder;
+    }
+  }
+  left += mapper::TickDelta(first.left_ticks, sim.encoders().left_ticks);
+  right += mapper::TickDelta(first.right_ticks, sim.encoders().right_ticks);
+  EXPECT_LT(sim.encoders().left_ticks, 0) << "the left counter wrapped past INT32_MAX";
+  const double turned = 4096.0 / (2.0 * M_PI);
+  EXPECT_NEAR(left, sim.wheel_angle_rad(kLeft) * turned, 1.5);
+  EXPECT_NEAR(right, sim.wheel_angle_rad(kRight) * turned, 1.5);
+}
+
+TEST(SimulatorTest, EncodersAndTruthAreSampledAt30Hz) {
+  Simulator sim(HallWithMu(0.8), WafflePi(), NoLidar(), 1);
+  std::vector<double> stamps;
+  while (sim.time_s() < 1.0) {
+    const StepEvents events = sim.Step({0.1, 0.0});
+    if (events.encoder) {
+      ASSERT_TRUE(events.truth);
+      EXPECT_EQ(events.truth->stamp_s, events.encoder->stamp_s);
+      stamps.push_back(events.encoder->stamp_s);
+    }
+  }
+  ASSERT_EQ(stamps.size(), 30u);
+  for (std::size_t k = 0; k < stamps.size(); ++k) EXPECT_NEAR(stamps[k], k / 30.0, 1e-12);
+}
+
+// A robot driving at a wall sees it closer in the beams that fire later in the revolution.
+TEST(SimulatorTest, ScansOfAMovingRobotAreSkewed) {
+  WorldSpec world = ParseWorldSpec(R"(name: wall
+bounds: [-1, -3, 4, 3]
+obstacles:
+  - {type: box, center: [3.05, 0], size: [0.1, 6]}
+)",
+                                   "wall.yaml", ".");
+  RobotSpec robot = WafflePi();
+  robot.lidar.noise = RangeNoise::kNone;
+  SimOptions options;
+  Simulator sim(world, robot, options, 1, Pose2{0.0, 0.0, 0.0});
+  const mapper::LaserScan* scan = nullptr;
+  Pose2 start;
+  int scans = 0;
+  while (scans < 5) {  // the first revolutions are spent accelerating
+    const StepEvents events = sim.Step({0.2, 0.0});
+    if (events.scan) {
+      scan = events.scan;
+      start = events.scan_start_pose;
+      ++scans;
+    }
+  }
+  ASSERT_NE(scan, nullptr);
+  EXPECT_EQ(scan->ranges_m.size(), 360u);
+  // At cruise, beam 0 fired at the scan's start, beam 359 0.2 s * 359/360 later, 4 cm closer.
+  const double sensor_x = start.x_m - 0.064;
+  const double v = sim.drive_state().com_velocity.x();
+  EXPECT_NEAR(scan->ranges_m[0], 3.0 - sensor_x, 2e-3);
+  const double later = 359.0 / 1800.0;
+  EXPECT_NEAR(scan->ranges_m[359], (3.0 - sensor_x - v * later) / std::cos(M_PI / 180.0), 2e-3);
+  EXPECT_GT(scan->ranges_m[0] - scan->ranges_m[359], 0.035);
+}
+
+}  // namespace
+}  // namespace odolab::sim
