@@ -111,6 +111,9 @@ Box2dWorld::RobotBodyState Box2dWorld::StepRobot(const RobotBodyState& state, do
   const b2Vec2 v = body->GetLinearVelocity();
   out.com_velocity = {v.x, v.y};
   out.yaw_rate = body->GetAngularVelocity();
+  for (const b2ContactEdge* edge = body->GetContactList(); edge != nullptr; edge = edge->next) {
+    out.touching = out.touching || edge->contact->IsTouching();
+  }
   return out;
 }
 

@@ -46,9 +46,11 @@ Vector5 Accelerations(const DriveModel& model, const Vector5& u, const DriveInpu
     const Vec2 force = RegularizedFriction(sliding, inputs.wheel_mu[w] * model.wheel_normal_n[w],
                                            model.stiction_speed_mps);
     apply(force, arm);
-    const double motor = std::clamp(
-        model.servo_gain * (inputs.wheel_setpoint[w] - u[3 + w]) + inputs.servo_integral_nm[w],
-        -model.max_torque_nm, model.max_torque_nm);
+    // The torque limit saturates smoothly (tanh), as a motor's torque falls off toward stall; a
+    // hard clamp would put a kink in the forces that Newton's method cannot cross.
+    const double demand =
+        model.servo_gain * (inputs.wheel_setpoint[w] - u[3 + w]) + inputs.servo_integral_nm[w];
+    const double motor = model.max_torque_nm * std::tanh(demand / model.max_torque_nm);
     acceleration[3 + w] = (motor - model.wheel_radius_m[w] * force.x()) / model.wheel_inertia_kgm2;
     if (forces != nullptr) {
       forces->wheel_force_body[w] = force;
@@ -134,52 +136,78 @@ DriveForces EvaluateForces(const DriveModel& model, const DriveState& state,
 }
 
 DriveState StepDrive(const DriveModel& model, const DriveState& state, const DriveInputs& inputs,
-                     double dt_s) {
+                     double dt_s, NewtonCache* cache) {
   const double c = std::cos(inputs.yaw_rad);
   const double s = std::sin(inputs.yaw_rad);
   const Vector5 u0 = Pack(state);
   // Backward Euler, u = u0 + dt f(u), solved by Newton's method from u0. Friction that opposes
   // sliding and a servo that opposes its error are dissipative, so backward Euler is stable for
-  // any dt; Newton converges in two or three iterations (one when nothing changes, and a robot
-  // at rest with no command stays exactly at rest: g(u0) = 0).
+  // any dt; a robot at rest with no command stays exactly at rest (g(u0) = 0, no iteration).
   // Scales: velocities are compared in m/s (wheel speeds times their radius, yaw rate times
   // 0.1 m), so one tolerance serves all.
   Vector5 scale;
   scale << 1.0, 1.0, 0.1, model.wheel_radius_m[0], model.wheel_radius_m[1];
-  constexpr double kToleranceMps = 1e-10;
-  constexpr int kMaxIterations = 12;
+  constexpr double kToleranceMps = 1e-11;
+  constexpr int kMaxIterations = 50;
   Vector5 u = u0;
   Vector5 f = Accelerations(model, u, inputs, c, s, nullptr);
   Vector5 residual = u - u0 - dt_s * f;
+  // The Jacobian of f by forward differences, each velocity perturbed by a small fraction of the
+  // stiction speed (the scale on which the forces change).
+  const double h = 1e-4 * model.stiction_speed_mps;
+  Eigen::PartialPivLU<Matrix5> system;
+  bool have_system = false;
+  if (cache != nullptr && cache->valid && cache->dt_s == dt_s &&
+      cache->age < NewtonCache::kMaxAge) {
+    system.compute(Eigen::Map<const Matrix5>(cache->matrix.data()));
+    have_system = true;
+    ++cache->age;
+  }
+  // The matrix (a cached one, or one computed at an earlier iterate) is kept while it works: the
+  // chord method. When an iteration reduces the residual less than kSlowRatio-fold, the Jacobian
+  // is recomputed at the current iterate (full Newton: quadratic convergence), as the friction's
+  // knee needs.
+  constexpr double kSlowRatio = 0.25;
+  bool recompute = !have_system;
   for (int iteration = 0; iteration < kMaxIterations; ++iteration) {
-    if (residual.cwiseProduct(scale).lpNorm<Eigen::Infinity>() < kToleranceMps) break;
-    // Jacobian of f by forward differences, each velocity perturbed by a small fraction of the
-    // stiction speed (the scale on which the forces change).
-    const double h = 1e-4 * model.stiction_speed_mps;
-    Matrix5 jacobian;
-    for (int k = 0; k < 5; ++k) {
-      const double step = h / scale[k];
-      Vector5 plus = u;
-      plus[k] += step;
-      jacobian.col(k) = (Accelerations(model, plus, inputs, c, s, nullptr) - f) / step;
-    }
-    const Vector5 delta = (Matrix5::Identity() - dt_s * jacobian).partialPivLu().solve(-residual);
-    // Damped step: halve it while it does not reduce the residual (the friction curve's knee can
-    // make a full Newton step overshoot).
-    double fraction = 1.0;
     const double norm = residual.cwiseProduct(scale).norm();
-    for (int halving = 0; halving < 8; ++halving) {
+    if (residual.cwiseProduct(scale).lpNorm<Eigen::Infinity>() < kToleranceMps) break;
+    if (recompute) {
+      Matrix5 jacobian;
+      for (int k = 0; k < 5; ++k) {
+        const double step = h / scale[k];
+        Vector5 plus = u;
+        plus[k] += step;
+        jacobian.col(k) = (Accelerations(model, plus, inputs, c, s, nullptr) - f) / step;
+      }
+      const Matrix5 matrix = Matrix5::Identity() - dt_s * jacobian;
+      system.compute(matrix);
+      if (cache != nullptr) {
+        Eigen::Map<Matrix5>(cache->matrix.data()) = matrix;
+        cache->valid = true;
+        cache->age = 0;
+        cache->dt_s = dt_s;
+      }
+    }
+    const Vector5 delta = system.solve(-residual);
+    // Damped step: halve it while it does not reduce the residual (the friction curve's knee can
+    // make a full step overshoot).
+    double fraction = 1.0;
+    bool reduced = false;
+    for (int halving = 0; halving < 30 && !reduced; ++halving, fraction *= 0.5) {
       const Vector5 trial = u + fraction * delta;
       const Vector5 trial_f = Accelerations(model, trial, inputs, c, s, nullptr);
       const Vector5 trial_residual = trial - u0 - dt_s * trial_f;
-      if (trial_residual.cwiseProduct(scale).norm() < norm || halving == 7) {
+      const double trial_norm = trial_residual.cwiseProduct(scale).norm();
+      if (trial_norm < norm) {
         u = trial;
         f = trial_f;
         residual = trial_residual;
-        break;
+        reduced = true;
+        recompute = trial_norm > kSlowRatio * norm;
       }
-      fraction *= 0.5;
     }
+    if (!reduced) recompute = true;
   }
   DriveState out;
   out.com_velocity = {u[0], u[1]};

@@ -14,8 +14,8 @@
 // transfer: the floor is flat and the robot is light and slow).
 //
 // The forces are stiff (mu N / v_s against a light wheel: an explicit step would need under
-// 0.1 ms), so each step is backward Euler, u = u0 + dt f(u), solved by damped Newton iterations:
-// stable for any dt, and a robot at rest stays exactly at rest.
+// 0.1 ms), so each step is backward Euler, u = u0 + dt f(u), solved to 1e-11 m/s by damped
+// Newton iterations: stable for any dt, and a robot at rest stays exactly at rest.
 #ifndef ODOLAB_SIM_DRIVE_DYNAMICS_H_
 #define ODOLAB_SIM_DRIVE_DYNAMICS_H_
 
@@ -74,9 +74,22 @@ struct DriveForces {
   std::array<double, 2> slip_speed{};  // r * omega - contact velocity along the wheel, m/s
 };
 
-// Returns the state after 'dt_s' by backward Euler (see above).
+// The Newton matrix (I - dt J) of an earlier step, kept between steps: the forces' Jacobian
+// changes slowly while the robot drives, and a stale one still converges to the same
+// solution (it is refreshed whenever an iteration fails to reduce the residual, and at least
+// every kMaxAge steps). Opaque to callers; one per simulated robot.
+struct NewtonCache {
+  static constexpr int kMaxAge = 16;
+  bool valid = false;
+  int age = 0;
+  double dt_s = 0.0;
+  std::array<double, 25> matrix{};  // I - dt J, column-major
+};
+
+// Returns the state after 'dt_s' by backward Euler (see above). With a cache, the Newton matrix
+// of an earlier step is reused while it works; the result agrees to the solver's tolerance.
 DriveState StepDrive(const DriveModel& model, const DriveState& state, const DriveInputs& inputs,
-                     double dt_s);
+                     double dt_s, NewtonCache* cache = nullptr);
 
 // Returns the forces at 'state' (explicit; for tests and diagnostics).
 DriveForces EvaluateForces(const DriveModel& model, const DriveState& state,

@@ -15,9 +15,10 @@ constexpr double kDatasheetFarFraction = 0.035;
 }  // namespace
 
 Lidar::Lidar(const LidarSpec& spec, const RayCaster& caster) : spec_(spec), caster_(caster) {
+  // Beam directions in base_link axes: the mount's yaw is folded in once.
   local_dirs_.reserve(spec_.beams);
   for (int i = 0; i < spec_.beams; ++i) {
-    const double angle = spec_.angle_min + i * spec_.angle_increment();
+    const double angle = spec_.mount.yaw_rad + spec_.angle_min + i * spec_.angle_increment();
     local_dirs_.emplace_back(std::cos(angle), std::sin(angle));
   }
 }
@@ -31,10 +32,12 @@ mapper::Pose2 Lidar::SensorPose(const mapper::Pose2& base_pose) const {
   return base_pose.Compose(spec_.mount);
 }
 
-double Lidar::TrueRange(int beam, const mapper::Pose2& sensor_pose) const {
-  const Vec2 origin(sensor_pose.x_m, sensor_pose.y_m);
+double Lidar::TrueRange(int beam, const mapper::Pose2& base_pose) const {
+  // One rotation serves both the mount offset and the beam direction.
+  const Vec2 yaw(std::cos(base_pose.yaw_rad), std::sin(base_pose.yaw_rad));
+  const Vec2 origin(base_pose.x_m + yaw.x() * spec_.mount.x_m - yaw.y() * spec_.mount.y_m,
+                    base_pose.y_m + yaw.y() * spec_.mount.x_m + yaw.x() * spec_.mount.y_m);
   if (caster_.IsInsideSolid(origin)) return 0.0;
-  const Vec2 yaw(std::cos(sensor_pose.yaw_rad), std::sin(sensor_pose.yaw_rad));
   return caster_.Cast(origin, BeamDirection(beam, yaw), spec_.range_max);
 }
 
@@ -62,7 +65,7 @@ float Lidar::Report(double true_range_m, Rng& rng) const {
 }
 
 float Lidar::MeasureBeam(int beam, const mapper::Pose2& base_pose, Rng& rng) const {
-  return Report(TrueRange(beam, SensorPose(base_pose)), rng);
+  return Report(TrueRange(beam, base_pose), rng);
 }
 
 mapper::LaserScan Lidar::EmptyScan(double stamp_s) const {
@@ -84,7 +87,7 @@ mapper::LaserScan Lidar::Scan(const mapper::Pose2& base_pose, double stamp_s, Rn
   const Vec2 origin(sensor.x_m, sensor.y_m);
   ranges_.assign(spec_.beams, 0.0);
   if (!caster_.IsInsideSolid(origin)) {
-    const Vec2 yaw(std::cos(sensor.yaw_rad), std::sin(sensor.yaw_rad));
+    const Vec2 yaw(std::cos(base_pose.yaw_rad), std::sin(base_pose.yaw_rad));
     world_dirs_.resize(spec_.beams);
     for (int i = 0; i < spec_.beams; ++i) world_dirs_[i] = BeamDirection(i, yaw);
     caster_.CastFan(origin, sensor.yaw_rad + spec_.angle_min, spec_.angle_increment(), world_dirs_,

@@ -33,9 +33,9 @@ class Lidar {
   // Returns the pose of base_scan in the world for the base_link pose 'base_pose'.
   mapper::Pose2 SensorPose(const mapper::Pose2& base_pose) const;
 
-  // Returns the exact distance (no noise) along beam 'beam' from the sensor at world pose
-  // 'sensor_pose': +inf beyond range_max, 0.0 inside a solid.
-  double TrueRange(int beam, const mapper::Pose2& sensor_pose) const;
+  // Returns the exact distance (no noise) along beam 'beam' of the sensor on a robot whose
+  // base_link is at 'base_pose': +inf beyond range_max, 0.0 if the sensor is inside a solid.
+  double TrueRange(int beam, const mapper::Pose2& base_pose) const;
 
   // Returns the reported range of beam 'beam' measured with the robot at 'base_pose', drawing
   // its noise from 'rng'.
@@ -55,7 +55,7 @@ class Lidar {
  private:
   // Converts a true range to the reported value, drawing noise from 'rng' as documented above.
   float Report(double true_range_m, Rng& rng) const;
-  // Returns the world direction of beam 'beam' for a sensor heading of 'yaw' = (cos, sin).
+  // Returns the world direction of beam 'beam' for a robot heading of 'yaw' = (cos, sin).
   Vec2 BeamDirection(int beam, const Vec2& yaw) const;
 
   LidarSpec spec_;

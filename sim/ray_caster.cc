@@ -364,10 +364,24 @@ bool RayCaster::AnySolidNear(const Vec2& center, double radius_m) const {
   box.Extend(center + Vec2::Constant(radius_m));
   int x0, y0, x1, y1;
   CellRange(box, x0, y0, x1, y1);
+  const double radius_squared = radius_m * radius_m;
   for (int iy = y0; iy <= y1; ++iy) {
     for (int ix = x0; ix <= x1; ++ix) {
       const int cell = CellIndex(ix, iy);
-      if (cell_begin_[cell] != cell_begin_[cell + 1]) return true;
+      for (std::uint32_t k = cell_begin_[cell], end = cell_begin_[cell + 1]; k < end; ++k) {
+        const std::uint32_t item = items_[k];
+        if (item & kCircleBit) {
+          const Circle& c = circles_[item & ~kCircleBit];
+          const double reach = radius_m + std::sqrt(c.radius_squared);
+          if ((center - Vec2(c.cx, c.cy)).squaredNorm() <= reach * reach) return true;
+        } else {
+          const Segment& seg = segments_[item];
+          const Vec2 a(seg.ax, seg.ay);
+          if (PointSegmentDistanceSquared(center, a, a + Vec2(seg.ex, seg.ey)) <= radius_squared) {
+            return true;
+          }
+        }
+      }
     }
   }
   // Off the grid there is nothing; a robot inside a solid is near it too.

@@ -53,8 +53,8 @@ class RayCaster {
   // Returns true if 'point' lies inside any solid.
   bool IsInsideSolid(const Vec2& point) const;
 
-  // Returns false only if no solid boundary comes within 'radius_m' of 'center' (conservative:
-  // it may say true when one is merely near).
+  // Returns true if a solid's boundary comes within 'radius_m' of 'center', or 'center' lies
+  // inside a solid.
   bool AnySolidNear(const Vec2& center, double radius_m) const;
 
   std::size_t segment_count() const { return segments_.size(); }

@@ -1,9 +1,11 @@
 #include "sim/robot_spec.h"
 
 #include <numbers>
+#include <stdexcept>
 
 #include "mapper/input_error.h"
 #include "mapper/yaml_reader.h"
+#include "sim/drive_dynamics.h"
 
 namespace odolab::sim {
 namespace {
@@ -60,9 +62,7 @@ double LidarSpec::angle_increment() const { return 2.0 * std::numbers::pi / beam
 
 double LidarSpec::time_increment() const { return 1.0 / (rate_hz * beams); }
 
-namespace {
-
-RobotSpec RobotFromYaml(const YamlValue& root) {
+RobotSpec RobotSpecFromYaml(const YamlValue& root) {
   root.RequireMap({"name", "wheel_radius_left", "wheel_radius_right", "wheel_separation",
                    "wheel_width", "wheel_inertia", "caster_friction", "stiction_speed", "nominal",
                    "mass", "yaw_inertia", "center_of_mass", "footprint", "casters", "motor",
@@ -122,17 +122,21 @@ RobotSpec RobotFromYaml(const YamlValue& root) {
     if (encoder.Has("rate_hz")) robot.encoder.rate_hz = encoder["rate_hz"].Positive();
   }
   if (root.Has("lidar")) robot.lidar = ReadLidar(root["lidar"]);
+  if (robot.footprint.size() > 8) footprint.Fail("at most 8 points (a Box2D polygon)");
+  try {
+    MakeDriveModel(robot);  // checks that every wheel and caster carries a load
+  } catch (const std::invalid_argument& e) {
+    root["center_of_mass"].Fail(e.what());
+  }
   return robot;
 }
 
-}  // namespace
-
 RobotSpec ParseRobotSpec(const std::string& text, const std::string& file_label) {
-  return RobotFromYaml(YamlValue::LoadString(text, file_label));
+  return RobotSpecFromYaml(YamlValue::LoadString(text, file_label));
 }
 
 RobotSpec LoadRobotSpec(const std::string& path) {
-  return RobotFromYaml(YamlValue::LoadFile(path));
+  return RobotSpecFromYaml(YamlValue::LoadFile(path));
 }
 
 }  // namespace odolab::sim

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "mapper/types.h"
+#include "mapper/yaml_reader.h"
 #include "sim/geometry.h"
 
 namespace odolab::sim {
@@ -83,6 +84,10 @@ struct RobotSpec {
 
 // Parses the robot preset at 'path'. Throws mapper::InputError naming the file, line and key.
 RobotSpec LoadRobotSpec(const std::string& path);
+
+// Reads a robot from parsed YAML ('root' names its file): the loader behind the other two, and
+// behind --set overrides.
+RobotSpec RobotSpecFromYaml(const mapper::YamlValue& root);
 
 // Parses robot YAML from 'text'; messages name 'file_label'.
 RobotSpec ParseRobotSpec(const std::string& text, const std::string& file_label);

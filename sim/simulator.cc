@@ -14,9 +14,11 @@ constexpr double kContactMarginM = 0.05;
 
 WorldGeometry CheckedGeometry(const WorldSpec& world) { return BuildWorldGeometry(world); }
 
+// Returns the pose a fraction f of the way from a to b; the heading is not wrapped (callers
+// that keep it wrap it).
 mapper::Pose2 Interpolate(const mapper::Pose2& a, const mapper::Pose2& b, double f) {
   return {a.x_m + f * (b.x_m - a.x_m), a.y_m + f * (b.y_m - a.y_m),
-          mapper::WrapAngle(a.yaw_rad + f * mapper::WrapAngle(b.yaw_rad - a.yaw_rad))};
+          a.yaw_rad + f * mapper::WrapAngle(b.yaw_rad - a.yaw_rad)};
 }
 
 }  // namespace
@@ -108,6 +110,7 @@ void Simulator::FireBeams(double t0, const mapper::Pose2& p0, double t1, const m
     if (beam == 0) {
       filling_.stamp_s = fire_time;
       filling_start_pose_ = pose_then;
+      filling_start_pose_.yaw_rad = mapper::WrapAngle(pose_then.yaw_rad);
     }
     filling_.ranges_m[beam] = lidar_.MeasureBeam(beam, pose_then, lidar_rng_);
     if (beam == beams - 1) {
@@ -163,27 +166,28 @@ StepEvents Simulator::Step(const Twist& command) {
 
   // Wheels and chassis velocities, implicitly; then positions with the new velocities.
   const std::array<double, 2> angle0 = wheel_angle_;
-  drive_ = StepDrive(model_, drive_, inputs_, dt);
+  drive_ = StepDrive(model_, drive_, inputs_, dt, &newton_cache_);
   for (int w = 0; w < 2; ++w) wheel_angle_[w] += drive_.wheel_speed[w] * dt;
+  // Our own double-precision integration; near a solid Box2D steps too, and where the chassis
+  // touched something its (single-precision) result, with the contact resolved, is taken.
+  const double yaw_before = yaw_rad_;
+  com_position_ += drive_.com_velocity * dt;
+  yaw_rad_ += drive_.yaw_rate * dt;
   const double reach = footprint_radius_m_ + drive_.com_velocity.norm() * dt + kContactMarginM;
   if (caster_->AnySolidNear({pose0.x_m, pose0.y_m}, reach)) {
-    // Near a solid: Box2D moves the body and resolves any contact.
     const Box2dWorld::RobotBodyState after =
         box2d_->StepRobot({pose0, drive_.com_velocity, drive_.yaw_rate}, dt);
-    const double moved_c = std::cos(after.base.yaw_rad);
-    const double moved_s = std::sin(after.base.yaw_rad);
-    const Vec2& com = robot_.center_of_mass;
-    yaw_rad_ = yaw_rad_ + mapper::WrapAngle(after.base.yaw_rad - yaw_rad_);
-    com_position_ = {after.base.x_m + moved_c * com.x() - moved_s * com.y(),
-                     after.base.y_m + moved_s * com.x() + moved_c * com.y()};
-    const bool touched = (after.com_velocity - drive_.com_velocity).norm() > 1e-6 ||
-                         std::abs(after.yaw_rate - drive_.yaw_rate) > 1e-6;
-    contact_steps_ += touched;
-    drive_.com_velocity = after.com_velocity;
-    drive_.yaw_rate = after.yaw_rate;
-  } else {
-    com_position_ += drive_.com_velocity * dt;
-    yaw_rad_ += drive_.yaw_rate * dt;
+    if (after.touching) {
+      ++contact_steps_;
+      const double moved_c = std::cos(after.base.yaw_rad);
+      const double moved_s = std::sin(after.base.yaw_rad);
+      const Vec2& com = robot_.center_of_mass;
+      yaw_rad_ = yaw_before + mapper::WrapAngle(after.base.yaw_rad - yaw_before);
+      com_position_ = {after.base.x_m + moved_c * com.x() - moved_s * com.y(),
+                       after.base.y_m + moved_s * com.x() + moved_c * com.y()};
+      drive_.com_velocity = after.com_velocity;
+      drive_.yaw_rate = after.yaw_rate;
+    }
   }
   ++step_count_;
   time_s_ = t1;
@@ -199,7 +203,9 @@ StepEvents Simulator::Step(const Twist& command) {
                                     options_.initial_left_ticks),
                               Ticks(angle0[kRight] + f * (wheel_angle_[kRight] - angle0[kRight]),
                                     options_.initial_right_ticks)};
-    events.truth = TruthSample{sample_time, Interpolate(pose0, pose1, f)};
+    mapper::Pose2 truth = Interpolate(pose0, pose1, f);
+    truth.yaw_rad = mapper::WrapAngle(truth.yaw_rad);
+    events.truth = TruthSample{sample_time, truth};
     ++next_encoder_sample_;
   }
 

@@ -95,6 +95,7 @@ class Simulator {
   const WorldGeometry& geometry() const { return geometry_; }
   const RayCaster& caster() const { return *caster_; }
   const FrictionField& friction() const { return friction_; }
+  const Lidar& lidar() const { return lidar_; }
   const SimOptions& options() const { return options_; }
 
  private:
@@ -127,6 +128,7 @@ class Simulator {
   std::array<double, 2> wheel_target_{};    // from motor control
   std::array<double, 2> wheel_setpoint_{};  // acceleration-limited servo goal
   DriveInputs inputs_;
+  NewtonCache newton_cache_;
   std::int64_t next_control_tick_ = 0;
   std::int64_t next_encoder_sample_ = 0;
   std::int64_t next_beam_ = 0;  // index over all beams ever fired

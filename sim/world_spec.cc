@@ -100,7 +100,9 @@ Obstacle ReadObstacle(const YamlValue& value, const std::string& base_dir) {
   return obstacle;
 }
 
-WorldSpec WorldFromYaml(const YamlValue& root, const std::string& base_dir) {
+}  // namespace
+
+WorldSpec WorldSpecFromYaml(const YamlValue& root, const std::string& base_dir) {
   root.RequireMap({"name", "floor", "spawn", "bounds", "obstacles", "surfaces"});
 
   WorldSpec world;
@@ -151,16 +153,14 @@ WorldSpec WorldFromYaml(const YamlValue& root, const std::string& base_dir) {
   return world;
 }
 
-}  // namespace
-
 WorldSpec ParseWorldSpec(const std::string& text, const std::string& file_label,
                          const std::string& base_dir) {
-  return WorldFromYaml(YamlValue::LoadString(text, file_label), base_dir);
+  return WorldSpecFromYaml(YamlValue::LoadString(text, file_label), base_dir);
 }
 
 WorldSpec LoadWorldSpec(const std::string& path) {
-  return WorldFromYaml(YamlValue::LoadFile(path),
-                       std::filesystem::path(path).parent_path().string());
+  return WorldSpecFromYaml(YamlValue::LoadFile(path),
+                           std::filesystem::path(path).parent_path().string());
 }
 
 double FrictionAt(const WorldSpec& world, const Vec2& point) {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "mapper/types.h"
+#include "mapper/yaml_reader.h"
 #include "sim/geometry.h"
 
 namespace odolab::sim {
@@ -81,6 +82,10 @@ WorldSpec LoadWorldSpec(const std::string& path);
 // resolved from 'base_dir'.
 WorldSpec ParseWorldSpec(const std::string& text, const std::string& file_label,
                          const std::string& base_dir);
+
+// Reads a world from parsed YAML ('root' names its file); relative map_image paths are resolved
+// from 'base_dir'. The loader behind the other two, and behind --set overrides.
+WorldSpec WorldSpecFromYaml(const mapper::YamlValue& root, const std::string& base_dir);
 
 // Returns the wheel-floor friction coefficient at 'point' (world frame).
 double FrictionAt(const WorldSpec& world, const Vec2& point);

@@ -2,11 +2,20 @@
 # the odolab CLI (whose main only parses flags and calls library code).
 add_library(odolab_tools
   atomic_file.cc
+  control/drive_straight.cc
+  control/rotate_in_place.cc
+  control/sequence.cc
+  control/twist_schedule.cc
+  control/waypoint_follower.cc
   demo.cc
+  drive.cc
+  drive_script.cc
   scene.cc
   render/raster_image.cc
   render/top_down.cc
   resolve.cc
+  run_loop.cc
+  run_setup.cc
   scan_json.cc
 )
 target_compile_definitions(odolab_tools PRIVATE ODOLAB_WORLDS_DIR="${ODOLAB_WORLDS_DIR}")

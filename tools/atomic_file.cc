@@ -35,6 +35,30 @@ void WriteFileAtomically(const std::string& path, const std::string& contents) {
   }
 }
 
+AtomicFile::AtomicFile(std::string path)
+    : path_(std::move(path)), temporary_(path_ + ".tmp." + std::to_string(::getpid())) {
+  out_.open(temporary_, std::ios::binary | std::ios::trunc);
+  if (!out_) throw std::runtime_error("cannot create '" + temporary_ + "'");
+}
+
+AtomicFile::~AtomicFile() {
+  if (!committed_) {
+    out_.close();
+    std::remove(temporary_.c_str());
+  }
+}
+
+void AtomicFile::Commit() {
+  out_.flush();
+  const bool good = static_cast<bool>(out_);
+  out_.close();
+  if (!good) throw std::runtime_error("cannot write '" + temporary_ + "'");
+  std::error_code ec;
+  std::filesystem::rename(temporary_, path_, ec);
+  if (ec) throw std::runtime_error("cannot rename '" + temporary_ + "' to '" + path_ + "'");
+  committed_ = true;
+}
+
 void WriteImageAtomically(const std::string& path, const cv::Mat& image) {
   const std::string extension = std::filesystem::path(path).extension().string();
   std::vector<unsigned char> bytes;

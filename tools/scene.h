@@ -10,6 +10,7 @@
 #include "sim/robot_spec.h"
 #include "sim/world_geometry.h"
 #include "sim/world_spec.h"
+#include "tools/run_setup.h"
 
 namespace odolab::tools {
 
@@ -22,7 +23,8 @@ struct Scene {
 
 // Loads the world and robot named (or pathed) 'world_name' and 'robot_name'. Throws
 // mapper::InputError on bad input.
-Scene LoadScene(const std::string& world_name, const std::string& robot_name);
+Scene LoadScene(const std::string& world_name, const std::string& robot_name,
+                const std::vector<Override>& overrides = {});
 
 }  // namespace odolab::tools
 

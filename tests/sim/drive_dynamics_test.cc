@@ -92,3 +92,35 @@ TEST_F(DriveDynamicsTest, OnIceTheWheelsSpinUp) {
 
 }  // namespace
 }  // namespace odolab::sim
+
+namespace odolab::sim {
+namespace {
+
+// The cached Newton matrix is a speed-up only: a run with it agrees with one without to the
+// solver's tolerance, through acceleration, cruise, a turn and a stop on ice and on tile.
+TEST_F(DriveDynamicsTest, NewtonCacheChangesNothingButSpeed) {
+  for (const double mu : {0.8, 0.05}) {
+    inputs_.wheel_mu = {mu, mu};
+    inputs_.caster_mu.assign(robot_.casters.size(), mu);
+    DriveState plain;
+    DriveState cached;
+    NewtonCache cache;
+    for (int i = 0; i < 1200; ++i) {
+      const double t = i * 0.005;
+      inputs_.wheel_setpoint =
+          t < 2.0 ? std::array<double, 2>{6.0, 6.0}
+                  : (t < 4.0 ? std::array<double, 2>{-3.0, 3.0} : std::array<double, 2>{0.0, 0.0});
+      plain = StepDrive(model_, plain, inputs_, 0.005);
+      cached = StepDrive(model_, cached, inputs_, 0.005, &cache);
+      ASSERT_NEAR(cached.com_velocity.x(), plain.com_velocity.x(), 1e-8)
+          << "mu " << mu << " step " << i;
+      ASSERT_NEAR(cached.com_velocity.y(), plain.com_velocity.y(), 1e-8);
+      ASSERT_NEAR(cached.yaw_rate, plain.yaw_rate, 1e-7);
+      ASSERT_NEAR(cached.wheel_speed[kLeft], plain.wheel_speed[kLeft], 1e-6);
+      ASSERT_NEAR(cached.wheel_speed[kRight], plain.wheel_speed[kRight], 1e-6);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace odolab::sim

@@ -106,7 +106,7 @@ TEST_F(LidarTest, SensorInsideAnObstacleReadsZeroOnEveryBeam) {
   Rng rng(1, "lidar");
   const mapper::LaserScan scan = lidar.Scan({1.5 + 0.064, 0.0, 0.0}, 0.0, rng);
   for (const float r : scan.ranges_m) EXPECT_EQ(r, 0.0f);
-  EXPECT_EQ(lidar.TrueRange(0, lidar.SensorPose({1.5 + 0.064, 0.0, 0.0})), 0.0);
+  EXPECT_EQ(lidar.TrueRange(0, {1.5 + 0.064, 0.0, 0.0}), 0.0);
 }
 
 TEST_F(LidarTest, GaussianNoiseHasTheConfiguredSpread) {

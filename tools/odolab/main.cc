@@ -14,8 +14,10 @@
 #include "sim/rng.h"
 #include "tools/atomic_file.h"
 #include "tools/demo.h"
+#include "tools/drive.h"
 #include "tools/render/raster_image.h"
 #include "tools/render/top_down.h"
+#include "tools/run_setup.h"
 #include "tools/scan_json.h"
 #include "tools/scene.h"
 
@@ -43,8 +45,15 @@ Pose2 ParsePose(const std::string& text, const std::string& flag) {
   return {values[0], values[1], odolab::mapper::WrapAngle(values[2])};
 }
 
+std::vector<odolab::tools::Override> ParseOverrides(const std::vector<std::string>& texts) {
+  std::vector<odolab::tools::Override> overrides;
+  for (const std::string& text : texts) overrides.push_back(odolab::tools::ParseOverride(text));
+  return overrides;
+}
+
 struct ScanFlags {
   std::string world;
+  std::vector<std::string> set;
   std::string robot = "waffle_pi";
   std::string pose;
   std::uint64_t seed = 1;
@@ -54,7 +63,8 @@ struct ScanFlags {
 };
 
 int RunScan(const ScanFlags& flags) {
-  odolab::tools::Scene scene = odolab::tools::LoadScene(flags.world, flags.robot);
+  odolab::tools::Scene scene =
+      odolab::tools::LoadScene(flags.world, flags.robot, ParseOverrides(flags.set));
   const Pose2 pose = ParsePose(flags.pose, "--pose");
   if (flags.no_noise) scene.robot.lidar.noise = odolab::sim::RangeNoise::kNone;
   if (flags.no_return == "zero") scene.robot.lidar.no_return = odolab::sim::NoReturn::kZero;
@@ -138,6 +148,24 @@ int main(int argc, char** argv) {
   scan_cmd->add_option("--no-return", scan.no_return, "no-return value: inf (default) or zero")
       ->check(CLI::IsMember({"inf", "zero"}));
   scan_cmd->add_flag("--json", scan.json, "print the scan as one JSON object");
+  scan_cmd->add_option("--set", scan.set, "override KEY=VALUE (e.g. lidar.noise=datasheet)");
+
+  odolab::tools::DriveOptions drive;
+  std::vector<std::string> drive_set;
+  CLI::App* drive_cmd =
+      app.add_subcommand("drive", "run a drive script; record encoders, truth, scans");
+  drive_cmd->add_option("--world", drive.world, "world name or .yaml path")->required();
+  drive_cmd->add_option("--robot", drive.robot, "robot preset name or path")->capture_default_str();
+  drive_cmd->add_option("--script", drive.script, "drive script (.yaml)")->required();
+  drive_cmd->add_option("--out", drive.out_dir, "output folder")->required();
+  drive_cmd->add_option("--seed", drive.seed, "run seed")->capture_default_str();
+  drive_cmd->add_option("--set", drive_set, "override KEY=VALUE (e.g. floor.mu=0.1)");
+  drive_cmd->add_option("--dt", drive.dt_s, "physics step, s")
+      ->check(CLI::Range(1e-5, 0.02))
+      ->capture_default_str();
+  drive_cmd->add_option("--max-duration", drive.max_duration_s, "stop after this many simulated s")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
 
   RenderFlags render;
   CLI::App* render_cmd = app.add_subcommand("render", "a top-down picture of a world");
@@ -189,6 +217,11 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*scan_cmd) return RunScan(scan);
+    if (*drive_cmd) {
+      drive.overrides = ParseOverrides(drive_set);
+      odolab::tools::RunDrive(drive, std::cerr);
+      return 0;
+    }
     if (*render_cmd) return RunRender(render);
   } catch (const InputError& e) {
     std::cerr << "odolab: error: " << e.what() << "\n";

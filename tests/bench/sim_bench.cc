@@ -1,0 +1,91 @@
+// Simulator speed: the real-time factor (simulated seconds per wall-clock second) of the Waffle
+// Pi with its LiDAR in turtlebot3_world, one thread, driving the lanes between the pillars by
+// odometry; and the memory it holds over a simulated hour.
+//   build/sim_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <memory>
+
+#include "mapper/odometry.h"
+#include "sim/simulator.h"
+#include "tools/control/waypoint_follower.h"
+#include "tools/resolve.h"
+#include "tools/run_loop.h"
+
+namespace {
+
+using namespace odolab;
+
+// The lanes between turtlebot3_world's pillars, round and round.
+std::unique_ptr<tools::Controller> Loop(int laps) {
+  tools::WaypointFollowerOptions options;
+  for (int lap = 0; lap < laps; ++lap) {
+    for (const auto& p : {sim::Vec2(0.55, 0.55), sim::Vec2(-0.55, 0.55), sim::Vec2(-0.55, -0.55),
+                          sim::Vec2(0.55, -0.55)}) {
+      options.waypoints.push_back(p);
+    }
+  }
+  options.steer_by = tools::PoseSource::kTruth;  // keeps the robot on the lanes however long
+  return std::make_unique<tools::WaypointFollower>(options);
+}
+
+void BM_RealTimeFactor(benchmark::State& state, bool lidar) {
+  const sim::WorldSpec world = sim::LoadWorldSpec(tools::ResolveWorld("turtlebot3_world"));
+  const sim::RobotSpec robot = sim::LoadRobotSpec(tools::ResolveRobot("waffle_pi"));
+  sim::SimOptions options;
+  options.lidar_enabled = lidar;
+  constexpr double kSimulatedS = 60.0;
+  for (auto _ : state) {
+    sim::Simulator sim(world, robot, options, 1);
+    mapper::Odometry odometry(tools::NominalOdometry(robot, mapper::Integration::kMidpoint),
+                              sim.pose());
+    std::unique_ptr<tools::Controller> loop = Loop(20);
+    std::int64_t scans = 0;
+    tools::RunSinks sinks;
+    sinks.scan = [&](const mapper::LaserScan&, const mapper::Pose2&) { ++scans; };
+    const tools::RunResult result = tools::RunController(sim, *loop, odometry, sinks, kSimulatedS);
+    benchmark::DoNotOptimize(result);
+    benchmark::DoNotOptimize(scans);
+  }
+  state.counters["real_time_factor"] = benchmark::Counter(
+      kSimulatedS * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK_CAPTURE(BM_RealTimeFactor, turtlebot3_world_with_lidar, true)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_RealTimeFactor, turtlebot3_world_no_lidar, false)
+    ->Unit(benchmark::kMillisecond);
+
+double ResidentKb() {
+  long pages = 0;
+  long resident = 0;
+  std::FILE* f = std::fopen("/proc/self/statm", "r");
+  if (f == nullptr) return 0.0;
+  if (std::fscanf(f, "%ld %ld", &pages, &resident) != 2) resident = 0;
+  std::fclose(f);
+  return resident * (sysconf(_SC_PAGESIZE) / 1024.0);
+}
+
+// One simulated hour; the resident memory after 10 and after 60 simulated minutes.
+void BM_MemoryOverAnHour(benchmark::State& state) {
+  const sim::WorldSpec world = sim::LoadWorldSpec(tools::ResolveWorld("turtlebot3_world"));
+  const sim::RobotSpec robot = sim::LoadRobotSpec(tools::ResolveRobot("waffle_pi"));
+  double at_10_min = 0.0;
+  double at_60_min = 0.0;
+  for (auto _ : state) {
+    sim::Simulator sim(world, robot, {}, 1);
+    mapper::Odometry odometry(tools::NominalOdometry(robot, mapper::Integration::kMidpoint),
+                              sim.pose());
+    std::unique_ptr<tools::Controller> loop = Loop(1000);
+    tools::RunController(sim, *loop, odometry, {}, 600.0);
+    at_10_min = ResidentKb();
+    tools::RunController(sim, *loop, odometry, {}, 3000.0);
+    at_60_min = ResidentKb();
+  }
+  state.counters["rss_at_10_min_kb"] = at_10_min;
+  state.counters["rss_growth_10_to_60_min_kb"] = at_60_min - at_10_min;
+}
+BENCHMARK(BM_MemoryOverAnHour)->Unit(benchmark::kSecond)->Iterations(1);
+
+}  // namespace

@@ -1,0 +1,65 @@
+#include "tools/control/drive_straight.h"
+
+#include <cmath>
+
+namespace odolab::tools {
+namespace {
+
+// Distance from 'start' along its heading to 'now'.
+double Progress(const mapper::Pose2& start, const mapper::Pose2& now) {
+  return (now.x_m - start.x_m) * std::cos(start.yaw_rad) +
+         (now.y_m - start.y_m) * std::sin(start.yaw_rad);
+}
+
+}  // namespace
+
+DriveStraight::DriveStraight(const DriveStraightOptions& options)
+    : options_(options), ramp_(options.acceleration_mps2) {}
+
+sim::Twist DriveStraight::Command(const ControlInput& input) {
+  if (!started_) {
+    started_ = true;
+    start_s_ = input.t_s;
+    start_odometry_ = input.odometry;
+    start_truth_ = input.truth;
+  }
+  const double goal = std::abs(options_.distance_m);
+  const double direction = options_.distance_m < 0.0 ? -1.0 : 1.0;
+  const double v_max = options_.speed_mps;
+  const double a = options_.acceleration_mps2;
+  double target = 0.0;
+  if (stopped_at_s_ < 0.0) {
+    double left = 0.0;
+    switch (options_.stop_by) {
+      case StopBy::kTime: {
+        // Trapezoid (or triangle) covering 'goal': accelerate, cruise, decelerate.
+        const double peak = std::min(v_max, std::sqrt(goal * a));
+        const double duration = goal / peak + peak / a;
+        const double t = input.t_s - start_s_;
+        target = std::max(0.0, std::min({peak, a * t, a * (duration - t)}));
+        left = duration - t;
+        break;
+      }
+      case StopBy::kOdometry:
+      case StopBy::kTruth: {
+        const mapper::Pose2& start =
+            options_.stop_by == StopBy::kTruth ? start_truth_ : start_odometry_;
+        const mapper::Pose2& now =
+            options_.stop_by == StopBy::kTruth ? input.truth : input.odometry;
+        left = goal - direction * Progress(start, now);
+        target = std::min(v_max, std::sqrt(2.0 * a * std::max(0.0, left)));
+        break;
+      }
+    }
+    if (left <= 0.0) stopped_at_s_ = input.t_s;
+  }
+  if (stopped_at_s_ >= 0.0) {
+    target = 0.0;
+    if (input.t_s - stopped_at_s_ >= kSettleS) done_ = true;
+  }
+  // Speed-ups are ramped at the acceleration limit; the deceleration profile is followed as is.
+  const double v = ramp_.Next(input.t_s, target, /*limit_decrease=*/false);
+  return {direction * v, 0.0};
+}
+
+}  // namespace odolab::tools
