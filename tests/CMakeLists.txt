@@ -14,6 +14,7 @@ function(odolab_test name)
 endfunction()
 
 odolab_test(sim_tests
+  sim/friction_field_test.cc
   sim/geometry_test.cc
   sim/ground_truth_raster_test.cc
   sim/lidar_test.cc

@@ -70,6 +70,7 @@ case "$command" in
     install_missing
     build build
     ./build/lidar_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true "$@"
+    ./build/sim_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true "$@"
     ;;
   *)
     sed -n '2,10p' "$0" >&2

@@ -82,6 +82,11 @@ TEST(CliTest, BadInputExitsWithStatus2AndOneClearMessage) {
       {"scan --world empty --pose 0,0,0 --no-return maybe", "--no-return"},
       {"scan --pose 0,0,0", "--world is required"},
       {"render --world empty --out x.png --pixels-per-m -3", "--pixels-per-m"},
+      {"scan --world empty --pose 0,0,0 --set lidar.noise=loud", "--set: lidar.noise: must be"},
+      {"scan --world empty --pose 0,0,0 --set floor.muu=1", "--set: floor.muu: unknown key"},
+      {"scan --world empty --pose 0,0,0 --set nokey", "--set: expected KEY=VALUE"},
+      {"drive --world empty --script /nonexistent.yaml --out /tmp/x", "/nonexistent.yaml"},
+      {"drive --world empty --script x.yaml --out /tmp/x --dt 0.5", "--dt"},
       {"frobnicate", "frobnicate"},
   };
   for (const auto& c : cases) {
@@ -102,6 +107,33 @@ TEST(CliTest, BadWorldFileNamesFileLineAndKey) {
   EXPECT_NE(run.out.find(path + ":3: obstacles[0].radus: unknown key"), std::string::npos)
       << run.out;
   EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(CliTest, DriveWithABadScriptNamesTheLineAndWritesNothing) {
+  const auto dir = odolab::testing::FreshDir();
+  const std::string script = odolab::testing::WriteFile(
+      dir / "s.yaml", "steps:\n  - {straight_m: 1.0}\n  - {rotate_turns: 1, stop_by: feel}\n");
+  const CliRun run = Odolab("drive --world empty --script " + script + " --out " + (dir / "out").string());
+  EXPECT_EQ(run.status, 2);
+  EXPECT_NE(run.out.find(script + ":3: steps[1].stop_by: must be time, odometry or truth"),
+            std::string::npos)
+      << run.out;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out" / "encoders.csv"));
+}
+
+TEST(CliTest, DriveWritesItsFiles) {
+  const auto dir = odolab::testing::FreshDir();
+  const std::string script = odolab::testing::WriteFile(
+      dir / "s.yaml", "steps:\n  - {straight_m: 0.3, speed_mps: 0.2}\n");
+  const CliRun run = Odolab("drive --world calibration_hall --script " + script + " --out " +
+                            (dir / "out").string() + " --set floor.mu=0.5 --seed 2");
+  ASSERT_EQ(run.status, 0) << run.out;
+  for (const char* name : {"encoders.csv", "truth.csv", "odometry.csv", "scans.jsonl", "summary.json"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir / "out" / name)) << name;
+  }
+  const nlohmann::json summary = nlohmann::json::parse(std::ifstream(dir / "out" / "summary.json"));
+  EXPECT_EQ(summary["seed"], 2);
+  EXPECT_NEAR(summary["end_odometry"][0].get<double>() - summary["start_truth"][0].get<double>(), 0.3, 0.005);
 }
 
 TEST(CliTest, RenderWritesDecodablePictures) {
