@@ -290,6 +290,18 @@ TEST(SimulatorTest, EncodersAndTruthAreSampledAt30Hz) {
   for (std::size_t k = 0; k < stamps.size(); ++k) EXPECT_NEAR(stamps[k], k / 30.0, 1e-12);
 }
 
+// The chassis is a Box2D body, but the LiDAR never sees it: in an empty world nothing returns.
+TEST(SimulatorTest, TheLidarIgnoresTheRobotsOwnBody) {
+  Simulator sim(LoadWorldSpec(tools::ResolveWorld("empty")), WafflePi(), SimOptions{}, 1);
+  int scans = 0;
+  while (scans < 3) {
+    const StepEvents events = sim.Step({0.1, 0.5});
+    if (events.scan == nullptr) continue;
+    ++scans;
+    for (const float r : events.scan->ranges_m) ASSERT_TRUE(std::isinf(r));
+  }
+}
+
 // A robot driving at a wall sees it closer in the beams that fire later in the revolution.
 TEST(SimulatorTest, ScansOfAMovingRobotAreSkewed) {
   WorldSpec world = ParseWorldSpec(R"(name: wall
