@@ -5,8 +5,12 @@ add_library(odolab_types INTERFACE)
 target_include_directories(odolab_types INTERFACE ${PROJECT_SOURCE_DIR})
 
 add_library(odolab_mapper
+  carmen_log.cc
   map_io.cc
+  occupancy_grid.cc
   odometry.cc
+  ray_trace.cc
+  scan_inserter.cc
   yaml_reader.cc
 )
 target_link_libraries(odolab_mapper

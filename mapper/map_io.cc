@@ -1,6 +1,7 @@
 #include "mapper/map_io.h"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -90,6 +91,56 @@ OccupancyValues ReadMapServer(const std::string& yaml_path) {
     }
   }
   return map;
+}
+
+namespace {
+
+// The map_server trinary classes of a value, as nav2's tryWriteMapToFile writes them:
+// <= rint(100 free_thresh) = 20 free, >= rint(100 occupied_thresh) = 65 occupied.
+std::uint8_t TrinaryPixel(std::int8_t value) {
+  if (value < 0 || value > 100) return 205;
+  if (value <= 20) return 254;
+  if (value >= 65) return 0;
+  return 205;
+}
+
+}  // namespace
+
+std::string EncodeMapServerPgm(const OccupancyValues& map) {
+  std::string out = "P5\n# odolab occupancy map\n" + std::to_string(map.width) + " " +
+                    std::to_string(map.height) + "\n255\n";
+  const std::size_t header = out.size();
+  out.resize(header + static_cast<std::size_t>(map.width) * map.height);
+  for (int iy = 0; iy < map.height; ++iy) {
+    const int row = map.height - 1 - iy;
+    for (int ix = 0; ix < map.width; ++ix) {
+      out[header + static_cast<std::size_t>(row) * map.width + ix] =
+          static_cast<char>(TrinaryPixel(map.at(ix, iy)));
+    }
+  }
+  return out;
+}
+
+std::string MapServerYaml(const OccupancyValues& map, const std::string& image_file) {
+  char text[512];
+  std::snprintf(text, sizeof text,
+                "image: %s\nmode: trinary\nresolution: %.9g\norigin: [%.9g, %.9g, %.9g]\n"
+                "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n",
+                image_file.c_str(), map.resolution_m, map.origin.x_m, map.origin.y_m,
+                map.origin.yaw_rad);
+  return text;
+}
+
+std::vector<std::uint8_t> MapPicture(const OccupancyValues& map) {
+  std::vector<std::uint8_t> pixels(static_cast<std::size_t>(map.width) * map.height);
+  for (int iy = 0; iy < map.height; ++iy) {
+    const int row = map.height - 1 - iy;
+    for (int ix = 0; ix < map.width; ++ix) {
+      const std::uint8_t pgm = TrinaryPixel(map.at(ix, iy));
+      pixels[static_cast<std::size_t>(row) * map.width + ix] = pgm == 254 ? 255 : pgm;
+    }
+  }
+  return pixels;
 }
 
 }  // namespace odolab::mapper

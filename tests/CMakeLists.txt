@@ -28,13 +28,17 @@ odolab_test(sim_tests
 )
 odolab_test(mapper_tests
   mapper/map_io_test.cc
+  mapper/carmen_log_test.cc
   mapper/odometry_test.cc
+  mapper/ray_trace_test.cc
+  mapper/scan_inserter_test.cc
   mapper/yaml_reader_test.cc
 )
 odolab_test(tools_tests
   tools/cli_test.cc
   tools/controllers_test.cc
   tools/drive_test.cc
+  tools/replay_test.cc
   tools/run_setup_test.cc
   tools/shipped_worlds_test.cc
 )

@@ -13,6 +13,7 @@ add_library(odolab_tools
   scene.cc
   render/raster_image.cc
   render/top_down.cc
+  replay.cc
   resolve.cc
   run_loop.cc
   run_setup.cc

@@ -78,5 +78,31 @@ TEST(MapIoTest, BadMapFilesNameTheKey) {
   }
 }
 
+// What the writer saves, map_server (and so our reader) loads back to the same three classes:
+// in particular unknown stays unknown (the nav2 thresholds trap).
+TEST(MapIoTest, WrittenMapsReloadToTheSameClasses) {
+  const auto dir = odolab::testing::FreshDir();
+  OccupancyValues map;
+  map.width = 5;
+  map.height = 2;
+  map.resolution_m = 0.05;
+  map.origin = {-1.5, 2.0, 0.0};
+  map.data = {-1, 0, 20, 21, 64, 65, 100, 50, 5, -1};
+  odolab::testing::WriteFile(dir / "m.pgm", EncodeMapServerPgm(map));
+  odolab::testing::WriteFile(dir / "m.yaml", MapServerYaml(map, "m.pgm"));
+  const OccupancyValues back = ReadMapServer((dir / "m.yaml").string());
+  ASSERT_EQ(back.width, 5);
+  ASSERT_EQ(back.height, 2);
+  EXPECT_DOUBLE_EQ(back.origin.x_m, -1.5);
+  EXPECT_DOUBLE_EQ(back.resolution_m, 0.05);
+  const std::vector<std::int8_t> expected = {-1, 0, 0, -1, -1, 100, 100, -1, 0, -1};
+  EXPECT_EQ(back.data, expected);
+  // The picture: free white, occupied black, the rest grey, row 0 at the top (iy = 1).
+  const std::vector<std::uint8_t> picture = MapPicture(map);
+  EXPECT_EQ(picture[0], 0);    // (0, 1) = 65
+  EXPECT_EQ(picture[3], 255);  // (3, 1) = 5
+  EXPECT_EQ(picture[5], 205);  // (0, 0) unknown
+}
+
 }  // namespace
 }  // namespace odolab::mapper

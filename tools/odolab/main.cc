@@ -17,6 +17,7 @@
 #include "tools/drive.h"
 #include "tools/render/raster_image.h"
 #include "tools/render/top_down.h"
+#include "tools/replay.h"
 #include "tools/run_setup.h"
 #include "tools/scan_json.h"
 #include "tools/scene.h"
@@ -167,6 +168,25 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
 
+  odolab::tools::ReplayOptions replay;
+  CLI::App* replay_cmd = app.add_subcommand("replay", "map a real laser log (CARMEN)");
+  replay_cmd->add_option("--log", replay.log, "CARMEN log (FLASER, RLASER, ROBOTLASER1, ODOM)")
+      ->required();
+  replay_cmd->add_option("--out", replay.out_dir, "output folder")->required();
+  replay_cmd->add_option("--resolution", replay.resolution_m, "cell size, m")
+      ->check(CLI::Range(0.005, 1.0))
+      ->capture_default_str();
+  replay_cmd->add_option("--preset", replay.preset, "mapper preset")
+      ->check(CLI::IsMember({"default", "lab"}))
+      ->capture_default_str();
+  replay_cmd
+      ->add_option("--usable-range", replay.usable_range_m,
+                   "readings beyond this count as no-returns, m")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  replay_cmd->add_flag("--clear-no-returns", replay.clear_no_returns,
+                       "let max-range readings clear free space up to the usable range");
+
   RenderFlags render;
   CLI::App* render_cmd = app.add_subcommand("render", "a top-down picture of a world");
   render_cmd->add_option("--world", render.world, "world name or .yaml path")->required();
@@ -223,6 +243,10 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*render_cmd) return RunRender(render);
+    if (*replay_cmd) {
+      odolab::tools::RunReplay(replay, std::cerr);
+      return 0;
+    }
   } catch (const InputError& e) {
     std::cerr << "odolab: error: " << e.what() << "\n";
     return kExitBadInput;

@@ -1,0 +1,179 @@
+#include "mapper/carmen_log.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+
+#include "mapper/input_error.h"
+
+namespace odolab::mapper {
+namespace {
+
+// The tokens of one line, with checked numeric access.
+class Tokens {
+ public:
+  Tokens(std::vector<std::string> tokens, const std::string& file, int line)
+      : tokens_(std::move(tokens)), file_(file), line_(line) {}
+
+  std::size_t size() const { return tokens_.size(); }
+  const std::string& message() const { return tokens_[0]; }
+
+  [[noreturn]] void Fail(const std::string& what) const {
+    throw InputError(file_, line_, tokens_[0], what);
+  }
+  void Need(std::size_t count, const std::string& layout) const {
+    if (tokens_.size() < count) {
+      Fail("expected at least " + std::to_string(count) + " fields (" + layout + "), got " +
+           std::to_string(tokens_.size()));
+    }
+  }
+  double Number(std::size_t i, const char* field) const {
+    if (i >= tokens_.size()) Fail(std::string("missing ") + field);
+    const std::string& text = tokens_[i];
+    char* end = nullptr;
+    // Underflow (junk such as 1.08499e-42 in Intel's reset lines) is fine; overflow gives inf.
+    const double value = std::strtod(text.c_str(), &end);
+    if (end == text.c_str() || *end != '\0' || !std::isfinite(value)) {
+      Fail(std::string(field) + ": '" + text + "' is not a finite number (field " +
+           std::to_string(i + 1) + ")");
+    }
+    return value;
+  }
+  int Count(std::size_t i, const char* field) const {
+    const double value = Number(i, field);
+    if (value < 0 || value > 100000 || value != std::floor(value)) {
+      Fail(std::string(field) + " must be a whole number of readings, got '" + tokens_[i] + "'");
+    }
+    return static_cast<int>(value);
+  }
+
+ private:
+  std::vector<std::string> tokens_;
+  const std::string& file_;
+  int line_;
+};
+
+Pose2 PoseAt(const Tokens& t, std::size_t i, const char* field) {
+  return {t.Number(i, field), t.Number(i + 1, field), WrapAngle(t.Number(i + 2, field))};
+}
+
+// FLASER / RLASER n r_1..r_n x y theta odom_x odom_y odom_theta ipc_timestamp host logger_ts
+CarmenScan ReadFlaser(const Tokens& t, int line, const CarmenOptions& options) {
+  t.Need(2, "num_readings");
+  const int n = t.Count(1, "num_readings");
+  t.Need(2 + n + 7, "num_readings, ranges, laser pose, robot pose, timestamp");
+  CarmenScan out;
+  out.line = line;
+  out.message = t.message();
+  double start = 0.0, increment = 0.0;
+  GuessFlaserGeometry(n, start, increment);
+  out.scan.angle_min_rad = start;
+  out.scan.angle_increment_rad = increment;
+  out.scan.range_min_m = 0.0;
+  out.scan.range_max_m = options.flaser_max_range_m;
+  out.scan.ranges_m.resize(n);
+  for (int i = 0; i < n; ++i) out.scan.ranges_m[i] = static_cast<float>(t.Number(2 + i, "range"));
+  out.laser_pose = PoseAt(t, 2 + n, "laser pose");
+  out.robot_pose = PoseAt(t, 5 + n, "robot pose");
+  out.timestamp_s = t.Number(8 + n, "ipc_timestamp");
+  out.scan.stamp_s = out.timestamp_s;
+  return out;
+}
+
+// ROBOTLASER1 laser_type start_angle fov resolution max_range accuracy remission_mode n r_1..r_n
+//   m rem_1..rem_m laser_x laser_y laser_theta robot_x robot_y robot_theta tv rv forward_safety
+//   side_safety turn_axis ipc_timestamp host logger_ts
+CarmenScan ReadRobotLaser(const Tokens& t, int line) {
+  t.Need(9,
+         "laser_type, start_angle, fov, resolution, max_range, accuracy, remission_mode, "
+         "num_readings");
+  const int n = t.Count(8, "num_readings");
+  t.Need(9 + n + 1, "ranges, num_remissions");
+  const int m = t.Count(9 + n, "num_remissions");
+  const std::size_t after = 10 + n + m;
+  t.Need(after + 12,
+         "remissions, laser pose, robot pose, tv, rv, safety distances, turn axis, timestamp");
+  CarmenScan out;
+  out.line = line;
+  out.message = t.message();
+  out.scan.angle_min_rad = t.Number(2, "start_angle");
+  out.scan.angle_increment_rad = t.Number(4, "angular_resolution");
+  out.scan.range_min_m = 0.0;
+  out.scan.range_max_m = t.Number(5, "maximum_range");
+  if (!(out.scan.range_max_m > 0.0)) t.Fail("maximum_range must be > 0");
+  out.scan.ranges_m.resize(n);
+  for (int i = 0; i < n; ++i) out.scan.ranges_m[i] = static_cast<float>(t.Number(9 + i, "range"));
+  out.laser_pose = PoseAt(t, after, "laser pose");
+  out.robot_pose = PoseAt(t, after + 3, "robot pose");
+  out.timestamp_s = t.Number(after + 11, "ipc_timestamp");
+  out.scan.stamp_s = out.timestamp_s;
+  return out;
+}
+
+// ODOM x y theta tv rv accel ipc_timestamp host logger_ts
+CarmenOdometry ReadOdom(const Tokens& t, int line) {
+  t.Need(8, "x, y, theta, tv, rv, accel, ipc_timestamp");
+  CarmenOdometry out;
+  out.line = line;
+  out.pose = PoseAt(t, 1, "pose");
+  out.tv_mps = t.Number(4, "tv");
+  out.rv_radps = t.Number(5, "rv");
+  out.timestamp_s = t.Number(7, "ipc_timestamp");
+  return out;
+}
+
+}  // namespace
+
+void GuessFlaserGeometry(int beams, double& start_angle_rad, double& increment_rad) {
+  const double degree = std::numbers::pi / 180.0;
+  start_angle_rad = -std::numbers::pi / 2.0;
+  if (beams == 181 || beams == 180) {
+    increment_rad = degree;
+  } else if (beams == 361 || beams == 360) {
+    increment_rad = 0.5 * degree;
+  } else if (beams == 401 || beams == 400) {
+    increment_rad = 0.25 * degree;
+  } else {
+    increment_rad = beams > 1 ? std::numbers::pi / (beams - 1) : 0.0;
+  }
+}
+
+CarmenLog ReadCarmenLog(const std::string& path, const CarmenOptions& options) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, 0, "", "cannot open log file");
+  CarmenLog log;
+  std::string text;
+  int line = 0;
+  while (std::getline(in, text)) {
+    ++line;
+    std::istringstream fields(text);
+    std::vector<std::string> tokens;
+    for (std::string token; fields >> token;) tokens.push_back(std::move(token));
+    if (tokens.empty() || tokens[0][0] == '#') continue;
+    const Tokens t(std::move(tokens), path, line);
+    if (t.message() == "FLASER" || t.message() == "RLASER") {
+      log.scans.push_back(ReadFlaser(t, line, options));
+    } else if (t.message() == "ROBOTLASER1") {
+      log.scans.push_back(ReadRobotLaser(t, line));
+    } else if (t.message() == "ODOM") {
+      log.odometry.push_back(ReadOdom(t, line));
+    } else {
+      ++log.other_lines;
+    }
+  }
+  if (in.bad()) throw InputError(path, line, "", "read error");
+  // Raw logs can step backwards in time; consumers want time order.
+  std::stable_sort(
+      log.scans.begin(), log.scans.end(),
+      [](const CarmenScan& a, const CarmenScan& b) { return a.timestamp_s < b.timestamp_s; });
+  std::stable_sort(log.odometry.begin(), log.odometry.end(),
+                   [](const CarmenOdometry& a, const CarmenOdometry& b) {
+                     return a.timestamp_s < b.timestamp_s;
+                   });
+  return log;
+}
+
+}  // namespace odolab::mapper

@@ -1,0 +1,56 @@
+#include "mapper/occupancy_grid.h"
+
+#include <cmath>
+
+#include "mapper/log_odds.h"
+
+namespace odolab::mapper {
+
+OccupancyGrid::OccupancyGrid(int width, int height, double resolution_m, const Pose2& origin,
+                             float min_log_odds, float max_log_odds)
+    : width_(width),
+      height_(height),
+      resolution_m_(resolution_m),
+      origin_(origin),
+      cos_(std::cos(origin.yaw_rad)),
+      sin_(std::sin(origin.yaw_rad)),
+      min_log_odds_(min_log_odds),
+      max_log_odds_(max_log_odds),
+      log_odds_(static_cast<std::size_t>(width) * height, 0.0f),
+      observed_(static_cast<std::size_t>(width) * height, 0) {}
+
+void OccupancyGrid::ToGrid(double x_m, double y_m, double& gx, double& gy) const {
+  const double dx = x_m - origin_.x_m;
+  const double dy = y_m - origin_.y_m;
+  gx = (cos_ * dx + sin_ * dy) / resolution_m_;
+  gy = (-sin_ * dx + cos_ * dy) / resolution_m_;
+}
+
+void OccupancyGrid::CellCenter(int ix, int iy, double& x_m, double& y_m) const {
+  const double gx = (ix + 0.5) * resolution_m_;
+  const double gy = (iy + 0.5) * resolution_m_;
+  x_m = origin_.x_m + cos_ * gx - sin_ * gy;
+  y_m = origin_.y_m + sin_ * gx + cos_ * gy;
+}
+
+double OccupancyGrid::Probability(int index) const {
+  return observed_[index] ? mapper::Probability(log_odds_[index]) : 0.5;
+}
+
+OccupancyValues OccupancyGrid::ToValues() const {
+  OccupancyValues values;
+  values.width = width_;
+  values.height = height_;
+  values.resolution_m = resolution_m_;
+  values.origin = origin_;
+  values.data.resize(log_odds_.size());
+  for (std::size_t i = 0; i < log_odds_.size(); ++i) {
+    values.data[i] =
+        observed_[i]
+            ? static_cast<std::int8_t>(std::lround(100.0 * mapper::Probability(log_odds_[i])))
+            : OccupancyValues::kUnknown;
+  }
+  return values;
+}
+
+}  // namespace odolab::mapper

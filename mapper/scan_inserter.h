@@ -1,0 +1,74 @@
+// ScanInserter: log-odds updates of an OccupancyGrid from one LaserScan placed at a sensor pose.
+//
+// Per beam, with r its range: NaN, r <= range_min and 0.0 (the real LDS-01 driver's "no
+// reading") are skipped; range_min < r < range_max is a hit: the cells from the sensor to the
+// end point get the miss update, the last 'obstacle_cells' of them the hit update; r >= range_max
+// or +inf is a no-return, which (with clear_no_return) clears the cells up to range_max. The ray
+// starts at the sensor (base_scan), not at base_link.
+//
+// Two presets:
+//   Default()  OctoMap's semantics: hit 0.7 (+0.847), miss 0.4 (-0.405), clamped to
+//              [0.12, 0.97]; exact ray traversal; the end cell is the obstacle; each cell is
+//              updated at most once per scan, occupied winning over free; no-returns clear.
+//   Lab()      the ROB521 Lab III mapper: ALPHA = 1, BETA = 1 (log-odds +1 / -1, unclamped),
+//              Bresenham lines with both ends (skimage.draw.line), the last NUM_PTS_OBSTACLE = 3
+//              cells of each beam occupied, every beam applied on its own, no-returns skipped.
+#ifndef ODOLAB_MAPPER_SCAN_INSERTER_H_
+#define ODOLAB_MAPPER_SCAN_INSERTER_H_
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "mapper/occupancy_grid.h"
+#include "mapper/ray_trace.h"
+#include "mapper/types.h"
+
+namespace odolab::mapper {
+
+enum class RayWalk { kExact, kBresenham };
+
+struct ScanInserterOptions {
+  float hit_log_odds = 0.8472979f;    // l(0.7)
+  float miss_log_odds = -0.4054651f;  // l(0.4)
+  float min_log_odds = -1.9924302f;   // l(0.12)
+  float max_log_odds = 3.4760986f;    // l(0.97)
+  int obstacle_cells = 1;             // cells at the end of a hit beam marked occupied
+  bool once_per_scan = true;          // each cell updated at most once per scan, occupied first
+  bool clear_no_return = true;        // no-return beams clear free space up to range_max
+  RayWalk ray_walk = RayWalk::kExact;
+
+  static ScanInserterOptions Default();
+  static ScanInserterOptions Lab();
+  // "default" or "lab"; throws std::invalid_argument otherwise.
+  static ScanInserterOptions Preset(const std::string& name);
+};
+
+class ScanInserter {
+ public:
+  explicit ScanInserter(const ScanInserterOptions& options);
+
+  // Inserts 'scan' taken from 'sensor' (the base_scan pose in the map frame when beam 0 fired).
+  // With 'sensor_end' (the pose when the last beam fired) each beam is placed at the pose
+  // interpolated at its own time: de-skewing a scan taken on the move.
+  void Insert(const LaserScan& scan, const Pose2& sensor, OccupancyGrid& grid,
+              const Pose2* sensor_end = nullptr);
+
+  const ScanInserterOptions& options() const { return options_; }
+  // Cell updates made so far (hits and misses).
+  std::int64_t cell_updates() const { return cell_updates_; }
+
+ private:
+  // The cells of one beam, from the sensor's cell to the end's, into cells_.
+  void Walk(const OccupancyGrid& grid, double x0, double y0, double x1, double y1);
+
+  ScanInserterOptions options_;
+  std::vector<Cell> cells_;
+  std::vector<std::uint32_t> stamp_;  // per cell: the scan that last updated it
+  std::uint32_t scan_id_ = 0;
+  std::int64_t cell_updates_ = 0;
+};
+
+}  // namespace odolab::mapper
+
+#endif  // ODOLAB_MAPPER_SCAN_INSERTER_H_

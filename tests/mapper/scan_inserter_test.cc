@@ -1,0 +1,138 @@
+// Tests for mapper/scan_inserter.h and mapper/occupancy_grid.h.
+#include "mapper/scan_inserter.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "mapper/log_odds.h"
+
+namespace odolab::mapper {
+namespace {
+
+// One beam along +x of 'range', from a sensor at the centre of cell (2, 5) of a 20 x 11 grid of
+// 0.1 m cells.
+LaserScan OneBeam(float range) {
+  LaserScan scan;
+  scan.angle_min_rad = 0.0;
+  scan.angle_increment_rad = 0.01;
+  scan.range_min_m = 0.12;
+  scan.range_max_m = 3.5;
+  scan.ranges_m = {range};
+  return scan;
+}
+OccupancyGrid Grid(const ScanInserterOptions& o) {
+  return OccupancyGrid(20, 11, 0.1, {0.0, 0.0, 0.0}, o.min_log_odds, o.max_log_odds);
+}
+const Pose2 kSensor{0.25, 0.55, 0.0};
+
+TEST(ScanInserterTest, DefaultPresetFreesTheRayAndMarksTheEndCell) {
+  const ScanInserterOptions options = ScanInserterOptions::Default();
+  OccupancyGrid grid = Grid(options);
+  ScanInserter inserter(options);
+  inserter.Insert(OneBeam(1.0), kSensor, grid);  // ends at x = 1.25: cell 12
+  for (int ix = 2; ix < 12; ++ix) {
+    EXPECT_FLOAT_EQ(grid.log_odds(grid.Index(ix, 5)), LogOdds(0.4)) << ix;
+  }
+  EXPECT_FLOAT_EQ(grid.log_odds(grid.Index(12, 5)), LogOdds(0.7));
+  EXPECT_FALSE(grid.observed(grid.Index(13, 5)));
+  EXPECT_FALSE(grid.observed(grid.Index(5, 6)));
+  EXPECT_EQ(grid.ToValues().at(13, 5), OccupancyValues::kUnknown);
+  EXPECT_EQ(grid.ToValues().at(12, 5), 70);
+  EXPECT_EQ(grid.ToValues().at(5, 5), 40);
+}
+
+TEST(ScanInserterTest, RepeatedHitsClampAtTheMaximum) {
+  const ScanInserterOptions options = ScanInserterOptions::Default();
+  OccupancyGrid grid = Grid(options);
+  ScanInserter inserter(options);
+  for (int i = 0; i < 10; ++i) inserter.Insert(OneBeam(1.0), kSensor, grid);
+  // 5 hits reach the 0.97 clamp (OctoMap), 10 misses the 0.12 clamp.
+  EXPECT_FLOAT_EQ(grid.log_odds(grid.Index(12, 5)), options.max_log_odds);
+  EXPECT_FLOAT_EQ(grid.log_odds(grid.Index(5, 5)), options.min_log_odds);
+  EXPECT_NEAR(grid.Probability(grid.Index(12, 5)), 0.97, 1e-6);
+  // The cell can change its mind: 9 misses bring it back below 0.5.
+  for (int i = 0; i < 9; ++i) inserter.Insert(OneBeam(2.0), kSensor, grid);
+  EXPECT_LT(grid.Probability(grid.Index(12, 5)), 0.5);
+}
+
+TEST(ScanInserterTest, EachCellOnceAPerScanOccupiedWinning) {
+  const ScanInserterOptions options = ScanInserterOptions::Default();
+  OccupancyGrid grid = Grid(options);
+  ScanInserter inserter(options);
+  // Two beams along +x in one scan: one ends at cell 8, the other passes through it to 12.
+  LaserScan scan = OneBeam(0.6);
+  scan.angle_increment_rad = 0.0;  // both beams along +x
+  scan.ranges_m = {0.6f, 1.0f};
+  inserter.Insert(scan, kSensor, grid);
+  EXPECT_FLOAT_EQ(grid.log_odds(grid.Index(8, 5)), LogOdds(0.7));  // not freed by the longer beam
+  EXPECT_FLOAT_EQ(grid.log_odds(grid.Index(4, 5)), LogOdds(0.4));  // freed once, not twice
+}
+
+TEST(ScanInserterTest, InvalidReadingsAreSkippedAndNoReturnsClear) {
+  const ScanInserterOptions options = ScanInserterOptions::Default();
+  OccupancyGrid grid = Grid(options);
+  ScanInserter inserter(options);
+  for (const float bad : {std::nanf(""), 0.0f, 0.1f, 0.12f}) {
+    inserter.Insert(OneBeam(bad), kSensor, grid);
+    EXPECT_EQ(inserter.cell_updates(), 0) << bad;
+  }
+  // +inf: free up to range_max (3.5 m, past the grid's edge), no obstacle.
+  inserter.Insert(OneBeam(INFINITY), kSensor, grid);
+  for (int ix = 2; ix < 20; ++ix) EXPECT_FLOAT_EQ(grid.log_odds(grid.Index(ix, 5)), LogOdds(0.4));
+  // With clearing off, nothing.
+  ScanInserterOptions quiet = options;
+  quiet.clear_no_return = false;
+  OccupancyGrid other = Grid(quiet);
+  ScanInserter(quiet).Insert(OneBeam(INFINITY), kSensor, other);
+  EXPECT_FALSE(other.observed(other.Index(5, 5)));
+}
+
+TEST(ScanInserterTest, LabPresetMarksTheLastThreeCellsAndAppliesEveryBeam) {
+  const ScanInserterOptions options = ScanInserterOptions::Lab();
+  OccupancyGrid grid = Grid(options);
+  ScanInserter inserter(options);
+  LaserScan scan = OneBeam(1.0);
+  scan.angle_increment_rad = 0.0;
+  scan.ranges_m = {1.0f, 1.0f};  // the same beam twice: both count (no per-scan dedupe)
+  inserter.Insert(scan, kSensor, grid);
+  // Bresenham from cell 2 to cell 12 inclusive: 2..9 free (-1 each beam), 10..12 occupied (+1).
+  for (int ix = 2; ix <= 9; ++ix) EXPECT_FLOAT_EQ(grid.log_odds(grid.Index(ix, 5)), -2.0f) << ix;
+  for (int ix = 10; ix <= 12; ++ix) EXPECT_FLOAT_EQ(grid.log_odds(grid.Index(ix, 5)), 2.0f) << ix;
+  // No-returns are skipped in the lab's mapper.
+  inserter.Insert(OneBeam(INFINITY), {0.25, 0.25, 0.0}, grid);
+  EXPECT_FALSE(grid.observed(grid.Index(5, 2)));
+}
+
+TEST(ScanInserterTest, RotatedGridFollowsTheStartHeading) {
+  // The lab's grid: origin 2 m behind and 2 m right of a start pose facing +y.
+  const Pose2 start{1.0, 1.0, M_PI / 2};
+  const Pose2 origin = start.Compose({-2.0, -2.0, 0.0});
+  OccupancyGrid grid(400, 400, 0.01, origin, -100, 100);
+  double gx, gy;
+  grid.ToGrid(start.x_m, start.y_m, gx, gy);
+  EXPECT_NEAR(gx, 200.0, 1e-9);
+  EXPECT_NEAR(gy, 200.0, 1e-9);
+  // A point 1 m ahead of the start (world +y) lies 100 cells along the grid's x axis.
+  grid.ToGrid(1.0, 2.0, gx, gy);
+  EXPECT_NEAR(gx, 300.0, 1e-9);
+  EXPECT_NEAR(gy, 200.0, 1e-9);
+}
+
+TEST(ScanInserterTest, DeskewPlacesEachBeamAtItsOwnPose) {
+  const ScanInserterOptions options = ScanInserterOptions::Default();
+  OccupancyGrid plain = Grid(options), deskewed = Grid(options);
+  LaserScan scan = OneBeam(0.5);
+  scan.angle_increment_rad = 0.0;
+  scan.ranges_m = {0.5f, 0.5f, 0.5f};
+  const Pose2 end{kSensor.x_m + 0.4, kSensor.y_m, 0.0};
+  ScanInserter(options).Insert(scan, kSensor, plain);
+  ScanInserter(options).Insert(scan, kSensor, deskewed, &end);
+  // Without de-skew all three beams end in cell 7; with it they end in cells 7, 9 and 11.
+  EXPECT_GT(plain.log_odds(plain.Index(7, 5)), 0.0f);
+  EXPECT_FALSE(plain.observed(plain.Index(11, 5)));
+  for (const int ix : {7, 9, 11}) EXPECT_GT(deskewed.log_odds(deskewed.Index(ix, 5)), 0.0f) << ix;
+}
+
+}  // namespace
+}  // namespace odolab::mapper
