@@ -6,7 +6,9 @@ target_include_directories(odolab_types INTERFACE ${PROJECT_SOURCE_DIR})
 
 add_library(odolab_mapper
   carmen_log.cc
+  distance_transform.cc
   map_io.cc
+  map_metrics.cc
   occupancy_grid.cc
   odometry.cc
   ray_trace.cc

@@ -47,6 +47,10 @@ class OccupancyGrid {
   // Returns the probability of occupancy of cell 'index' (0.5 if unobserved).
   double Probability(int index) const;
 
+  // Raw cells for the scan inserter's fast path (Update's semantics, without the call).
+  float* log_odds_data() { return log_odds_.data(); }
+  std::uint8_t* observed_data() { return observed_.data(); }
+
   // Returns nav_msgs/OccupancyGrid values: -1 unobserved, else round(100 p).
   OccupancyValues ToValues() const;
 

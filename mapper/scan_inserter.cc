@@ -1,6 +1,7 @@
 #include "mapper/scan_inserter.h"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "mapper/log_odds.h"
@@ -37,21 +38,19 @@ ScanInserterOptions ScanInserterOptions::Preset(const std::string& name) {
 
 ScanInserter::ScanInserter(const ScanInserterOptions& options) : options_(options) {}
 
-void ScanInserter::Walk(const OccupancyGrid& grid, double x0, double y0, double x1, double y1) {
+void ScanInserter::Walk(const Beam& beam) {
   cells_.clear();
-  double gx0, gy0, gx1, gy1;
-  grid.ToGrid(x0, y0, gx0, gy0);
-  grid.ToGrid(x1, y1, gx1, gy1);
   if (options_.ray_walk == RayWalk::kExact) {
-    TraceRay(gx0, gy0, gx1, gy1, cells_);
+    TraceRay(beam.x0, beam.y0, beam.x1, beam.y1, cells_);
   } else {
-    BresenhamLine({static_cast<int>(std::floor(gx0)), static_cast<int>(std::floor(gy0))},
-                  {static_cast<int>(std::floor(gx1)), static_cast<int>(std::floor(gy1))}, cells_);
+    BresenhamLine({static_cast<int>(std::floor(beam.x0)), static_cast<int>(std::floor(beam.y0))},
+                  {static_cast<int>(std::floor(beam.x1)), static_cast<int>(std::floor(beam.y1))},
+                  cells_);
   }
 }
 
-void ScanInserter::Insert(const LaserScan& scan, const Pose2& sensor, OccupancyGrid& grid,
-                          const Pose2* sensor_end) {
+void ScanInserter::PrepareScan(const LaserScan& scan, const Pose2& sensor,
+                               const OccupancyGrid& grid, const Pose2* sensor_end) {
   const std::size_t cell_count = static_cast<std::size_t>(grid.width()) * grid.height();
   if (stamp_.size() != cell_count) {
     stamp_.assign(cell_count, 0);
@@ -62,32 +61,53 @@ void ScanInserter::Insert(const LaserScan& scan, const Pose2& sensor, OccupancyG
     scan_id_ = 1;
   }
   const int n = static_cast<int>(scan.ranges_m.size());
+  // Beam directions in the sensor frame, computed once per scan geometry: a scan then costs one
+  // rotation per beam instead of two trigonometric calls.
+  if (static_cast<int>(local_cos_.size()) != n || cached_angle_min_ != scan.angle_min_rad ||
+      cached_increment_ != scan.angle_increment_rad) {
+    local_cos_.resize(n);
+    local_sin_.resize(n);
+    for (int i = 0; i < n; ++i) {
+      const double a = scan.angle_min_rad + i * scan.angle_increment_rad;
+      local_cos_[i] = std::cos(a);
+      local_sin_[i] = std::sin(a);
+    }
+    cached_angle_min_ = scan.angle_min_rad;
+    cached_increment_ = scan.angle_increment_rad;
+  }
   const double yaw_change = sensor_end ? WrapAngle(sensor_end->yaw_rad - sensor.yaw_rad) : 0.0;
-
-  // Classify every beam and find its end point.
-  struct Beam {
-    double x0, y0, x1, y1;
-    bool hit;
-  };
-  std::vector<Beam> beams;
-  beams.reserve(n);
+  double c = std::cos(sensor.yaw_rad);
+  double s = std::sin(sensor.yaw_rad);
+  beams_.clear();
   for (int i = 0; i < n; ++i) {
     const float r = scan.ranges_m[i];
     if (std::isnan(r) || r <= scan.range_min_m) continue;  // no reading (0.0 included)
     const bool hit = r < scan.range_max_m;
     if (!hit && !options_.clear_no_return) continue;
     const double length = hit ? r : scan.range_max_m;
-    Pose2 pose = sensor;
+    double x = sensor.x_m;
+    double y = sensor.y_m;
     if (sensor_end != nullptr && n > 1) {
+      // De-skew: the pose interpolated at this beam's share of the revolution.
       const double f = static_cast<double>(i) / (n - 1);
-      pose = {sensor.x_m + f * (sensor_end->x_m - sensor.x_m),
-              sensor.y_m + f * (sensor_end->y_m - sensor.y_m), sensor.yaw_rad + f * yaw_change};
+      x += f * (sensor_end->x_m - sensor.x_m);
+      y += f * (sensor_end->y_m - sensor.y_m);
+      c = std::cos(sensor.yaw_rad + f * yaw_change);
+      s = std::sin(sensor.yaw_rad + f * yaw_change);
     }
-    const double angle = pose.yaw_rad + scan.angle_min_rad + i * scan.angle_increment_rad;
-    beams.push_back({pose.x_m, pose.y_m, pose.x_m + length * std::cos(angle),
-                     pose.y_m + length * std::sin(angle), hit});
+    const double dx = c * local_cos_[i] - s * local_sin_[i];
+    const double dy = s * local_cos_[i] + c * local_sin_[i];
+    Beam beam;
+    beam.hit = hit;
+    grid.ToGrid(x, y, beam.x0, beam.y0);
+    grid.ToGrid(x + length * dx, y + length * dy, beam.x1, beam.y1);
+    beams_.push_back(beam);
   }
+}
 
+void ScanInserter::InsertReference(const LaserScan& scan, const Pose2& sensor, OccupancyGrid& grid,
+                                   const Pose2* sensor_end) {
+  PrepareScan(scan, sensor, grid, sensor_end);
   const int k = options_.obstacle_cells;
   const auto update = [&](const Cell& cell, float delta, bool dedupe) {
     if (!grid.Contains(cell.x, cell.y)) return;
@@ -101,15 +121,15 @@ void ScanInserter::Insert(const LaserScan& scan, const Pose2& sensor, OccupancyG
   };
   if (options_.once_per_scan) {
     // Occupied first, so that a cell some beam ends in is never freed by another in this scan.
-    for (const Beam& beam : beams) {
+    for (const Beam& beam : beams_) {
       if (!beam.hit) continue;
-      Walk(grid, beam.x0, beam.y0, beam.x1, beam.y1);
+      Walk(beam);
       const int first = std::max(0, static_cast<int>(cells_.size()) - k);
       for (std::size_t c = first; c < cells_.size(); ++c)
         update(cells_[c], options_.hit_log_odds, true);
     }
-    for (const Beam& beam : beams) {
-      Walk(grid, beam.x0, beam.y0, beam.x1, beam.y1);
+    for (const Beam& beam : beams_) {
+      Walk(beam);
       const int free_end = beam.hit ? std::max(0, static_cast<int>(cells_.size()) - k)
                                     : static_cast<int>(cells_.size());
       for (int c = 0; c < free_end; ++c) update(cells_[c], options_.miss_log_odds, true);
@@ -117,14 +137,151 @@ void ScanInserter::Insert(const LaserScan& scan, const Pose2& sensor, OccupancyG
     return;
   }
   // Beam by beam, as the lab's ray_trace_update: free cells first, then the obstacle cells.
-  for (const Beam& beam : beams) {
-    Walk(grid, beam.x0, beam.y0, beam.x1, beam.y1);
+  for (const Beam& beam : beams_) {
+    Walk(beam);
     const int free_end = beam.hit ? std::max(0, static_cast<int>(cells_.size()) - k)
                                   : static_cast<int>(cells_.size());
     for (int c = 0; c < free_end; ++c) update(cells_[c], options_.miss_log_odds, false);
     for (std::size_t c = free_end; c < cells_.size(); ++c) {
       update(cells_[c], options_.hit_log_odds, false);
     }
+  }
+}
+
+// The walks of TraceRay and BresenhamLine (same arithmetic, so the same cells), visiting the
+// beam's 'count' cells in order without collecting them: the first 'free_count' get the miss
+// update, the rest the hit update. Branch-free where the branch would be a coin toss (which
+// border comes next; whether a cell was already updated in this scan), on flat indices, with
+// bounds checks only for a beam that leaves the grid.
+template <bool kDedupe>
+void ScanInserter::UpdateCells(const Beam& beam, int count, int free_count, bool hits_only,
+                               OccupancyGrid& grid) {
+  if (count <= 0) return;
+  const int w = grid.width();
+  const int h = grid.height();
+  float* log_odds = grid.log_odds_data();
+  std::uint8_t* observed = grid.observed_data();
+  const float lo = grid.min_log_odds();
+  const float hi = grid.max_log_odds();
+  const float miss = options_.miss_log_odds;
+  const float hit = options_.hit_log_odds;
+  const std::uint32_t id = scan_id_;
+  std::uint32_t* stamp = stamp_.data();
+  std::int64_t updates = 0;
+  const int x0 = static_cast<int>(std::floor(beam.x0));
+  const int y0 = static_cast<int>(std::floor(beam.y0));
+  const int x1 = static_cast<int>(std::floor(beam.x1));
+  const int y1 = static_cast<int>(std::floor(beam.y1));
+  const bool checked = std::min(x0, x1) < 0 || std::min(y0, y1) < 0 || std::max(x0, x1) >= w ||
+                       std::max(y0, y1) >= h;
+  const auto visit = [&](int ix, int iy, int i) {
+    if (checked && (ix < 0 || iy < 0 || ix >= w || iy >= h)) return;
+    if (hits_only && i < free_count) return;  // monotone in i: well predicted
+    const int index = iy * w + ix;
+    float delta = i < free_count ? miss : hit;
+    if constexpr (kDedupe) {
+      const bool fresh = stamp[index] != id;
+      stamp[index] = id;
+      delta = fresh ? delta : 0.0f;
+      updates += fresh;
+      observed[index] |= static_cast<std::uint8_t>(fresh);
+    } else {
+      ++updates;
+      observed[index] = 1;
+    }
+    float l = log_odds[index] + delta;
+    l = l < lo ? lo : (l > hi ? hi : l);
+    log_odds[index] = l;
+  };
+  if (options_.ray_walk == RayWalk::kExact) {
+    int ix = x0;
+    int iy = y0;
+    const double dx = beam.x1 - beam.x0;
+    const double dy = beam.y1 - beam.y0;
+    const int step_x = dx > 0 ? 1 : -1;
+    const int step_y = dy > 0 ? 1 : -1;
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    const double t_delta_x = dx != 0.0 ? 1.0 / std::abs(dx) : kInf;
+    const double t_delta_y = dy != 0.0 ? 1.0 / std::abs(dy) : kInf;
+    double t_max_x = dx != 0.0 ? ((dx > 0 ? ix + 1 : ix) - beam.x0) / dx : kInf;
+    double t_max_y = dy != 0.0 ? ((dy > 0 ? iy + 1 : iy) - beam.y0) / dy : kInf;
+    visit(ix, iy, 0);
+    for (int i = 1; i < count; ++i) {
+      const bool across_x = t_max_x < t_max_y;
+      ix += across_x ? step_x : 0;
+      iy += across_x ? 0 : step_y;
+      t_max_x += across_x ? t_delta_x : 0.0;
+      t_max_y += across_x ? 0.0 : t_delta_y;
+      visit(ix, iy, i);
+    }
+  } else {
+    int x = x0, y = y0;
+    int ddx = std::abs(x1 - x0), ddy = std::abs(y1 - y0);
+    int sx = x1 - x0 > 0 ? 1 : -1, sy = y1 - y0 > 0 ? 1 : -1;
+    const bool steep = ddy > ddx;
+    if (steep) {
+      std::swap(x, y);
+      std::swap(ddx, ddy);
+      std::swap(sx, sy);
+    }
+    int d = 2 * ddy - ddx;
+    const int last = std::min(count, ddx);
+    for (int i = 0; i < last; ++i) {
+      if (steep) {
+        visit(y, x, i);
+      } else {
+        visit(x, y, i);
+      }
+      // The minor axis moves at most once per major step (ddy <= ddx), so skimage's
+      // "while (d >= 0)" is an "if", written without a branch.
+      const bool minor = d >= 0;
+      y += minor ? sy : 0;
+      d -= minor ? 2 * ddx : 0;
+      x += sx;
+      d += 2 * ddy;
+    }
+    if (count > ddx) visit(x1, y1, ddx);  // the end cell, as BresenhamLine appends it
+  }
+  cell_updates_ += updates;
+}
+
+void ScanInserter::Insert(const LaserScan& scan, const Pose2& sensor, OccupancyGrid& grid,
+                          const Pose2* sensor_end) {
+  PrepareScan(scan, sensor, grid, sensor_end);
+  const int k = options_.obstacle_cells;
+  // A beam's cell count follows from its end cells: |dx| + |dy| + 1 for the exact walk,
+  // max(|dx|, |dy|) + 1 for Bresenham.
+  const auto cell_count = [&](const Beam& b) {
+    const int dx =
+        std::abs(static_cast<int>(std::floor(b.x1)) - static_cast<int>(std::floor(b.x0)));
+    const int dy =
+        std::abs(static_cast<int>(std::floor(b.y1)) - static_cast<int>(std::floor(b.y0)));
+    return options_.ray_walk == RayWalk::kExact ? dx + dy + 1 : std::max(dx, dy) + 1;
+  };
+  if (options_.once_per_scan) {
+    // Occupied first: with one obstacle cell it is the end cell itself, no walk needed.
+    for (const Beam& beam : beams_) {
+      if (!beam.hit) continue;
+      if (k == 1) {
+        Beam end = beam;
+        end.x0 = beam.x1;
+        end.y0 = beam.y1;
+        UpdateCells<true>(end, 1, 0, /*hits_only=*/true, grid);
+      } else {
+        const int n = cell_count(beam);
+        UpdateCells<true>(beam, n, std::max(0, n - k), /*hits_only=*/true, grid);
+      }
+    }
+    for (const Beam& beam : beams_) {
+      const int n = cell_count(beam);
+      const int free_count = beam.hit ? std::max(0, n - k) : n;
+      UpdateCells<true>(beam, free_count, free_count, /*hits_only=*/false, grid);
+    }
+    return;
+  }
+  for (const Beam& beam : beams_) {
+    const int n = cell_count(beam);
+    UpdateCells<false>(beam, n, beam.hit ? std::max(0, n - k) : n, /*hits_only=*/false, grid);
   }
 }
 

@@ -54,15 +54,38 @@ class ScanInserter {
   void Insert(const LaserScan& scan, const Pose2& sensor, OccupancyGrid& grid,
               const Pose2* sensor_end = nullptr);
 
+  // The same updates by the plain route (each beam's cells collected by TraceRay or
+  // BresenhamLine, then OccupancyGrid::Update): the reference Insert is tested against.
+  void InsertReference(const LaserScan& scan, const Pose2& sensor, OccupancyGrid& grid,
+                       const Pose2* sensor_end = nullptr);
+
   const ScanInserterOptions& options() const { return options_; }
   // Cell updates made so far (hits and misses).
   std::int64_t cell_updates() const { return cell_updates_; }
 
  private:
+  // A beam in grid units, from the sensor to its end point.
+  struct Beam {
+    double x0, y0, x1, y1;
+    bool hit;
+  };
+  // Fills beams_ with the scan's usable beams; starts a new scan's stamps.
+  void PrepareScan(const LaserScan& scan, const Pose2& sensor, const OccupancyGrid& grid,
+                   const Pose2* sensor_end);
   // The cells of one beam, from the sensor's cell to the end's, into cells_.
-  void Walk(const OccupancyGrid& grid, double x0, double y0, double x1, double y1);
+  void Walk(const Beam& beam);
+  // Walks the first 'count' cells of 'beam' from the sensor: the first 'free_count' get the miss
+  // update (none with 'hits_only'), the others the hit update; with kDedupe, cells already
+  // updated in this scan are left.
+  template <bool kDedupe>
+  void UpdateCells(const Beam& beam, int count, int free_count, bool hits_only,
+                   OccupancyGrid& grid);
 
   ScanInserterOptions options_;
+  std::vector<Beam> beams_;
+  // Beam directions in the sensor frame, for the last angle_min / increment / count seen.
+  std::vector<double> local_cos_, local_sin_;
+  double cached_angle_min_ = 0.0, cached_increment_ = 0.0;
   std::vector<Cell> cells_;
   std::vector<std::uint32_t> stamp_;  // per cell: the scan that last updated it
   std::uint32_t scan_id_ = 0;

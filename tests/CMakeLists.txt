@@ -28,6 +28,7 @@ odolab_test(sim_tests
 )
 odolab_test(mapper_tests
   mapper/map_io_test.cc
+  mapper/map_metrics_test.cc
   mapper/carmen_log_test.cc
   mapper/odometry_test.cc
   mapper/ray_trace_test.cc

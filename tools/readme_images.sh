@@ -10,3 +10,9 @@ $odolab render --world turtlebot3_house --out $out/turtlebot3_house_scan.png --s
 $odolab render --world office_corridors --out $out/office_corridors.png --pixels-per-m 40
 $odolab render --world calibration_hall --out $out/calibration_hall.png --pixels-per-m 20
 $odolab render --world turtlebot3_world --out $out/turtlebot3_world_truth.png --truth 0.02
+if [[ -f ../shared/data/intel.gfs.log ]]; then
+  tmp=$(mktemp -d)
+  $odolab replay --log ../shared/data/intel.gfs.log --out "$tmp"
+  cp "$tmp/map.png" $out/intel_map.png
+  rm -rf "$tmp"
+fi

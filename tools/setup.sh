@@ -67,10 +67,13 @@ case "$command" in
       ctest --test-dir build-asan --output-on-failure -j "$JOBS" "$@"
     ;;
   bench)
+    # OctoMap is the mapper benchmark's optional baseline: only this command installs it.
+    PACKAGES+=(liboctomap-dev)
     install_missing
     build build
     ./build/lidar_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true "$@"
     ./build/sim_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true "$@"
+    ./build/mapper_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true "$@"
     ;;
   *)
     sed -n '2,10p' "$0" >&2

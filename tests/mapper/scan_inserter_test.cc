@@ -136,3 +136,58 @@ TEST(ScanInserterTest, DeskewPlacesEachBeamAtItsOwnPose) {
 
 }  // namespace
 }  // namespace odolab::mapper
+
+namespace odolab::mapper {
+namespace {
+
+// The fast path against the plain one: the same grid, bit for bit, over many real-looking
+// scans (random ranges, no-returns, invalid readings, beams leaving the grid), for both presets
+// and for the other combinations of their switches.
+TEST(ScanInserterTest, FastPathEqualsTheReference) {
+  std::vector<ScanInserterOptions> variants = {ScanInserterOptions::Default(),
+                                               ScanInserterOptions::Lab()};
+  ScanInserterOptions mixed = ScanInserterOptions::Default();
+  mixed.obstacle_cells = 3;
+  variants.push_back(mixed);
+  ScanInserterOptions bresenham_once = ScanInserterOptions::Lab();
+  bresenham_once.once_per_scan = true;
+  bresenham_once.clear_no_return = true;
+  variants.push_back(bresenham_once);
+  for (std::size_t v = 0; v < variants.size(); ++v) {
+    const ScanInserterOptions& options = variants[v];
+    OccupancyGrid fast(120, 90, 0.05, {-3.0, -2.0, 0.3}, options.min_log_odds,
+                       options.max_log_odds);
+    OccupancyGrid plain = fast;
+    ScanInserter fast_inserter(options), plain_inserter(options);
+    std::uint64_t state = 12345;
+    const auto uniform = [&] {
+      state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+      return static_cast<double>(state >> 11) * 0x1.0p-53;
+    };
+    for (int s = 0; s < 60; ++s) {
+      LaserScan scan;
+      scan.angle_min_rad = 0.0;
+      scan.angle_increment_rad = 2 * M_PI / 360;
+      scan.range_min_m = 0.12;
+      scan.range_max_m = 3.5;
+      for (int b = 0; b < 360; ++b) {
+        const double u = uniform();
+        scan.ranges_m.push_back(
+            u < 0.05 ? INFINITY : (u < 0.08 ? 0.0f : static_cast<float>(0.1 + 3.6 * uniform())));
+      }
+      const Pose2 sensor{-3.5 + 7.0 * uniform(), -2.5 + 5.0 * uniform(), 2 * M_PI * uniform()};
+      const Pose2 end{sensor.x_m + 0.05, sensor.y_m - 0.02, sensor.yaw_rad + 0.1};
+      const Pose2* deskew = s % 3 == 0 ? &end : nullptr;
+      fast_inserter.Insert(scan, sensor, fast, deskew);
+      plain_inserter.InsertReference(scan, sensor, plain, deskew);
+    }
+    EXPECT_EQ(fast_inserter.cell_updates(), plain_inserter.cell_updates()) << "variant " << v;
+    for (int i = 0; i < 120 * 90; ++i) {
+      ASSERT_EQ(fast.observed(i), plain.observed(i)) << "variant " << v << " cell " << i;
+      ASSERT_EQ(fast.log_odds(i), plain.log_odds(i)) << "variant " << v << " cell " << i;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace odolab::mapper
