@@ -36,6 +36,7 @@ odolab_test(mapper_tests
   mapper/yaml_reader_test.cc
 )
 odolab_test(tools_tests
+  tools/calibration_test.cc
   tools/cli_test.cc
   tools/controllers_test.cc
   tools/drive_test.cc

@@ -2,6 +2,9 @@
 # the odolab CLI (whose main only parses flags and calls library code).
 add_library(odolab_tools
   atomic_file.cc
+  calibrate.cc
+  calibration/experiments.cc
+  calibration/statistics.cc
   control/drive_straight.cc
   control/rotate_in_place.cc
   control/sequence.cc
@@ -20,8 +23,9 @@ add_library(odolab_tools
   scan_json.cc
 )
 target_compile_definitions(odolab_tools PRIVATE ODOLAB_WORLDS_DIR="${ODOLAB_WORLDS_DIR}")
+find_package(Threads REQUIRED)
 target_link_libraries(odolab_tools
-  PUBLIC odolab_sim odolab_mapper opencv::core nlohmann_json::nlohmann_json
+  PUBLIC odolab_sim odolab_mapper opencv::core nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE opencv::imgproc opencv::imgcodecs)
 
 add_executable(odolab odolab/main.cc)

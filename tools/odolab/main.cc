@@ -13,6 +13,7 @@
 #include "sim/lidar.h"
 #include "sim/rng.h"
 #include "tools/atomic_file.h"
+#include "tools/calibrate.h"
 #include "tools/demo.h"
 #include "tools/drive.h"
 #include "tools/render/raster_image.h"
@@ -168,6 +169,55 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
 
+  odolab::tools::CalibrateOptions calibrate;
+  std::vector<std::string> calibrate_set;
+  std::string stop_by = "odometry";
+  CLI::App* calibrate_cmd = app.add_subcommand("calibrate", "the lab's calibration experiments");
+  calibrate_cmd->add_option("experiment", calibrate.experiment, "radius or separation")
+      ->required()
+      ->check(CLI::IsMember({"radius", "separation"}));
+  calibrate_cmd->add_option("--world", calibrate.world, "world name or path")
+      ->capture_default_str();
+  calibrate_cmd->add_option("--robot", calibrate.robot, "robot preset name or path")
+      ->capture_default_str();
+  calibrate_cmd->add_option("--trials", calibrate.trials, "number of trials")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+  calibrate_cmd->add_option("--seed", calibrate.seed, "run seed")->capture_default_str();
+  calibrate_cmd->add_option("--set", calibrate_set, "override KEY=VALUE (e.g. floor.mu=0.05)");
+  calibrate_cmd->add_option("--jobs", calibrate.jobs, "threads (0: all cores)")
+      ->check(CLI::Range(0, 1024))
+      ->capture_default_str();
+  calibrate_cmd->add_flag("--json", calibrate.json, "print one JSON object");
+  calibrate_cmd->add_option("--distance", calibrate.radius.distance_m, "radius: straight run, m")
+      ->check(CLI::Range(0.1, 100.0))
+      ->capture_default_str();
+  calibrate_cmd->add_option("--speed", calibrate.radius.speed_mps, "radius: cruise speed, m/s")
+      ->check(CLI::Range(0.01, 0.3))
+      ->capture_default_str();
+  calibrate_cmd->add_option("--stop-by", stop_by, "radius: stop the run by odometry, truth or time")
+      ->check(CLI::IsMember({"odometry", "truth", "time"}))
+      ->capture_default_str();
+  calibrate_cmd
+      ->add_option("--tape-noise", calibrate.radius.tape_noise_m,
+                   "radius: tape measure standard deviation, m")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  calibrate_cmd->add_option("--turns", calibrate.separation.turns, "separation: in-place turns")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
+  calibrate_cmd
+      ->add_option("--yaw-rate", calibrate.separation.yaw_rate_radps,
+                   "separation: turn rate, rad/s")
+      ->check(CLI::Range(0.05, 2.0))
+      ->capture_default_str();
+  calibrate_cmd
+      ->add_option("--start-jitter", calibrate.radius.variation.start_jitter_m,
+                   "start position jitter per trial, m")
+      ->check(CLI::Range(0.0, 1.0));
+  calibrate_cmd->add_flag("--radius-from-estimate", calibrate.radius_from_estimate,
+                          "separation: use r from a radius experiment run first");
+
   odolab::tools::ReplayOptions replay;
   CLI::App* replay_cmd = app.add_subcommand("replay", "map a real laser log (CARMEN)");
   replay_cmd->add_option("--log", replay.log, "CARMEN log (FLASER, RLASER, ROBOTLASER1, ODOM)")
@@ -243,6 +293,15 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*render_cmd) return RunRender(render);
+    if (*calibrate_cmd) {
+      calibrate.overrides = ParseOverrides(calibrate_set);
+      calibrate.radius.stop_by = stop_by == "truth"  ? odolab::tools::StopBy::kTruth
+                                 : stop_by == "time" ? odolab::tools::StopBy::kTime
+                                                     : odolab::tools::StopBy::kOdometry;
+      calibrate.separation.variation = calibrate.radius.variation;
+      odolab::tools::RunCalibrate(calibrate, std::cout, std::cerr);
+      return 0;
+    }
     if (*replay_cmd) {
       odolab::tools::RunReplay(replay, std::cerr);
       return 0;

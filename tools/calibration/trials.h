@@ -1,0 +1,56 @@
+// Independent seeded trials run in parallel: trial i draws everything from its own seed, so the
+// results do not depend on the number of threads or the order in which trials finish.
+#ifndef ODOLAB_TOOLS_CALIBRATION_TRIALS_H_
+#define ODOLAB_TOOLS_CALIBRATION_TRIALS_H_
+
+#include <algorithm>
+#include <atomic>
+#include <cstdint>
+#include <exception>
+#include <functional>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace odolab::tools {
+
+// Returns the seed of trial 'index' of a run seeded 'seed' (splitmix64 of both).
+inline std::uint64_t TrialSeed(std::uint64_t seed, int index) {
+  std::uint64_t z = seed * 0x9e3779b97f4a7c15ULL + static_cast<std::uint64_t>(index) + 1;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+// Runs run(i) for i in [0, count) on 'jobs' threads (0: all cores); returns the results in
+// index order. An exception in a trial is rethrown after all threads stop.
+template <typename Result>
+std::vector<Result> RunTrials(int count, int jobs, const std::function<Result(int)>& run) {
+  std::vector<Result> results(count);
+  if (jobs <= 0) jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  jobs = std::min(jobs, std::max(count, 1));
+  std::atomic<int> next{0};
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  const auto worker = [&] {
+    for (int i = next++; i < count; i = next++) {
+      try {
+        results[i] = run(i);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(failure_mutex);
+        if (!failure) failure = std::current_exception();
+        next = count;
+      }
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int j = 1; j < jobs; ++j) threads.emplace_back(worker);
+  worker();
+  for (std::thread& t : threads) t.join();
+  if (failure) std::rethrow_exception(failure);
+  return results;
+}
+
+}  // namespace odolab::tools
+
+#endif  // ODOLAB_TOOLS_CALIBRATION_TRIALS_H_
