@@ -48,10 +48,12 @@ const Pose2& Odometry::Update(const EncoderSample& sample) {
   last_ = sample;
   left_total_ += dl;
   right_total_ += dr;
-  const double metres_per_tick =
-      2.0 * std::numbers::pi * options_.wheel_radius_m / options_.ticks_per_rev;
-  pose_ = IntegrateStep(pose_, dl * metres_per_tick, dr * metres_per_tick,
-                        options_.wheel_separation_m, options_.integration);
+  const double left_per_tick =
+      2.0 * std::numbers::pi * options_.wheel_radius_left_m / options_.ticks_per_rev;
+  const double right_per_tick =
+      2.0 * std::numbers::pi * options_.wheel_radius_right_m / options_.ticks_per_rev;
+  pose_ = IntegrateStep(pose_, dl * left_per_tick, dr * right_per_tick, options_.wheel_separation_m,
+                        options_.integration);
   return pose_;
 }
 

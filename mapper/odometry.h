@@ -20,7 +20,8 @@ namespace odolab::mapper {
 enum class Integration { kEuler, kMidpoint, kExactArc };
 
 struct OdometryOptions {
-  double wheel_radius_m = 0.033;      // nominal (TurtleBot3 WHEEL_RADIUS)
+  double wheel_radius_left_m = 0.033;  // nominal (TurtleBot3 WHEEL_RADIUS)
+  double wheel_radius_right_m = 0.033;
   double wheel_separation_m = 0.287;  // nominal (Waffle Pi WHEEL_SEPARATION)
   int ticks_per_rev = 4096;
   Integration integration = Integration::kMidpoint;

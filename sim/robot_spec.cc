@@ -79,9 +79,16 @@ RobotSpec RobotSpecFromYaml(const YamlValue& root) {
   if (root.Has("stiction_speed")) robot.stiction_speed = root["stiction_speed"].Positive();
 
   const YamlValue nominal = root["nominal"];
-  nominal.RequireMap({"wheel_radius", "wheel_separation"});
+  nominal.RequireMap(
+      {"wheel_radius", "wheel_separation", "wheel_radius_left", "wheel_radius_right"});
   robot.nominal.wheel_radius = nominal["wheel_radius"].Positive();
   robot.nominal.wheel_separation = nominal["wheel_separation"].Positive();
+  robot.nominal.wheel_radius_left = nominal.Has("wheel_radius_left")
+                                        ? nominal["wheel_radius_left"].Positive()
+                                        : robot.nominal.wheel_radius;
+  robot.nominal.wheel_radius_right = nominal.Has("wheel_radius_right")
+                                         ? nominal["wheel_radius_right"].Positive()
+                                         : robot.nominal.wheel_radius;
 
   robot.mass = root["mass"].Positive();
   robot.yaw_inertia = root["yaw_inertia"].Positive();

@@ -17,6 +17,9 @@ namespace odolab::sim {
 struct NominalKinematics {
   double wheel_radius = 0.033;      // m
   double wheel_separation = 0.287;  // m, wheel centre to wheel centre
+  // Per-wheel radii, as a calibration (UMBmark) corrects them; both wheel_radius unless given.
+  double wheel_radius_left = 0.033;
+  double wheel_radius_right = 0.033;
 };
 
 // Each wheel's motor is a velocity servo, as a Dynamixel in velocity mode (a PI loop): the goal

@@ -84,10 +84,11 @@ mapper::EncoderSample Simulator::encoders() const {
 }
 
 void Simulator::MotorControl(const Twist& command) {
-  const double r = robot_.nominal.wheel_radius;
   const double half_track = 0.5 * robot_.nominal.wheel_separation;
-  double left = (command.linear_mps - command.angular_radps * half_track) / r;
-  double right = (command.linear_mps + command.angular_radps * half_track) / r;
+  double left =
+      (command.linear_mps - command.angular_radps * half_track) / robot_.nominal.wheel_radius_left;
+  double right =
+      (command.linear_mps + command.angular_radps * half_track) / robot_.nominal.wheel_radius_right;
   // Keep the commanded curvature when a wheel would exceed the speed limit.
   const double largest = std::max(std::abs(left), std::abs(right));
   if (largest > robot_.motor.max_wheel_speed) {

@@ -5,6 +5,7 @@ add_library(odolab_tools
   calibrate.cc
   calibration/experiments.cc
   calibration/statistics.cc
+  calibration/umbmark.cc
   control/drive_straight.cc
   control/rotate_in_place.cc
   control/sequence.cc

@@ -74,6 +74,39 @@ nlohmann::json SeparationJson(const SeparationResult& result, int trials, std::u
       {"per_trial", per_trial}};
 }
 
+nlohmann::json UmbmarkJson(const UmbmarkResult& result, const UmbmarkOptions& options,
+                           std::uint64_t seed) {
+  nlohmann::json rounds = nlohmann::json::array();
+  for (const UmbmarkRound& r : result.rounds) {
+    rounds.push_back({{"e_max_syst_m", r.e_max_syst_m},
+                      {"cg_cw_m", {r.x_cw, r.y_cw}},
+                      {"cg_ccw_m", {r.x_ccw, r.y_ccw}},
+                      {"alpha_rad", r.alpha_rad},
+                      {"beta_rad", r.beta_rad},
+                      {"E_d", r.e_d},
+                      {"E_b", r.e_b},
+                      {"nominal_used",
+                       {{"wheel_radius_left_m", r.used.wheel_radius_left},
+                        {"wheel_radius_right_m", r.used.wheel_radius_right},
+                        {"wheel_separation_m", r.used.wheel_separation}}}});
+  }
+  return {{"experiment", "umbmark"},
+          {"seed", seed},
+          {"side_m", options.side_m},
+          {"runs_per_direction", options.runs_per_direction},
+          {"iterations", options.iterations},
+          {"E_d", result.e_d},
+          {"E_b", result.e_b},
+          {"corrected",
+           {{"wheel_radius_left_m", result.corrected.wheel_radius_left},
+            {"wheel_radius_right_m", result.corrected.wheel_radius_right},
+            {"wheel_separation_m", result.corrected.wheel_separation}}},
+          {"e_max_syst_before_m", result.e_max_syst_before_m},
+          {"e_max_syst_after_m", result.e_max_syst_after_m},
+          {"improvement_factor", result.improvement_factor},
+          {"rounds", rounds}};
+}
+
 nlohmann::json RunCalibrate(const CalibrateOptions& options, std::ostream& out, std::ostream& log) {
   if (options.trials < 1 || options.trials > 1000000) {
     throw mapper::InputError("--trials", 0, "", "must lie in [1, 1000000]");
@@ -148,10 +181,38 @@ nlohmann::json RunCalibrate(const CalibrateOptions& options, std::ostream& out, 
                   100 * result.relative_bias)
           << Line("  expected ticks per wheel: %.0f\n", result.expected_ticks_per_wheel);
     }
+  } else if (options.experiment == "umbmark") {
+    log << "umbmark: " << options.umbmark.runs_per_direction << " + "
+        << options.umbmark.runs_per_direction << " squares of " << options.umbmark.side_m << " m, "
+        << options.umbmark.iterations << " corrections, on " << setup.world.name << "\n";
+    const UmbmarkResult result =
+        RunUmbmark(setup.world, setup.robot, options.umbmark, setup.seed, options.jobs);
+    json = UmbmarkJson(result, options.umbmark, setup.seed);
+    if (!options.json) {
+      out << "UMBmark: " << options.umbmark.side_m << " m squares by odometry, "
+          << options.umbmark.runs_per_direction << " clockwise + "
+          << options.umbmark.runs_per_direction << " counter-clockwise per round\n\n"
+          << "  round   E_max,syst (m)   E_d (this round)   E_b (this round)\n";
+      for (std::size_t i = 0; i < result.rounds.size(); ++i) {
+        char row[160];
+        std::snprintf(row, sizeof row, "  %5zu   %14.5f   %16.6f   %16.6f\n", i,
+                      result.rounds[i].e_max_syst_m, result.rounds[i].e_d, result.rounds[i].e_b);
+        out << row;
+      }
+      out << "\n"
+          << Line("  E_d = D_R / D_L = %.6f, E_b = b_actual / b_nominal = %.6f\n", result.e_d,
+                  result.e_b)
+          << Line("  corrected: left r %.6f mm, right r %.6f mm,",
+                  1000 * result.corrected.wheel_radius_left,
+                  1000 * result.corrected.wheel_radius_right)
+          << Line(" separation %.4f mm\n", 1000 * result.corrected.wheel_separation)
+          << Line("  E_max,syst %.4f m before, %.5f m after: %.0fx better\n",
+                  result.e_max_syst_before_m, result.e_max_syst_after_m, result.improvement_factor);
+    }
   } else {
     throw mapper::InputError(
         "calibrate", 0, "",
-        "unknown experiment '" + options.experiment + "' (radius or separation)");
+        "unknown experiment '" + options.experiment + "' (radius, separation or umbmark)");
   }
   if (options.json) out << json.dump(2) << "\n";
   return json;

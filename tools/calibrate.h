@@ -1,4 +1,4 @@
-// `odolab calibrate radius|separation`: the calibration experiments with statistics, as one
+// `odolab calibrate radius|separation|umbmark`: the calibration experiments with statistics, as one
 // JSON object (--json, key names fixed for scripts) or a readable table.
 #ifndef ODOLAB_TOOLS_CALIBRATE_H_
 #define ODOLAB_TOOLS_CALIBRATE_H_
@@ -10,12 +10,13 @@
 #include <vector>
 
 #include "tools/calibration/experiments.h"
+#include "tools/calibration/umbmark.h"
 #include "tools/run_setup.h"
 
 namespace odolab::tools {
 
 struct CalibrateOptions {
-  std::string experiment;  // radius | separation
+  std::string experiment;  // radius | separation | umbmark
   std::string world = "calibration_hall";
   std::string robot = "waffle_pi";
   int trials = 5;
@@ -25,11 +26,14 @@ struct CalibrateOptions {
   bool json = false;
   RadiusExperimentOptions radius;
   SeparationExperimentOptions separation;
+  UmbmarkOptions umbmark;
   bool radius_from_estimate = false;  // separation: r from a radius experiment run first
 };
 
 nlohmann::json RadiusJson(const RadiusResult& result, int trials, std::uint64_t seed);
 nlohmann::json SeparationJson(const SeparationResult& result, int trials, std::uint64_t seed);
+nlohmann::json UmbmarkJson(const UmbmarkResult& result, const UmbmarkOptions& options,
+                           std::uint64_t seed);
 
 // Runs the experiment; writes the JSON object or the table to 'out', progress to 'log'.
 // Returns the JSON object either way. Throws mapper::InputError on bad input.

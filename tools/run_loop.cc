@@ -5,7 +5,8 @@ namespace odolab::tools {
 mapper::OdometryOptions NominalOdometry(const sim::RobotSpec& robot,
                                         mapper::Integration integration) {
   mapper::OdometryOptions options;
-  options.wheel_radius_m = robot.nominal.wheel_radius;
+  options.wheel_radius_left_m = robot.nominal.wheel_radius_left;
+  options.wheel_radius_right_m = robot.nominal.wheel_radius_right;
   options.wheel_separation_m = robot.nominal.wheel_separation;
   options.ticks_per_rev = robot.encoder.ticks_per_rev;
   options.integration = integration;

@@ -85,7 +85,7 @@ TEST(OdometryTest, EncoderStreamReproducesAnArcToTheQuantisation) {
   options.integration = Integration::kExactArc;
   Odometry odometry(options);
   const double radius = 1.0;
-  const double per_tick = 2.0 * M_PI * options.wheel_radius_m / options.ticks_per_rev;
+  const double per_tick = 2.0 * M_PI * options.wheel_radius_left_m / options.ticks_per_rev;
   // Ticks of a 90-degree arc at 30 Hz over 10 s, starting near INT32_MAX to wrap on the way.
   const std::int32_t left0 = 2147483647 - 500;
   const std::int32_t right0 = 12;

@@ -134,3 +134,36 @@ TEST(CalibrationTest, ResultsDoNotDependOnTheNumberOfThreads) {
 
 }  // namespace
 }  // namespace odolab::tools
+
+#include "tools/calibration/umbmark.h"
+
+namespace odolab::tools {
+namespace {
+
+// Systematic errors only (unequal wheels, a wheelbase 1 % off, no slip to speak of): UMBmark
+// recovers E_d and E_b and cuts E_max,syst by at least the paper's order of magnitude.
+TEST(UmbmarkTest, CorrectsSystematicErrorsTenfold) {
+  sim::RobotSpec robot = NoSlip();
+  robot.wheel_radius_left = 0.0329;
+  robot.wheel_radius_right = 0.0331;
+  robot.wheel_separation = 0.29;
+  const UmbmarkResult result = RunUmbmark(Hall(2.0), robot, {}, 1, 2);
+  ASSERT_EQ(result.rounds.size(), 3u);
+  EXPECT_GT(result.e_max_syst_before_m, 0.5);  // over a metre of systematic error at first
+  EXPECT_GE(result.improvement_factor, 10.0);
+  EXPECT_GE(result.e_max_syst_before_m / result.rounds[1].e_max_syst_m, 10.0);  // one round
+  EXPECT_NEAR(result.e_d, 0.0331 / 0.0329, 0.001);
+  EXPECT_NEAR(result.e_b, 0.29 / 0.287, 0.005);
+  EXPECT_NEAR(result.corrected.wheel_separation, 0.29, 0.002);
+  EXPECT_NEAR(result.corrected.wheel_radius_right / result.corrected.wheel_radius_left,
+              0.0331 / 0.0329, 1e-3);
+}
+
+TEST(UmbmarkTest, ACorrectRobotHasLittleToCorrect) {
+  const UmbmarkResult result = RunUmbmark(Hall(2.0), NoSlip(), {4.0, 2, 0.2, 0.5, 0, 0.005}, 1, 2);
+  EXPECT_LT(result.e_max_syst_before_m, 0.02);
+  EXPECT_NEAR(result.rounds[0].e_d, 1.0, 1e-3);
+}
+
+}  // namespace
+}  // namespace odolab::tools

@@ -113,7 +113,8 @@ TEST(CliTest, DriveWithABadScriptNamesTheLineAndWritesNothing) {
   const auto dir = odolab::testing::FreshDir();
   const std::string script = odolab::testing::WriteFile(
       dir / "s.yaml", "steps:\n  - {straight_m: 1.0}\n  - {rotate_turns: 1, stop_by: feel}\n");
-  const CliRun run = Odolab("drive --world empty --script " + script + " --out " + (dir / "out").string());
+  const CliRun run =
+      Odolab("drive --world empty --script " + script + " --out " + (dir / "out").string());
   EXPECT_EQ(run.status, 2);
   EXPECT_NE(run.out.find(script + ":3: steps[1].stop_by: must be time, odometry or truth"),
             std::string::npos)
@@ -123,17 +124,53 @@ TEST(CliTest, DriveWithABadScriptNamesTheLineAndWritesNothing) {
 
 TEST(CliTest, DriveWritesItsFiles) {
   const auto dir = odolab::testing::FreshDir();
-  const std::string script = odolab::testing::WriteFile(
-      dir / "s.yaml", "steps:\n  - {straight_m: 0.3, speed_mps: 0.2}\n");
+  const std::string script =
+      odolab::testing::WriteFile(dir / "s.yaml", "steps:\n  - {straight_m: 0.3, speed_mps: 0.2}\n");
   const CliRun run = Odolab("drive --world calibration_hall --script " + script + " --out " +
                             (dir / "out").string() + " --set floor.mu=0.5 --seed 2");
   ASSERT_EQ(run.status, 0) << run.out;
-  for (const char* name : {"encoders.csv", "truth.csv", "odometry.csv", "scans.jsonl", "summary.json"}) {
+  for (const char* name :
+       {"encoders.csv", "truth.csv", "odometry.csv", "scans.jsonl", "summary.json"}) {
     EXPECT_TRUE(std::filesystem::exists(dir / "out" / name)) << name;
   }
   const nlohmann::json summary = nlohmann::json::parse(std::ifstream(dir / "out" / "summary.json"));
   EXPECT_EQ(summary["seed"], 2);
-  EXPECT_NEAR(summary["end_odometry"][0].get<double>() - summary["start_truth"][0].get<double>(), 0.3, 0.005);
+  EXPECT_NEAR(summary["end_odometry"][0].get<double>() - summary["start_truth"][0].get<double>(),
+              0.3, 0.005);
+}
+
+TEST(CliTest, CalibrateJsonHasTheContractedKeys) {
+  const CliRun radius = OdolabStdout("calibrate radius --trials 2 --json --jobs 2");
+  ASSERT_EQ(radius.status, 0) << radius.out;
+  const nlohmann::json r = nlohmann::json::parse(radius.out);
+  EXPECT_EQ(r["experiment"], "radius");
+  EXPECT_EQ(r["trials"], 2);
+  EXPECT_EQ(r["seed"], 1);
+  EXPECT_DOUBLE_EQ(r["truth"]["wheel_radius_mean_m"].get<double>(), 0.033);
+  for (const char* key : {"mean_m", "std_m", "ci95_m"})
+    EXPECT_TRUE(r["estimate"].contains(key)) << key;
+  EXPECT_EQ(r["estimate"]["ci95_m"].size(), 2u);
+  for (const char* key : {"bias_m", "relative_bias", "expected_ticks_per_wheel", "per_trial"}) {
+    EXPECT_TRUE(r.contains(key)) << key;
+  }
+  EXPECT_EQ(r["per_trial"].size(), 2u);
+  const CliRun separation = OdolabStdout("calibrate separation --trials 1 --json");
+  ASSERT_EQ(separation.status, 0) << separation.out;
+  const nlohmann::json s = nlohmann::json::parse(separation.out);
+  EXPECT_DOUBLE_EQ(s["truth"]["wheel_separation_m"].get<double>(), 0.287);
+  EXPECT_NEAR(s["half_track_estimate_m"].get<double>(), s["estimate"]["mean_m"].get<double>() / 2,
+              1e-12);
+  EXPECT_NEAR(s["expected_ticks_per_wheel"].get<double>(), 178114.0, 0.5);
+  const CliRun umbmark = OdolabStdout("calibrate umbmark --iterations 1 --json");
+  ASSERT_EQ(umbmark.status, 0) << umbmark.out;
+  const nlohmann::json u = nlohmann::json::parse(umbmark.out);
+  for (const char* key : {"experiment", "E_d", "E_b", "e_max_syst_before_m", "e_max_syst_after_m",
+                          "improvement_factor"}) {
+    EXPECT_TRUE(u.contains(key)) << key;
+  }
+  EXPECT_EQ(Odolab("calibrate wheelbase").status, 2);
+  EXPECT_EQ(Odolab("calibrate radius --trials 0").status, 2);
+  EXPECT_EQ(Odolab("calibrate radius --set robot.wheel_radius_left=-1").status, 2);
 }
 
 TEST(CliTest, RenderWritesDecodablePictures) {

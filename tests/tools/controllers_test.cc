@@ -64,6 +64,8 @@ TEST(ControllersTest, DriveStraightStopsByTruthAtTheDistance) {
 TEST(ControllersTest, DriveStraightByOdometryStopsWhereTheOdometrySays) {
   sim::RobotSpec robot = sim::LoadRobotSpec(ResolveRobot("waffle_pi"));
   robot.nominal.wheel_radius = 0.034;  // the software believes larger wheels: it stops short
+  robot.nominal.wheel_radius_left = 0.034;
+  robot.nominal.wheel_radius_right = 0.034;
   Rig rig(Hall(), robot);
   DriveStraight drive({2.0, 0.2, 0.2, StopBy::kOdometry});
   const RunResult r = rig.Run(drive);

@@ -173,9 +173,9 @@ int main(int argc, char** argv) {
   std::vector<std::string> calibrate_set;
   std::string stop_by = "odometry";
   CLI::App* calibrate_cmd = app.add_subcommand("calibrate", "the lab's calibration experiments");
-  calibrate_cmd->add_option("experiment", calibrate.experiment, "radius or separation")
+  calibrate_cmd->add_option("experiment", calibrate.experiment, "radius, separation or umbmark")
       ->required()
-      ->check(CLI::IsMember({"radius", "separation"}));
+      ->check(CLI::IsMember({"radius", "separation", "umbmark"}));
   calibrate_cmd->add_option("--world", calibrate.world, "world name or path")
       ->capture_default_str();
   calibrate_cmd->add_option("--robot", calibrate.robot, "robot preset name or path")
@@ -215,6 +215,14 @@ int main(int argc, char** argv) {
       ->add_option("--start-jitter", calibrate.radius.variation.start_jitter_m,
                    "start position jitter per trial, m")
       ->check(CLI::Range(0.0, 1.0));
+  calibrate_cmd->add_option("--side", calibrate.umbmark.side_m, "umbmark: square side, m")
+      ->check(CLI::Range(0.5, 10.0))
+      ->capture_default_str();
+  calibrate_cmd
+      ->add_option("--iterations", calibrate.umbmark.iterations,
+                   "umbmark: correct-and-rerun rounds")
+      ->check(CLI::Range(0, 5))
+      ->capture_default_str();
   calibrate_cmd->add_flag("--radius-from-estimate", calibrate.radius_from_estimate,
                           "separation: use r from a radius experiment run first");
 
