@@ -33,7 +33,7 @@ CliRun Odolab(const std::string& args, bool stdout_only = false) {
 }
 
 // Only stdout, for JSON.
-CliRun OdolabStdout(const std::string& args) { return Odolab(args + " 2>/dev/null"); }
+CliRun OdolabStdout(const std::string& args) { return Odolab(args, /*stdout_only=*/true); }
 
 TEST(CliTest, ScanJsonHasTheDocumentedShape) {
   const CliRun run = OdolabStdout("scan --world turtlebot3_world --pose 0.5,0,0 --no-noise --json");
