@@ -43,6 +43,7 @@ odolab_test(tools_tests
   tools/replay_test.cc
   tools/run_setup_test.cc
   tools/shipped_worlds_test.cc
+  tools/sweep_test.cc
 )
 add_dependencies(tools_tests odolab)
 

@@ -22,6 +22,7 @@ add_library(odolab_tools
   run_loop.cc
   run_setup.cc
   scan_json.cc
+  sweep.cc
 )
 target_compile_definitions(odolab_tools PRIVATE ODOLAB_WORLDS_DIR="${ODOLAB_WORLDS_DIR}")
 find_package(Threads REQUIRED)

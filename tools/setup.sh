@@ -74,6 +74,7 @@ case "$command" in
     ./build/lidar_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true "$@"
     ./build/sim_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true "$@"
     ./build/mapper_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true "$@"
+    ./build/calibration_bench --benchmark_repetitions=3 --benchmark_report_aggregates_only=true "$@"
     ;;
   *)
     sed -n '2,10p' "$0" >&2

@@ -18,3 +18,7 @@ if(octomap_FOUND)
   target_include_directories(mapper_bench PRIVATE ${OCTOMAP_INCLUDE_DIRS})
   target_link_libraries(mapper_bench PRIVATE ${OCTOMAP_LIBRARIES})
 endif()
+
+add_executable(calibration_bench calibration_bench.cc)
+target_link_libraries(calibration_bench PRIVATE odolab_tools benchmark::benchmark benchmark::benchmark_main)
+set_target_properties(calibration_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,5 +1,7 @@
 // odolab: the command line. Flags in, library call, files out — no logic here.
 // Exit status: 0 success, 1 failure, 2 bad input (a file, a flag).
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 #include <cstdint>
 #include <cstdio>
@@ -22,6 +24,7 @@
 #include "tools/run_setup.h"
 #include "tools/scan_json.h"
 #include "tools/scene.h"
+#include "tools/sweep.h"
 
 namespace {
 
@@ -226,6 +229,29 @@ int main(int argc, char** argv) {
   calibrate_cmd->add_flag("--radius-from-estimate", calibrate.radius_from_estimate,
                           "separation: use r from a radius experiment run first");
 
+  odolab::tools::SweepOptions sweep;
+  std::vector<std::string> sweep_vary, sweep_set;
+  std::string shard = "0/1";
+  CLI::App* sweep_cmd = app.add_subcommand("sweep", "an experiment's bias across a parameter grid");
+  sweep_cmd->add_option("--experiment", sweep.experiment, "radius, separation or umbmark")
+      ->check(CLI::IsMember({"radius", "separation", "umbmark"}));
+  sweep_cmd->add_option("--vary", sweep_vary, "KEY=V1,V2,... (repeatable: a grid)");
+  sweep_cmd->add_option("--trials", sweep.trials, "trials per grid point")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+  sweep_cmd->add_option("--out", sweep.out_dir, "output folder");
+  sweep_cmd->add_option("--world", sweep.world, "world name or path")->capture_default_str();
+  sweep_cmd->add_option("--robot", sweep.robot, "robot preset name or path")->capture_default_str();
+  sweep_cmd->add_option("--seed", sweep.seed, "run seed")->capture_default_str();
+  sweep_cmd->add_option("--set", sweep_set, "override KEY=VALUE for every grid point");
+  sweep_cmd->add_option("--jobs", sweep.jobs, "threads (0: all cores)")->check(CLI::Range(0, 1024));
+  sweep_cmd->add_option("--shard", shard, "run slice K of N (K/N, 0-based)")->capture_default_str();
+  std::string merge_out;
+  std::vector<std::string> merge_parts;
+  CLI::App* merge_cmd = sweep_cmd->add_subcommand("merge", "join the shards of one sweep");
+  merge_cmd->add_option("--out", merge_out, "output folder")->required();
+  merge_cmd->add_option("parts", merge_parts, "the shards' output folders")->required();
+
   odolab::tools::ReplayOptions replay;
   CLI::App* replay_cmd = app.add_subcommand("replay", "map a real laser log (CARMEN)");
   replay_cmd->add_option("--log", replay.log, "CARMEN log (FLASER, RLASER, ROBOTLASER1, ODOM)")
@@ -308,6 +334,29 @@ int main(int argc, char** argv) {
                                                      : odolab::tools::StopBy::kOdometry;
       calibrate.separation.variation = calibrate.radius.variation;
       odolab::tools::RunCalibrate(calibrate, std::cout, std::cerr);
+      return 0;
+    }
+    if (*merge_cmd) {
+      odolab::tools::MergeSweep(merge_parts, merge_out, std::cerr);
+      return 0;
+    }
+    if (*sweep_cmd) {
+      if (sweep.experiment.empty()) throw InputError("--experiment", 0, "", "is required");
+      if (sweep.out_dir.empty()) throw InputError("--out", 0, "", "is required");
+      for (const std::string& v : sweep_vary)
+        sweep.axes.push_back(odolab::tools::ParseSweepAxis(v));
+      sweep.overrides = ParseOverrides(sweep_set);
+      int k = -1, n = -1;
+      char slash = 0;
+      std::istringstream in(shard);
+      in >> k >> slash >> n;
+      if (!in || slash != '/' || !(in >> std::ws).eof() || n < 1 || k < 0 || k >= n) {
+        throw InputError("--shard", 0, "", "expected K/N with 0 <= K < N, got '" + shard + "'");
+      }
+      sweep.shard = k;
+      sweep.shards = n;
+      sweep.progress = ::isatty(2) != 0;
+      odolab::tools::RunSweep(sweep, std::cerr);
       return 0;
     }
     if (*replay_cmd) {
