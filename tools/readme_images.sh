@@ -16,3 +16,8 @@ if [[ -f ../shared/data/intel.gfs.log ]]; then
   cp "$tmp/map.png" $out/intel_map.png
   rm -rf "$tmp"
 fi
+tmp=$(mktemp -d)
+$odolab sweep --experiment radius --vary robot.wheel_radius_left=0.0325,0.033,0.0335 --vary floor.mu=0.8,0.1 \
+  --trials 4 --out "$tmp"
+cp "$tmp/sweep.png" $out/radius_sweep.png
+rm -rf "$tmp"
