@@ -14,6 +14,7 @@ add_library(odolab_tools
   demo.cc
   drive.cc
   drive_script.cc
+  mapping_run.cc
   scene.cc
   render/raster_image.cc
   render/top_down.cc

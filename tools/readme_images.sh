@@ -21,3 +21,7 @@ $odolab sweep --experiment radius --vary robot.wheel_radius_left=0.0325,0.033,0.
   --trials 4 --out "$tmp"
 cp "$tmp/sweep.png" $out/radius_sweep.png
 rm -rf "$tmp"
+tmp=$(mktemp -d)
+$odolab demo --out "$tmp"
+for f in truth map_truth_poses map_odometry map_odometry_slippery; do cp "$tmp/$f.png" $out/demo_$f.png; done
+rm -rf "$tmp"

@@ -207,6 +207,15 @@ TEST(CliTest, DemoWritesItsPicturesAndSummary) {
   const nlohmann::json scan = nlohmann::json::parse(std::ifstream(dir / "scan.json"));
   EXPECT_EQ(scan["ranges"].size(), 360u);
   EXPECT_TRUE(std::filesystem::exists(dir / "summary.md"));
+  for (const char* name :
+       {"truth.png", "map_truth_poses.png", "map_odometry.png", "map_odometry_slippery.png"}) {
+    EXPECT_FALSE(cv::imread((dir / name).string()).empty()) << name;
+  }
+  const nlohmann::json calibration = nlohmann::json::parse(std::ifstream(dir / "calibration.json"));
+  EXPECT_LT(calibration["radius_on_ice"]["relative_bias"].get<double>(),
+            calibration["radius"]["relative_bias"].get<double>());
+  const nlohmann::json maps = nlohmann::json::parse(std::ifstream(dir / "maps.json"));
+  EXPECT_GE(maps["tile"]["truth_poses"]["occupied_tol1"]["f1"].get<double>(), 0.9);
 }
 
 }  // namespace

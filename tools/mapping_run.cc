@@ -1,0 +1,101 @@
+#include "tools/mapping_run.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "mapper/input_error.h"
+#include "mapper/occupancy_grid.h"
+#include "mapper/odometry.h"
+#include "mapper/scan_inserter.h"
+#include "sim/ground_truth_raster.h"
+#include "sim/simulator.h"
+#include "tools/drive_script.h"
+#include "tools/run_loop.h"
+
+namespace odolab::tools {
+namespace {
+
+// The pose of 'path' at 'stamp_s', interpolated (the ends held).
+mapper::Pose2 PoseAt(const std::vector<mapper::StampedPose>& path, double stamp_s) {
+  if (path.empty()) return {};
+  if (stamp_s <= path.front().stamp_s) return path.front().pose;
+  if (stamp_s >= path.back().stamp_s) return path.back().pose;
+  const auto after =
+      std::lower_bound(path.begin(), path.end(), stamp_s,
+                       [](const mapper::StampedPose& p, double t) { return p.stamp_s < t; });
+  const auto before = after - 1;
+  const double f = (stamp_s - before->stamp_s) / (after->stamp_s - before->stamp_s);
+  return {before->pose.x_m + f * (after->pose.x_m - before->pose.x_m),
+          before->pose.y_m + f * (after->pose.y_m - before->pose.y_m),
+          mapper::WrapAngle(before->pose.yaw_rad +
+                            f * mapper::WrapAngle(after->pose.yaw_rad - before->pose.yaw_rad))};
+}
+
+}  // namespace
+
+MappingRunResult RunMapping(const MappingRunOptions& options) {
+  const RunSetup setup =
+      LoadRunSetup(options.world, options.robot, options.overrides, options.seed);
+  mapper::ScanInserterOptions inserter_options;
+  try {
+    inserter_options = mapper::ScanInserterOptions::Preset(options.preset);
+  } catch (const std::invalid_argument& e) {
+    throw mapper::InputError("preset", 0, "", e.what());
+  }
+  std::unique_ptr<Controller> controller = LoadDriveScript(options.script);
+  sim::Simulator sim(setup.world, setup.robot, {}, setup.seed);
+  mapper::Odometry odometry(NominalOdometry(setup.robot, mapper::Integration::kMidpoint),
+                            sim.pose());
+
+  // The truth raster fixes the grid that the maps share.
+  MappingRunResult result;
+  const sim::GroundTruthRaster raster = sim::RasterizeWorld(
+      sim.geometry(), options.resolution_m, {setup.world.spawn.x_m, setup.world.spawn.y_m});
+  result.truth.width = raster.width;
+  result.truth.height = raster.height;
+  result.truth.resolution_m = raster.resolution_m;
+  result.truth.origin = {raster.origin.x(), raster.origin.y(), 0.0};
+  result.truth.data.resize(raster.cells.size());
+  for (std::size_t i = 0; i < raster.cells.size(); ++i) {
+    result.truth.data[i] = raster.cells[i] == sim::TruthCell::kOccupied ? 100
+                           : raster.cells[i] == sim::TruthCell::kFree   ? 0
+                                                                        : -1;
+  }
+  mapper::OccupancyGrid by_odometry(raster.width, raster.height, raster.resolution_m,
+                                    result.truth.origin, inserter_options.min_log_odds,
+                                    inserter_options.max_log_odds);
+  mapper::OccupancyGrid by_truth = by_odometry;
+  mapper::ScanInserter odometry_inserter(inserter_options), truth_inserter(inserter_options);
+
+  // Scans are inserted when they complete, with the poses at their first and last beams.
+  const sim::Lidar& lidar = sim.lidar();
+  RunSinks sinks;
+  sinks.truth = [&](const sim::TruthSample& s) {
+    result.truth_path.push_back({s.stamp_s, s.pose});
+  };
+  sinks.odometry = [&](double t, const mapper::Pose2& p) {
+    result.odometry_path.push_back({t, p});
+  };
+  sinks.scan = [&](const mapper::LaserScan& scan, const mapper::Pose2&) {
+    const double start = scan.stamp_s;
+    const double end = scan.stamp_s + scan.time_increment_s * (scan.ranges_m.size() - 1);
+    for (auto [path, grid, inserter] :
+         {std::tuple{&result.odometry_path, &by_odometry, &odometry_inserter},
+          std::tuple{&result.truth_path, &by_truth, &truth_inserter}}) {
+      const mapper::Pose2 first = lidar.SensorPose(PoseAt(*path, start));
+      const mapper::Pose2 last = lidar.SensorPose(PoseAt(*path, end));
+      inserter->Insert(scan, first, *grid, options.deskew ? &last : nullptr);
+    }
+    ++result.scans;
+  };
+  const RunResult run = RunController(sim, *controller, odometry, sinks, 3600.0);
+  result.duration_s = run.duration_s;
+  result.map_odometry = by_odometry.ToValues();
+  result.map_truth = by_truth.ToValues();
+  result.metrics_odometry = mapper::CompareMaps(result.map_odometry, result.truth);
+  result.metrics_truth = mapper::CompareMaps(result.map_truth, result.truth);
+  result.trajectory = mapper::CompareTrajectories(result.odometry_path, result.truth_path);
+  return result;
+}
+
+}  // namespace odolab::tools

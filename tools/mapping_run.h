@@ -1,0 +1,46 @@
+// A mapping run: drive a script in a world and build occupancy maps from the LiDAR, one with the
+// scans placed at the robot's wheel-odometry poses (as the lab does) and one at the true poses,
+// both scored against the world's ground-truth raster on the same grid.
+#ifndef ODOLAB_TOOLS_MAPPING_RUN_H_
+#define ODOLAB_TOOLS_MAPPING_RUN_H_
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "mapper/map_metrics.h"
+#include "mapper/occupancy_values.h"
+#include "tools/run_setup.h"
+
+namespace odolab::tools {
+
+struct MappingRunOptions {
+  std::string world = "turtlebot3_world";
+  std::string robot = "waffle_pi";
+  std::string script;              // a drive script (see README "Drive scripts")
+  std::string preset = "default";  // mapper preset
+  double resolution_m = 0.05;
+  bool deskew = true;  // place each beam at its own (interpolated) pose
+  std::uint64_t seed = 1;
+  std::vector<Override> overrides;
+};
+
+struct MappingRunResult {
+  mapper::OccupancyValues truth;         // 100 occupied, 0 free, -1 outside
+  mapper::OccupancyValues map_odometry;  // scans at the odometry poses
+  mapper::OccupancyValues map_truth;     // scans at the true poses
+  mapper::MapMetrics metrics_odometry;
+  mapper::MapMetrics metrics_truth;
+  mapper::TrajectoryError trajectory;  // odometry against truth
+  std::vector<mapper::StampedPose> truth_path;
+  std::vector<mapper::StampedPose> odometry_path;
+  int scans = 0;
+  double duration_s = 0.0;
+};
+
+// Runs the script and maps. Throws mapper::InputError on bad input.
+MappingRunResult RunMapping(const MappingRunOptions& options);
+
+}  // namespace odolab::tools
+
+#endif  // ODOLAB_TOOLS_MAPPING_RUN_H_
