@@ -1,6 +1,7 @@
 #include "mapper/occupancy_grid.h"
 
 #include <cmath>
+#include <limits>
 
 #include "mapper/log_odds.h"
 
@@ -16,8 +17,8 @@ OccupancyGrid::OccupancyGrid(int width, int height, double resolution_m, const P
       sin_(std::sin(origin.yaw_rad)),
       min_log_odds_(min_log_odds),
       max_log_odds_(max_log_odds),
-      log_odds_(static_cast<std::size_t>(width) * height, 0.0f),
-      observed_(static_cast<std::size_t>(width) * height, 0) {}
+      log_odds_(static_cast<std::size_t>(width) * height, std::numeric_limits<float>::quiet_NaN()) {
+}
 
 void OccupancyGrid::ToGrid(double x_m, double y_m, double& gx, double& gy) const {
   const double dx = x_m - origin_.x_m;
@@ -34,7 +35,7 @@ void OccupancyGrid::CellCenter(int ix, int iy, double& x_m, double& y_m) const {
 }
 
 double OccupancyGrid::Probability(int index) const {
-  return observed_[index] ? mapper::Probability(log_odds_[index]) : 0.5;
+  return observed(index) ? mapper::Probability(log_odds_[index]) : 0.5;
 }
 
 OccupancyValues OccupancyGrid::ToValues() const {
@@ -46,7 +47,7 @@ OccupancyValues OccupancyGrid::ToValues() const {
   values.data.resize(log_odds_.size());
   for (std::size_t i = 0; i < log_odds_.size(); ++i) {
     values.data[i] =
-        observed_[i]
+        observed(static_cast<int>(i))
             ? static_cast<std::int8_t>(std::lround(100.0 * mapper::Probability(log_odds_[i])))
             : OccupancyValues::kUnknown;
   }

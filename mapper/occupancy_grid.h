@@ -3,10 +3,12 @@
 // Grid convention (as everywhere in odolab): cell (ix, iy) has ix along the grid's x axis and iy
 // along its y axis; 'origin' is the map-frame pose of the lower-left corner of cell (0, 0) (its
 // yaw turns the grid, as the lab's map is aligned with the robot's start heading); cells are
-// row-major from (0, 0). A cell that no beam has touched is unknown.
+// row-major from (0, 0). A cell that no beam has touched is unknown: its log-odds are NaN (one
+// array, so an update touches one cache line, not two).
 #ifndef ODOLAB_MAPPER_OCCUPANCY_GRID_H_
 #define ODOLAB_MAPPER_OCCUPANCY_GRID_H_
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -35,21 +37,20 @@ class OccupancyGrid {
   bool Contains(int ix, int iy) const { return ix >= 0 && iy >= 0 && ix < width_ && iy < height_; }
   int Index(int ix, int iy) const { return iy * width_ + ix; }
 
-  // Adds 'delta' to the log-odds of cell 'index', clamped.
+  // Adds 'delta' to the log-odds of cell 'index' (0 if unobserved), clamped.
   void Update(int index, float delta) {
     float& l = log_odds_[index];
-    l += delta;
-    l = l < min_log_odds_ ? min_log_odds_ : (l > max_log_odds_ ? max_log_odds_ : l);
-    observed_[index] = 1;
+    l = Clamp((l == l ? l : 0.0f) + delta);  // l != l: NaN, unobserved
   }
+  // Returns the log-odds of cell 'index'; NaN if no beam has touched it.
   float log_odds(int index) const { return log_odds_[index]; }
-  bool observed(int index) const { return observed_[index] != 0; }
+  bool observed(int index) const { return log_odds_[index] == log_odds_[index]; }
+  float Clamp(float l) const { return std::min(std::max(l, min_log_odds_), max_log_odds_); }
   // Returns the probability of occupancy of cell 'index' (0.5 if unobserved).
   double Probability(int index) const;
 
   // Raw cells for the scan inserter's fast path (Update's semantics, without the call).
   float* log_odds_data() { return log_odds_.data(); }
-  std::uint8_t* observed_data() { return observed_.data(); }
 
   // Returns nav_msgs/OccupancyGrid values: -1 unobserved, else round(100 p).
   OccupancyValues ToValues() const;
@@ -64,7 +65,6 @@ class OccupancyGrid {
   float min_log_odds_;
   float max_log_odds_;
   std::vector<float> log_odds_;
-  std::vector<std::uint8_t> observed_;
 };
 
 }  // namespace odolab::mapper

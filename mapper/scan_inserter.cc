@@ -160,7 +160,6 @@ void ScanInserter::UpdateCells(const Beam& beam, int count, int free_count, bool
   const int w = grid.width();
   const int h = grid.height();
   float* log_odds = grid.log_odds_data();
-  std::uint8_t* observed = grid.observed_data();
   const float lo = grid.min_log_odds();
   const float hi = grid.max_log_odds();
   const float miss = options_.miss_log_odds;
@@ -174,6 +173,85 @@ void ScanInserter::UpdateCells(const Beam& beam, int count, int free_count, bool
   const int y1 = static_cast<int>(std::floor(beam.y1));
   const bool checked = std::min(x0, x1) < 0 || std::min(y0, y1) < 0 || std::max(x0, x1) >= w ||
                        std::max(y0, y1) >= h;
+  // A beam wholly inside the grid (nearly all of them) walks flat indices with no checks, its
+  // free and hit cells in two loops.
+  if (!checked) {
+    const auto apply = [&](int index, float delta) {
+      if constexpr (kDedupe) {
+        const bool fresh = stamp[index] != id;
+        stamp[index] = id;
+        delta = fresh ? delta : 0.0f;
+        updates += fresh;
+      }
+      const float old = log_odds[index];
+      const float l = (old == old ? old : 0.0f) + delta;  // NaN: unobserved, starts at 0
+      log_odds[index] = std::min(std::max(l, lo), hi);    // maxss + minss: no branch
+    };
+    const int first = hits_only ? std::min(free_count, count) : 0;
+    if constexpr (!kDedupe) updates += count - first;
+    int index = y0 * w + x0;
+    if (options_.ray_walk == RayWalk::kExact) {
+      const double dx = beam.x1 - beam.x0;
+      const double dy = beam.y1 - beam.y0;
+      const int step_x = dx > 0 ? 1 : -1;
+      const int step_y = dy > 0 ? w : -w;
+      constexpr double kInf = std::numeric_limits<double>::infinity();
+      const double t_delta_x = dx != 0.0 ? 1.0 / std::abs(dx) : kInf;
+      const double t_delta_y = dy != 0.0 ? 1.0 / std::abs(dy) : kInf;
+      double t_max_x = dx != 0.0 ? ((dx > 0 ? x0 + 1 : x0) - beam.x0) / dx : kInf;
+      double t_max_y = dy != 0.0 ? ((dy > 0 ? y0 + 1 : y0) - beam.y0) / dy : kInf;
+      const auto step = [&] {
+        const bool across_x = t_max_x < t_max_y;
+        index += across_x ? step_x : step_y;
+        t_max_x += across_x ? t_delta_x : 0.0;
+        t_max_y += across_x ? 0.0 : t_delta_y;
+      };
+      int i = 0;
+      for (; i < first; ++i) step();
+      const int free_end = std::min(free_count, count);
+      for (; i < free_end; ++i) {
+        apply(index, miss);
+        if (i + 1 < count) step();
+      }
+      for (; i < count; ++i) {
+        apply(index, hit);
+        if (i + 1 < count) step();
+      }
+    } else {
+      int ddx = std::abs(x1 - x0), ddy = std::abs(y1 - y0);
+      const bool steep = ddy > ddx;
+      int major = x1 - x0 > 0 ? 1 : -1;
+      int minor = y1 - y0 > 0 ? w : -w;
+      if (steep) {
+        std::swap(ddx, ddy);
+        major = y1 - y0 > 0 ? w : -w;
+        minor = x1 - x0 > 0 ? 1 : -1;
+      }
+      int d = 2 * ddy - ddx;
+      const int end_index = y1 * w + x1;  // the last cell is the end cell, as BresenhamLine ends
+      const auto step = [&] {
+        const bool move_minor = d >= 0;
+        index += move_minor ? minor : 0;
+        d -= move_minor ? 2 * ddx : 0;
+        index += major;
+        d += 2 * ddy;
+      };
+      const auto cell = [&](int i) { return i == ddx ? end_index : index; };
+      int i = 0;
+      for (; i < first; ++i) step();
+      const int free_end = std::min(free_count, count);
+      for (; i < free_end; ++i) {
+        apply(cell(i), miss);
+        step();
+      }
+      for (; i < count; ++i) {
+        apply(cell(i), hit);
+        step();
+      }
+    }
+    cell_updates_ += updates;
+    return;
+  }
   const auto visit = [&](int ix, int iy, int i) {
     if (checked && (ix < 0 || iy < 0 || ix >= w || iy >= h)) return;
     if (hits_only && i < free_count) return;  // monotone in i: well predicted
@@ -184,14 +262,12 @@ void ScanInserter::UpdateCells(const Beam& beam, int count, int free_count, bool
       stamp[index] = id;
       delta = fresh ? delta : 0.0f;
       updates += fresh;
-      observed[index] |= static_cast<std::uint8_t>(fresh);
     } else {
       ++updates;
-      observed[index] = 1;
     }
-    float l = log_odds[index] + delta;
-    l = l < lo ? lo : (l > hi ? hi : l);
-    log_odds[index] = l;
+    const float old = log_odds[index];
+    const float l = (old == old ? old : 0.0f) + delta;
+    log_odds[index] = std::min(std::max(l, lo), hi);
   };
   if (options_.ray_walk == RayWalk::kExact) {
     int ix = x0;
