@@ -260,80 +260,69 @@ void RayCaster::CastFan(const Vec2& origin, double first_angle_rad, double incre
     for (int k = 0; k < n; ++k) test(k);
   };
 
-  Aabb reach;
-  reach.Extend(origin - Vec2::Constant(max_range_m));
-  reach.Extend(origin + Vec2::Constant(max_range_m));
-  int x0, y0, x1, y1;
-  CellRange(reach, x0, y0, x1, y1);
   const double max_range_squared = max_range_m * max_range_m;
-  for (int iy = y0; iy <= y1; ++iy) {
-    for (int ix = x0; ix <= x1; ++ix) {
-      const int cell = CellIndex(ix, iy);
-      for (std::uint32_t k = cell_begin_[cell], end = cell_begin_[cell + 1]; k < end; ++k) {
-        const std::uint32_t item = items_[k];
-        if (item & kCircleBit) {
-          const std::uint32_t index = item & ~kCircleBit;
-          if (scratch.seen_circle[index] == query) continue;
-          scratch.seen_circle[index] = query;
-          const Circle& c = circles_[index];
-          const double fx = ox - c.cx;
-          const double fy = oy - c.cy;
-          const double distance_squared = fx * fx + fy * fy;
-          const double radius = std::sqrt(c.radius_squared);
-          if (std::sqrt(distance_squared) - radius > max_range_m) continue;
-          // The same arithmetic as Cast, so both give identical ranges.
-          const auto test = [&](int beam) {
-            const double dx = dirs[beam].x();
-            const double dy = dirs[beam].y();
-            const double b = fx * dx + fy * dy;
-            const double cc = distance_squared - c.radius_squared;
-            const double disc = b * b - cc;
-            if (disc < 0.0) return;
-            const double root = std::sqrt(disc);
-            const double t = cc > 0.0 ? -b - root : -b + root;
-            if (t >= 0.0 && t < out[beam]) out[beam] = t;
-          };
-          if (distance_squared <= c.radius_squared) {
-            all_beams(test);  // inside or on the circle: every beam meets it
-          } else {
-            const double half = std::asin(radius / std::sqrt(distance_squared));
-            for_beams_in(std::atan2(-fy, -fx) - half, 2.0 * half, test);
-          }
-        } else {
-          if (scratch.seen_segment[item] == query) continue;
-          scratch.seen_segment[item] = query;
-          const Segment& s = segments_[item];
-          const Vec2 a(s.ax, s.ay);
-          const Vec2 b(s.ax + s.ex, s.ay + s.ey);
-          if (PointSegmentDistanceSquared(origin, a, b) > max_range_squared) continue;
-          const double ax = s.ax - ox;
-          const double ay = s.ay - oy;
-          const auto test = [&](int beam) {
-            const double dx = dirs[beam].x();
-            const double dy = dirs[beam].y();
-            const double denom = dx * s.ey - dy * s.ex;
-            if (denom == 0.0) return;
-            const double t = (ax * s.ey - ay * s.ex) / denom;
-            const double u = (ax * dy - ay * dx) / denom;
-            if (t >= 0.0 && u >= 0.0 && u <= 1.0 && t < out[beam]) out[beam] = t;
-          };
-          // The segment subtends the angle from its first endpoint (seen counter-clockwise) to
-          // the other, under pi. Seen edge-on from a point of its line, only a ray along the line
-          // could meet it (no hit, as in Cast), unless the origin lies on it (every beam: t = 0).
-          const Vec2 pa(ax, ay);
-          const Vec2 pb = b - origin;
-          const double cross = Cross(pa, pb);
-          if (cross == 0.0) {
-            if (pa.dot(pb) <= 0.0) all_beams(test);
-            continue;
-          }
-          const Vec2& first = cross > 0.0 ? pa : pb;
-          for_beams_in(std::atan2(first.y(), first.x()), std::atan2(std::abs(cross), pa.dot(pb)),
-                       test);
-        }
+  ForEachItemNear(origin, max_range_m, [&](std::uint32_t item) {
+    if (item & kCircleBit) {
+      const std::uint32_t index = item & ~kCircleBit;
+      if (scratch.seen_circle[index] == query) return false;
+      scratch.seen_circle[index] = query;
+      const Circle& c = circles_[index];
+      const double fx = ox - c.cx;
+      const double fy = oy - c.cy;
+      const double distance_squared = fx * fx + fy * fy;
+      const double radius = std::sqrt(c.radius_squared);
+      if (std::sqrt(distance_squared) - radius > max_range_m) return false;
+      // The same arithmetic as Cast, so both give identical ranges.
+      const auto test = [&](int beam) {
+        const double dx = dirs[beam].x();
+        const double dy = dirs[beam].y();
+        const double b = fx * dx + fy * dy;
+        const double cc = distance_squared - c.radius_squared;
+        const double disc = b * b - cc;
+        if (disc < 0.0) return;
+        const double root = std::sqrt(disc);
+        const double t = cc > 0.0 ? -b - root : -b + root;
+        if (t >= 0.0 && t < out[beam]) out[beam] = t;
+      };
+      if (distance_squared <= c.radius_squared) {
+        all_beams(test);  // inside or on the circle: every beam meets it
+      } else {
+        const double half = std::asin(radius / std::sqrt(distance_squared));
+        for_beams_in(std::atan2(-fy, -fx) - half, 2.0 * half, test);
       }
+    } else {
+      if (scratch.seen_segment[item] == query) return false;
+      scratch.seen_segment[item] = query;
+      const Segment& s = segments_[item];
+      const Vec2 a(s.ax, s.ay);
+      const Vec2 b(s.ax + s.ex, s.ay + s.ey);
+      if (PointSegmentDistanceSquared(origin, a, b) > max_range_squared) return false;
+      const double ax = s.ax - ox;
+      const double ay = s.ay - oy;
+      const auto test = [&](int beam) {
+        const double dx = dirs[beam].x();
+        const double dy = dirs[beam].y();
+        const double denom = dx * s.ey - dy * s.ex;
+        if (denom == 0.0) return;
+        const double t = (ax * s.ey - ay * s.ex) / denom;
+        const double u = (ax * dy - ay * dx) / denom;
+        if (t >= 0.0 && u >= 0.0 && u <= 1.0 && t < out[beam]) out[beam] = t;
+      };
+      // The segment subtends the angle from its first endpoint (seen counter-clockwise) to
+      // the other, under pi. Seen edge-on from a point of its line, only a ray along the line
+      // could meet it (no hit, as in Cast), unless the origin lies on it (every beam: t = 0).
+      const Vec2 pa(ax, ay);
+      const Vec2 pb = b - origin;
+      const double cross = Cross(pa, pb);
+      if (cross == 0.0) {
+        if (pa.dot(pb) <= 0.0) all_beams(test);
+        return false;
+      }
+      const Vec2& first = cross > 0.0 ? pa : pb;
+      for_beams_in(std::atan2(first.y(), first.x()), std::atan2(std::abs(cross), pa.dot(pb)), test);
     }
-  }
+    return false;
+  });
   for (int k = 0; k < n; ++k) {
     if (out[k] > max_range_m) out[k] = kInfinity;
   }
@@ -359,33 +348,19 @@ bool RayCaster::IsInsideSolid(const Vec2& point) const {
 }
 
 bool RayCaster::AnySolidNear(const Vec2& center, double radius_m) const {
-  Aabb box;
-  box.Extend(center - Vec2::Constant(radius_m));
-  box.Extend(center + Vec2::Constant(radius_m));
-  int x0, y0, x1, y1;
-  CellRange(box, x0, y0, x1, y1);
   const double radius_squared = radius_m * radius_m;
-  for (int iy = y0; iy <= y1; ++iy) {
-    for (int ix = x0; ix <= x1; ++ix) {
-      const int cell = CellIndex(ix, iy);
-      for (std::uint32_t k = cell_begin_[cell], end = cell_begin_[cell + 1]; k < end; ++k) {
-        const std::uint32_t item = items_[k];
-        if (item & kCircleBit) {
-          const Circle& c = circles_[item & ~kCircleBit];
-          const double reach = radius_m + std::sqrt(c.radius_squared);
-          if ((center - Vec2(c.cx, c.cy)).squaredNorm() <= reach * reach) return true;
-        } else {
-          const Segment& seg = segments_[item];
-          const Vec2 a(seg.ax, seg.ay);
-          if (PointSegmentDistanceSquared(center, a, a + Vec2(seg.ex, seg.ey)) <= radius_squared) {
-            return true;
-          }
-        }
-      }
+  const bool near = ForEachItemNear(center, radius_m, [&](std::uint32_t item) {
+    if (item & kCircleBit) {
+      const Circle& c = circles_[item & ~kCircleBit];
+      const double reach = radius_m + std::sqrt(c.radius_squared);
+      return (center - Vec2(c.cx, c.cy)).squaredNorm() <= reach * reach;
     }
-  }
+    const Segment& seg = segments_[item];
+    const Vec2 a(seg.ax, seg.ay);
+    return PointSegmentDistanceSquared(center, a, a + Vec2(seg.ex, seg.ey)) <= radius_squared;
+  });
   // Off the grid there is nothing; a robot inside a solid is near it too.
-  return IsInsideSolid(center);
+  return near || IsInsideSolid(center);
 }
 
 double CastBruteForce(const WorldGeometry& geometry, const Vec2& origin, const Vec2& dir,

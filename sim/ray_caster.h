@@ -75,6 +75,26 @@ class RayCaster {
   // The cells [x0, x1] x [y0, y1] that 'box' overlaps, grown by one cell each way against
   // rounding and clamped to the grid.
   void CellRange(const Aabb& box, int& x0, int& y0, int& x1, int& y1) const;
+  // Calls visit(item) for every grid item of the cells within 'radius_m' (Chebyshev) of
+  // 'center' (an item in several cells is visited once per cell); stops when visit returns true.
+  // Returns whether it stopped.
+  template <typename Visit>
+  bool ForEachItemNear(const Vec2& center, double radius_m, const Visit& visit) const {
+    Aabb box;
+    box.Extend(center - Vec2::Constant(radius_m));
+    box.Extend(center + Vec2::Constant(radius_m));
+    int x0, y0, x1, y1;
+    CellRange(box, x0, y0, x1, y1);
+    for (int iy = y0; iy <= y1; ++iy) {
+      for (int ix = x0; ix <= x1; ++ix) {
+        const int cell = CellIndex(ix, iy);
+        for (std::uint32_t k = cell_begin_[cell], end = cell_begin_[cell + 1]; k < end; ++k) {
+          if (visit(items_[k])) return true;
+        }
+      }
+    }
+    return false;
+  }
 
   std::vector<Segment> segments_;
   std::vector<Circle> circles_;
