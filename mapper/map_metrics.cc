@@ -29,11 +29,23 @@ double Ratio(std::int64_t a, std::int64_t b) { return b > 0 ? static_cast<double
 
 }  // namespace
 
-MapMetrics CompareMaps(const OccupancyValues& estimate, const OccupancyValues& truth) {
-  if (estimate.width != truth.width || estimate.height != truth.height ||
-      estimate.resolution_m != truth.resolution_m || !(estimate.origin == truth.origin)) {
+MapMetrics CompareMaps(const OccupancyValues& estimate, const OccupancyValues& full_truth,
+                       const std::vector<std::uint8_t>* observable) {
+  if (estimate.width != full_truth.width || estimate.height != full_truth.height ||
+      estimate.resolution_m != full_truth.resolution_m || !(estimate.origin == full_truth.origin)) {
     throw std::invalid_argument("the estimate and the truth must share one grid");
   }
+  OccupancyValues restricted;
+  if (observable != nullptr) {
+    if (observable->size() != full_truth.data.size()) {
+      throw std::invalid_argument("the observable mask must cover the grid");
+    }
+    restricted = full_truth;
+    for (std::size_t i = 0; i < restricted.data.size(); ++i) {
+      if (!(*observable)[i]) restricted.data[i] = OccupancyValues::kUnknown;
+    }
+  }
+  const OccupancyValues& truth = observable != nullptr ? restricted : full_truth;
   const int w = truth.width;
   const int h = truth.height;
   const auto index = [w](int x, int y) { return static_cast<std::size_t>(y) * w + x; };
@@ -53,7 +65,7 @@ MapMetrics CompareMaps(const OccupancyValues& estimate, const OccupancyValues& t
   std::vector<std::uint8_t> surface(static_cast<std::size_t>(w) * h, 0);
   std::vector<std::uint8_t> estimated(surface.size(), 0);
   MapMetrics m;
-  std::int64_t observable = 0, covered = 0;
+  std::int64_t observable_cells = 0, covered = 0;
   std::int64_t precise = 0, precise_tol1 = 0, recalled = 0, recalled_tol1 = 0;
   std::int64_t called_free = 0, called_free_right = 0;
   for (int y = 0; y < h; ++y) {
@@ -64,7 +76,7 @@ MapMetrics CompareMaps(const OccupancyValues& estimate, const OccupancyValues& t
       surface[index(x, y)] = is_surface;
       estimated[index(x, y)] = Occupied(e);
       if (Free(t) || is_surface) {
-        ++observable;
+        ++observable_cells;
         covered += Occupied(e) || Free(e);
       }
       if (Occupied(e)) {
@@ -83,7 +95,7 @@ MapMetrics CompareMaps(const OccupancyValues& estimate, const OccupancyValues& t
       }
     }
   }
-  m.coverage = Ratio(covered, observable);
+  m.coverage = Ratio(covered, observable_cells);
   m.occupied =
       Scores(Ratio(precise, m.estimate_occupied_cells), Ratio(recalled, m.truth_surface_cells));
   m.occupied_tol1 = Scores(Ratio(precise_tol1, m.estimate_occupied_cells),

@@ -40,9 +40,12 @@ struct MapMetrics {
   std::int64_t truth_surface_cells = 0;
 };
 
-// Returns the metrics of 'estimate' against 'truth'. Throws std::invalid_argument unless both
-// share width, height, resolution and origin.
-MapMetrics CompareMaps(const OccupancyValues& estimate, const OccupancyValues& truth);
+// Returns the metrics of 'estimate' against 'truth'. With 'observable' (one flag per cell), truth
+// cells outside it count as never observable (outside): a robot that explored one room is not
+// scored on the others. Throws std::invalid_argument unless both share width, height, resolution
+// and origin (and 'observable' their size).
+MapMetrics CompareMaps(const OccupancyValues& estimate, const OccupancyValues& truth,
+                       const std::vector<std::uint8_t>* observable = nullptr);
 
 struct StampedPose {
   double stamp_s = 0.0;

@@ -40,6 +40,7 @@ odolab_test(tools_tests
   tools/cli_test.cc
   tools/controllers_test.cc
   tools/drive_test.cc
+  tools/map_command_test.cc
   tools/mapping_run_test.cc
   tools/replay_test.cc
   tools/run_setup_test.cc

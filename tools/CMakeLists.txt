@@ -14,6 +14,7 @@ add_library(odolab_tools
   demo.cc
   drive.cc
   drive_script.cc
+  map_command.cc
   mapping_run.cc
   scene.cc
   render/raster_image.cc
@@ -23,6 +24,7 @@ add_library(odolab_tools
   run_loop.cc
   run_setup.cc
   scan_json.cc
+  scenario.cc
   sweep.cc
 )
 target_compile_definitions(odolab_tools PRIVATE ODOLAB_WORLDS_DIR="${ODOLAB_WORLDS_DIR}")

@@ -8,7 +8,9 @@
 #include "mapper/odometry.h"
 #include "mapper/scan_inserter.h"
 #include "sim/ground_truth_raster.h"
+#include "sim/rng.h"
 #include "sim/simulator.h"
+#include "tools/control/waypoint_follower.h"
 #include "tools/drive_script.h"
 #include "tools/run_loop.h"
 
@@ -42,7 +44,16 @@ MappingRunResult RunMapping(const MappingRunOptions& options) {
   } catch (const std::invalid_argument& e) {
     throw mapper::InputError("preset", 0, "", e.what());
   }
-  std::unique_ptr<Controller> controller = LoadDriveScript(options.script);
+  std::unique_ptr<Controller> controller;
+  if (!options.script.empty()) {
+    controller = LoadDriveScript(options.script);
+  } else {
+    WaypointFollowerOptions follow;
+    follow.waypoints = options.path;
+    follow.speed_mps = options.speed_mps;
+    follow.steer_by = options.steer_by;
+    controller = std::make_unique<WaypointFollower>(follow);
+  }
   sim::Simulator sim(setup.world, setup.robot, {}, setup.seed);
   mapper::Odometry odometry(NominalOdometry(setup.robot, mapper::Integration::kMidpoint),
                             sim.pose());
@@ -66,6 +77,14 @@ MappingRunResult RunMapping(const MappingRunOptions& options) {
                                     inserter_options.max_log_odds);
   mapper::OccupancyGrid by_truth = by_odometry;
   mapper::ScanInserter odometry_inserter(inserter_options), truth_inserter(inserter_options);
+  // The observable area: exact (noise-free) scans from the true poses, no-returns clearing.
+  mapper::OccupancyGrid seen = by_odometry;
+  mapper::ScanInserter seen_inserter(mapper::ScanInserterOptions::Default());
+  sim::LidarSpec exact_spec = setup.robot.lidar;
+  exact_spec.noise = sim::RangeNoise::kNone;
+  exact_spec.no_return = sim::NoReturn::kInfinity;
+  const sim::Lidar exact(exact_spec, sim.caster());
+  sim::Rng unused(0, "unused");
 
   // Scans are inserted when they complete, with the poses at their first and last beams.
   const sim::Lidar& lidar = sim.lidar();
@@ -86,14 +105,21 @@ MappingRunResult RunMapping(const MappingRunOptions& options) {
       const mapper::Pose2 last = lidar.SensorPose(PoseAt(*path, end));
       inserter->Insert(scan, first, *grid, options.deskew ? &last : nullptr);
     }
+    const mapper::Pose2 true_start = PoseAt(result.truth_path, start);
+    seen_inserter.Insert(exact.Scan(true_start, start, unused), exact.SensorPose(true_start), seen);
     ++result.scans;
   };
   const RunResult run = RunController(sim, *controller, odometry, sinks, 3600.0);
   result.duration_s = run.duration_s;
   result.map_odometry = by_odometry.ToValues();
   result.map_truth = by_truth.ToValues();
-  result.metrics_odometry = mapper::CompareMaps(result.map_odometry, result.truth);
-  result.metrics_truth = mapper::CompareMaps(result.map_truth, result.truth);
+  result.observable.resize(result.truth.data.size());
+  for (std::size_t i = 0; i < result.observable.size(); ++i) {
+    result.observable[i] = seen.observed(static_cast<int>(i));
+  }
+  result.metrics_odometry =
+      mapper::CompareMaps(result.map_odometry, result.truth, &result.observable);
+  result.metrics_truth = mapper::CompareMaps(result.map_truth, result.truth, &result.observable);
   result.trajectory = mapper::CompareTrajectories(result.odometry_path, result.truth_path);
   return result;
 }

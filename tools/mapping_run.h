@@ -1,6 +1,7 @@
 // A mapping run: drive a script in a world and build occupancy maps from the LiDAR, one with the
 // scans placed at the robot's wheel-odometry poses (as the lab does) and one at the true poses,
-// both scored against the world's ground-truth raster on the same grid.
+// both scored against the world's ground-truth raster on the same grid, over the cells that a
+// noise-free LiDAR could have seen from the true poses (the observable area).
 #ifndef ODOLAB_TOOLS_MAPPING_RUN_H_
 #define ODOLAB_TOOLS_MAPPING_RUN_H_
 
@@ -10,6 +11,8 @@
 
 #include "mapper/map_metrics.h"
 #include "mapper/occupancy_values.h"
+#include "sim/geometry.h"
+#include "tools/control/controller.h"
 #include "tools/run_setup.h"
 
 namespace odolab::tools {
@@ -17,7 +20,10 @@ namespace odolab::tools {
 struct MappingRunOptions {
   std::string world = "turtlebot3_world";
   std::string robot = "waffle_pi";
-  std::string script;              // a drive script (see README "Drive scripts")
+  std::string script;           // a drive script (see README "Drive scripts"), or else:
+  std::vector<sim::Vec2> path;  // waypoints (world frame), followed at speed_mps
+  double speed_mps = 0.2;
+  PoseSource steer_by = PoseSource::kOdometry;
   std::string preset = "default";  // mapper preset
   double resolution_m = 0.05;
   bool deskew = true;  // place each beam at its own (interpolated) pose
@@ -29,6 +35,7 @@ struct MappingRunResult {
   mapper::OccupancyValues truth;         // 100 occupied, 0 free, -1 outside
   mapper::OccupancyValues map_odometry;  // scans at the odometry poses
   mapper::OccupancyValues map_truth;     // scans at the true poses
+  std::vector<std::uint8_t> observable;  // cells an ideal LiDAR saw from the true poses
   mapper::MapMetrics metrics_odometry;
   mapper::MapMetrics metrics_truth;
   mapper::TrajectoryError trajectory;  // odometry against truth

@@ -25,3 +25,10 @@ tmp=$(mktemp -d)
 $odolab demo --out "$tmp"
 for f in truth map_truth_poses map_odometry map_odometry_slippery; do cp "$tmp/$f.png" $out/demo_$f.png; done
 rm -rf "$tmp"
+tmp=$(mktemp -d)
+$odolab map --scenario tour --out "$tmp/tour" --pose-source both
+$odolab map --scenario slippery --out "$tmp/slippery"
+cp "$tmp/tour/compare.png" $out/tour_compare.png
+cp "$tmp/tour/trajectory.png" $out/tour_trajectory.png
+cp "$tmp/slippery/compare.png" $out/slippery_compare.png
+rm -rf "$tmp"

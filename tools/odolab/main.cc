@@ -18,6 +18,7 @@
 #include "tools/calibrate.h"
 #include "tools/demo.h"
 #include "tools/drive.h"
+#include "tools/map_command.h"
 #include "tools/render/raster_image.h"
 #include "tools/render/top_down.h"
 #include "tools/replay.h"
@@ -252,6 +253,20 @@ int main(int argc, char** argv) {
   merge_cmd->add_option("--out", merge_out, "output folder")->required();
   merge_cmd->add_option("parts", merge_parts, "the shards' output folders")->required();
 
+  odolab::tools::MapCommandOptions map_options;
+  std::vector<std::string> map_set;
+  std::uint64_t map_seed = 0;
+  CLI::App* map_cmd =
+      app.add_subcommand("map", "a scenario's mapping run: maps, pictures, metrics");
+  map_cmd->add_option("--scenario", map_options.scenario, "scenario name or .yaml path")
+      ->required();
+  map_cmd->add_option("--out", map_options.out_dir, "output folder")->required();
+  map_cmd->add_option("--set", map_set, "override KEY=VALUE (after the scenario's own)");
+  CLI::Option* map_seed_option =
+      map_cmd->add_option("--seed", map_seed, "run seed (default: the scenario's)");
+  map_cmd->add_option("--pose-source", map_options.pose_source, "odometry, truth or both")
+      ->check(CLI::IsMember({"odometry", "truth", "both"}));
+
   odolab::tools::ReplayOptions replay;
   CLI::App* replay_cmd = app.add_subcommand("replay", "map a real laser log (CARMEN)");
   replay_cmd->add_option("--log", replay.log, "CARMEN log (FLASER, RLASER, ROBOTLASER1, ODOM)")
@@ -334,6 +349,12 @@ int main(int argc, char** argv) {
                                                      : odolab::tools::StopBy::kOdometry;
       calibrate.separation.variation = calibrate.radius.variation;
       odolab::tools::RunCalibrate(calibrate, std::cout, std::cerr);
+      return 0;
+    }
+    if (*map_cmd) {
+      map_options.overrides = ParseOverrides(map_set);
+      if (map_seed_option->count() > 0) map_options.seed = map_seed;
+      odolab::tools::RunMapCommand(map_options, std::cerr);
       return 0;
     }
     if (*merge_cmd) {

@@ -1,0 +1,91 @@
+// Tests for tools/map_command.h and tools/scenario.h: `odolab map` on the shipped scenarios.
+#include "tools/map_command.h"
+
+#include <gtest/gtest.h>
+
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+
+#include "mapper/input_error.h"
+#include "tests/temp_files.h"
+#include "tools/scenario.h"
+
+namespace odolab::tools {
+namespace {
+
+nlohmann::json Map(const std::string& scenario, const std::filesystem::path& out,
+                   const std::string& source = "both") {
+  MapCommandOptions options;
+  options.scenario = scenario;
+  options.out_dir = out.string();
+  options.pose_source = source;
+  std::ostringstream log;
+  return RunMapCommand(options, log);
+}
+
+TEST(MapCommandTest, TheDefaultToursMapTheWorldWithTruePoses) {
+  const auto dir = odolab::testing::FreshDir();
+  for (const char* scenario : {"tour", "house"}) {
+    const nlohmann::json m = Map(scenario, dir / scenario);
+    EXPECT_GE(m["truth_poses"]["occupied_tol1"]["f1"].get<double>(), 0.9) << scenario;
+    EXPECT_GE(m["truth_poses"]["coverage"].get<double>(), 0.9) << scenario;
+    for (const char* key : {"occupied", "occupied_tol1"}) {
+      for (const char* score : {"precision", "recall", "f1", "iou"}) {
+        EXPECT_TRUE(m[key].contains(score)) << key << "." << score;
+      }
+    }
+    for (const char* key : {"coverage", "free_accuracy", "chamfer_m"}) EXPECT_TRUE(m.contains(key));
+    EXPECT_TRUE(m["trajectory"].contains("ate_rmse_m"));
+    EXPECT_TRUE(m["trajectory"].contains("final_position_error_m"));
+    for (const char* image :
+         {"map.png", "map.pgm", "map_truth.png", "truth.png", "compare.png", "trajectory.png"}) {
+      EXPECT_FALSE(cv::imread((dir / scenario / image).string(), cv::IMREAD_UNCHANGED).empty())
+          << scenario << " " << image;
+    }
+  }
+}
+
+// With odometry on mu 0.1 the map is measurably worse: F1 (1 cell) drops by over 0.5, the
+// odometry is off by over a metre RMS (the robot slides where its wheels say it rolls).
+TEST(MapCommandTest, TheSlipperyFloorMakesTheOdometryMapWorse) {
+  const auto dir = odolab::testing::FreshDir();
+  const nlohmann::json tile = Map("tour", dir / "tile", "odometry");
+  const nlohmann::json slippery = Map("slippery", dir / "slippery", "odometry");
+  EXPECT_LT(slippery["occupied_tol1"]["f1"].get<double>(),
+            tile["occupied_tol1"]["f1"].get<double>() - 0.5);
+  EXPECT_GT(slippery["trajectory"]["ate_rmse_m"].get<double>(), 1.0);
+}
+
+TEST(MapCommandTest, ARepeatedRunGivesIdenticalMetrics) {
+  const auto dir = odolab::testing::FreshDir();
+  const nlohmann::json a = Map("unequal_wheels", dir / "a");
+  const nlohmann::json b = Map("unequal_wheels", dir / "b");
+  EXPECT_EQ(a.dump(), b.dump());
+  EXPECT_GT(a["trajectory"]["ate_rmse_m"].get<double>(), 0.05);  // the odometry turns wrongly
+}
+
+TEST(MapCommandTest, BadScenariosNameTheKey) {
+  const auto dir = odolab::testing::FreshDir();
+  const std::string path = odolab::testing::WriteFile(
+      dir / "s.yaml", "world: turtlebot3_world\npath: [[0, 0]]\nmapper: {preset: octomap}\n");
+  try {
+    LoadScenario(path);
+    ADD_FAILURE();
+  } catch (const mapper::InputError& e) {
+    EXPECT_EQ(e.line(), 3);
+    EXPECT_EQ(e.key(), "mapper.preset");
+  }
+  const std::string set = odolab::testing::WriteFile(
+      dir / "t.yaml", "world: turtlebot3_world\npath: [[0, 0]]\nset: {floor.muu: 0.1}\n");
+  try {
+    LoadScenario(set);
+    ADD_FAILURE();
+  } catch (const mapper::InputError& e) {
+    EXPECT_EQ(e.line(), 3);
+    EXPECT_EQ(e.key(), "set.floor.muu");
+  }
+  EXPECT_THROW(LoadScenario("no_such_scenario"), mapper::InputError);
+}
+
+}  // namespace
+}  // namespace odolab::tools

@@ -1,0 +1,171 @@
+#include "tools/map_command.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "mapper/input_error.h"
+#include "mapper/map_io.h"
+#include "tools/atomic_file.h"
+#include "tools/scenario.h"
+
+namespace odolab::tools {
+namespace {
+
+// Pictures are scaled up by a whole factor so that small grids stay readable.
+int Scale(const mapper::OccupancyValues& map) { return std::max(1, 900 / std::max(map.width, 1)); }
+
+cv::Mat Grey(const mapper::OccupancyValues& map) {
+  std::vector<std::uint8_t> pixels = mapper::MapPicture(map);
+  return cv::Mat(map.height, map.width, CV_8UC1, pixels.data()).clone();
+}
+
+cv::Point ToPixel(const mapper::OccupancyValues& map, double x, double y, int scale) {
+  const double gx = (x - map.origin.x_m) / map.resolution_m;
+  const double gy = (y - map.origin.y_m) / map.resolution_m;
+  return {static_cast<int>(std::lround(gx * scale)),
+          static_cast<int>(std::lround((map.height - gy) * scale))};
+}
+
+void Legend(cv::Mat& image, const std::vector<std::pair<cv::Scalar, std::string>>& entries, int y) {
+  int x = 10;
+  for (const auto& [colour, text] : entries) {
+    cv::rectangle(image, {x, y - 12}, {x + 14, y + 2}, colour, cv::FILLED);
+    cv::rectangle(image, {x, y - 12}, {x + 14, y + 2}, cv::Scalar(80, 80, 80), 1);
+    cv::putText(image, text, {x + 20, y}, cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(30, 30, 30), 1,
+                cv::LINE_AA);
+    x += 30 + 8 * static_cast<int>(text.size());
+  }
+}
+
+void ScaleBar(cv::Mat& image, double pixels_per_m, int y) {
+  const int length = static_cast<int>(std::lround(pixels_per_m));
+  cv::line(image, {image.cols - length - 15, y}, {image.cols - 15, y}, cv::Scalar(30, 30, 30), 3);
+  cv::putText(image, "1 m", {image.cols - length / 2 - 28, y - 8}, cv::FONT_HERSHEY_SIMPLEX, 0.45,
+              cv::Scalar(30, 30, 30), 1, cv::LINE_AA);
+}
+
+// Agreement of the estimate with the truth, cell by cell (classes as in the metrics).
+cv::Mat Compare(const mapper::OccupancyValues& estimate, const mapper::OccupancyValues& truth) {
+  const cv::Scalar both(0, 0, 0), missed(40, 40, 220), extra(220, 120, 30), free(255, 255, 255),
+      unknown(200, 200, 200), outside(150, 150, 150);
+  const int s = Scale(truth);
+  cv::Mat image(truth.height * s + 40, truth.width * s, CV_8UC3, cv::Scalar(255, 255, 255));
+  const auto occupied = [](std::int8_t v) { return v >= 65 && v <= 100; };
+  const auto is_free = [](std::int8_t v) { return v >= 0 && v <= 20; };
+  for (int iy = 0; iy < truth.height; ++iy) {
+    for (int ix = 0; ix < truth.width; ++ix) {
+      const std::int8_t t = truth.at(ix, iy), e = estimate.at(ix, iy);
+      bool surface = false;
+      for (int dy = -1; dy <= 1 && occupied(t) && !surface; ++dy) {
+        for (int dx = -1; dx <= 1 && !surface; ++dx) {
+          const int nx = ix + dx, ny = iy + dy;
+          surface = nx >= 0 && ny >= 0 && nx < truth.width && ny < truth.height &&
+                    is_free(truth.at(nx, ny));
+        }
+      }
+      cv::Scalar colour = t < 0 ? outside : unknown;
+      if (occupied(e)) {
+        colour = occupied(t) ? both : extra;
+      } else if (surface) {
+        colour = missed;
+      } else if (is_free(e)) {
+        colour = free;
+      }
+      const int row = truth.height - 1 - iy;
+      cv::rectangle(image, {ix * s, row * s}, {ix * s + s - 1, row * s + s - 1}, colour,
+                    cv::FILLED);
+    }
+  }
+  Legend(image,
+         {{both, "occupied in both"},
+          {missed, "missed wall"},
+          {extra, "false occupied"},
+          {free, "free"},
+          {unknown, "unknown"}},
+         truth.height * s + 26);
+  return image;
+}
+
+cv::Mat Trajectory(const mapper::OccupancyValues& truth, const MappingRunResult& run) {
+  const int s = Scale(truth);
+  cv::Mat grey;
+  cv::resize(Grey(truth), grey, {truth.width * s, truth.height * s}, 0, 0, cv::INTER_NEAREST);
+  cv::Mat image(grey.rows + 40, grey.cols, CV_8UC3, cv::Scalar(255, 255, 255));
+  cv::cvtColor(grey, image(cv::Rect(0, 0, grey.cols, grey.rows)), cv::COLOR_GRAY2BGR);
+  const auto draw = [&](const std::vector<mapper::StampedPose>& path, const cv::Scalar& colour) {
+    for (std::size_t i = 1; i < path.size(); ++i) {
+      cv::line(image, ToPixel(truth, path[i - 1].pose.x_m, path[i - 1].pose.y_m, s),
+               ToPixel(truth, path[i].pose.x_m, path[i].pose.y_m, s), colour, 2, cv::LINE_AA);
+    }
+  };
+  draw(run.truth_path, cv::Scalar(60, 160, 40));
+  draw(run.odometry_path, cv::Scalar(40, 40, 220));
+  Legend(image, {{cv::Scalar(60, 160, 40), "true path"}, {cv::Scalar(40, 40, 220), "odometry"}},
+         grey.rows + 26);
+  ScaleBar(image, s / truth.resolution_m, grey.rows + 22);
+  return image;
+}
+
+nlohmann::json MetricsJson(const mapper::MapMetrics& m) {
+  const auto scores = [](const mapper::OccupiedScores& s) {
+    return nlohmann::json{
+        {"precision", s.precision}, {"recall", s.recall}, {"f1", s.f1}, {"iou", s.iou}};
+  };
+  return {{"occupied", scores(m.occupied)},
+          {"occupied_tol1", scores(m.occupied_tol1)},
+          {"coverage", m.coverage},
+          {"free_accuracy", m.free_accuracy},
+          {"chamfer_m", m.chamfer_m}};
+}
+
+void WriteMap(const std::filesystem::path& out, const std::string& stem,
+              const mapper::OccupancyValues& map) {
+  WriteFileAtomically((out / (stem + ".pgm")).string(), mapper::EncodeMapServerPgm(map));
+  WriteFileAtomically((out / (stem + ".yaml")).string(), mapper::MapServerYaml(map, stem + ".pgm"));
+  WriteImageAtomically((out / (stem + ".png")).string(), Grey(map));
+}
+
+}  // namespace
+
+nlohmann::json RunMapCommand(const MapCommandOptions& options, std::ostream& log) {
+  Scenario scenario = LoadScenario(options.scenario);
+  for (const Override& o : options.overrides) scenario.run.overrides.push_back(o);
+  if (options.seed) scenario.run.seed = *options.seed;
+  const std::string source =
+      options.pose_source.empty() ? scenario.pose_source : options.pose_source;
+  if (source != "odometry" && source != "truth" && source != "both") {
+    throw mapper::InputError("--pose-source", 0, "", "must be odometry, truth or both");
+  }
+  log << "mapping " << scenario.source << " (" << scenario.run.preset << " preset, "
+      << scenario.run.resolution_m << " m cells)\n";
+  const MappingRunResult run = RunMapping(scenario.run);
+
+  std::filesystem::create_directories(options.out_dir);
+  const std::filesystem::path out(options.out_dir);
+  const bool truth_only = source == "truth";
+  const mapper::OccupancyValues& map = truth_only ? run.map_truth : run.map_odometry;
+  WriteMap(out, "map", map);
+  if (source == "both") WriteMap(out, "map_truth", run.map_truth);
+  WriteImageAtomically((out / "truth.png").string(), Grey(run.truth));
+  WriteImageAtomically((out / "compare.png").string(), Compare(map, run.truth));
+  WriteImageAtomically((out / "trajectory.png").string(), Trajectory(run.truth, run));
+  nlohmann::json metrics = MetricsJson(truth_only ? run.metrics_truth : run.metrics_odometry);
+  metrics["pose_source"] = truth_only ? "truth" : "odometry";
+  metrics["trajectory"] = {{"ate_rmse_m", run.trajectory.ate_rmse_m},
+                           {"final_position_error_m", run.trajectory.final_position_error_m}};
+  metrics["scans"] = run.scans;
+  metrics["duration_s"] = run.duration_s;
+  metrics["scenario"] = scenario.source;
+  if (source == "both") metrics["truth_poses"] = MetricsJson(run.metrics_truth);
+  WriteFileAtomically((out / "metrics.json").string(), metrics.dump(2) + "\n");
+  log << "mapped " << run.scans << " scans over " << run.duration_s << " s: occupied F1 (1 cell) "
+      << metrics["occupied_tol1"]["f1"].get<double>() << ", odometry ATE "
+      << run.trajectory.ate_rmse_m << " m\nwrote " << out.string()
+      << "/{map.pgm,map.yaml,map.png,truth.png,compare.png,trajectory.png,metrics.json}\n";
+  return metrics;
+}
+
+}  // namespace odolab::tools

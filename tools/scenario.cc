@@ -1,0 +1,104 @@
+#include "tools/scenario.h"
+
+#include <filesystem>
+#include <map>
+
+#include "mapper/input_error.h"
+#include "mapper/yaml_reader.h"
+#include "tools/resolve.h"
+
+namespace odolab::tools {
+
+Scenario LoadScenario(const std::string& name_or_path) {
+  std::string path = name_or_path;
+  const bool is_path = path.find('/') != std::string::npos ||
+                       (path.size() > 5 && path.substr(path.size() - 5) == ".yaml");
+  if (!is_path) path = WorldsDir() + "/scenarios/" + name_or_path + ".yaml";
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    throw mapper::InputError("--scenario", 0, "",
+                             "no scenario '" + name_or_path + "' (" + path + ")");
+  }
+  const mapper::YamlValue root = mapper::YamlValue::LoadFile(path);
+  root.RequireMap({"world", "robot", "seed", "path", "script", "controller", "mapper", "set"});
+  Scenario scenario;
+  scenario.source = path;
+  MappingRunOptions& run = scenario.run;
+  run.world = root["world"].String();
+  if (root.Has("robot")) run.robot = root["robot"].String();
+  if (root.Has("seed")) {
+    const std::int64_t seed = root["seed"].Int();
+    if (seed < 0) root["seed"].Fail("must be >= 0");
+    run.seed = static_cast<std::uint64_t>(seed);
+  }
+  if (root.Has("path") == root.Has("script")) {
+    root.Fail("give exactly one of 'path' (waypoints) and 'script' (a drive script)");
+  }
+  if (root.Has("path")) {
+    for (const mapper::YamlValue& p : root["path"].Elements()) run.path.push_back(p.Point2());
+    if (run.path.empty()) root["path"].Fail("needs at least one waypoint");
+  } else {
+    std::filesystem::path script = root["script"].String();
+    if (script.is_relative()) script = std::filesystem::path(path).parent_path() / script;
+    run.script = script.string();
+  }
+  if (root.Has("controller")) {
+    const mapper::YamlValue c = root["controller"];
+    c.RequireMap({"speed_mps", "steer_by"});
+    if (c.Has("speed_mps")) run.speed_mps = c["speed_mps"].Positive();
+    if (c.Has("steer_by")) {
+      const std::string by = c["steer_by"].String();
+      if (by != "odometry" && by != "truth") c["steer_by"].Fail("must be odometry or truth");
+      run.steer_by = by == "truth" ? PoseSource::kTruth : PoseSource::kOdometry;
+    }
+  }
+  if (root.Has("mapper")) {
+    const mapper::YamlValue m = root["mapper"];
+    m.RequireMap({"preset", "pose_source", "resolution"});
+    if (m.Has("preset")) {
+      run.preset = m["preset"].String();
+      if (run.preset != "default" && run.preset != "lab")
+        m["preset"].Fail("must be default or lab");
+    }
+    if (m.Has("pose_source")) {
+      scenario.pose_source = m["pose_source"].String();
+      if (scenario.pose_source != "odometry" && scenario.pose_source != "truth") {
+        m["pose_source"].Fail("must be odometry or truth");
+      }
+    }
+    run.resolution_m = run.preset == "lab" ? 0.01 : 0.05;  // the lab's CELL_SIZE; OctoMap-like 5 cm
+    if (m.Has("resolution")) run.resolution_m = m["resolution"].Positive();
+  }
+  std::map<std::string, int> set_lines;
+  if (root.Has("set")) {
+    const mapper::YamlValue set = root["set"];
+    if (!set.IsMap()) set.Fail("expected a mapping of override keys to values");
+    for (const auto& item : set.node()) {
+      const std::string key = item.first.as<std::string>();
+      const std::string value = item.second.as<std::string>();
+      set_lines[key] = item.first.Mark().line + 1;
+      try {
+        run.overrides.push_back(ParseOverride(key + "=" + value));
+      } catch (const mapper::InputError& e) {
+        throw mapper::InputError(path, set_lines[key], "set." + key, e.message());
+      }
+    }
+  }
+  // Load the world and robot once now, so that a bad name or value in 'set' is reported here,
+  // against this file's line.
+  try {
+    LoadRunSetup(run.world, run.robot, run.overrides, run.seed);
+  } catch (const mapper::InputError& e) {
+    if (e.file() == "--set" && set_lines.contains(e.key())) {
+      throw mapper::InputError(path, set_lines[e.key()], "set." + e.key(), e.message());
+    }
+    if (e.file() == "--world" || e.file() == "--robot") {
+      const char* key = e.file() == "--world" ? "world" : "robot";
+      throw mapper::InputError(path, root[key].line(), key, e.message());
+    }
+    throw;
+  }
+  return scenario;
+}
+
+}  // namespace odolab::tools
