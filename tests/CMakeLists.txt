@@ -5,7 +5,8 @@ set(ODOLAB_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "the shared/ 
 
 function(odolab_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE odolab_tools GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE odolab_tools opencv::imgproc opencv::imgcodecs opencv::videoio
+    GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     ODOLAB_TEST_WORLDS_DIR="${ODOLAB_WORLDS_DIR}"
     ODOLAB_TEST_SHARED_DIR="${ODOLAB_SHARED_DIR}"

@@ -31,7 +31,7 @@ target_compile_definitions(odolab_tools PRIVATE ODOLAB_WORLDS_DIR="${ODOLAB_WORL
 find_package(Threads REQUIRED)
 target_link_libraries(odolab_tools
   PUBLIC odolab_sim odolab_mapper opencv::core nlohmann_json::nlohmann_json Threads::Threads
-  PRIVATE opencv::imgproc opencv::imgcodecs)
+  PRIVATE opencv::imgproc opencv::imgcodecs opencv::videoio)
 
 add_executable(odolab odolab/main.cc)
 target_link_libraries(odolab PRIVATE odolab_tools CLI11::CLI11)

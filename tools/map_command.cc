@@ -139,6 +139,10 @@ nlohmann::json RunMapCommand(const MapCommandOptions& options, std::ostream& log
   if (source != "odometry" && source != "truth" && source != "both") {
     throw mapper::InputError("--pose-source", 0, "", "must be odometry, truth or both");
   }
+  std::filesystem::create_directories(options.out_dir);
+  if (options.video) {
+    scenario.run.video_path = (std::filesystem::path(options.out_dir) / "map.mp4").string();
+  }
   log << "mapping " << scenario.source << " (" << scenario.run.preset << " preset, "
       << scenario.run.resolution_m << " m cells)\n";
   const MappingRunResult run = RunMapping(scenario.run);
@@ -164,7 +168,8 @@ nlohmann::json RunMapCommand(const MapCommandOptions& options, std::ostream& log
   log << "mapped " << run.scans << " scans over " << run.duration_s << " s: occupied F1 (1 cell) "
       << metrics["occupied_tol1"]["f1"].get<double>() << ", odometry ATE "
       << run.trajectory.ate_rmse_m << " m\nwrote " << out.string()
-      << "/{map.pgm,map.yaml,map.png,truth.png,compare.png,trajectory.png,metrics.json}\n";
+      << "/{map.pgm,map.yaml,map.png,truth.png,compare.png,trajectory.png,metrics.json"
+      << (options.video ? ",map.mp4}\n" : "}\n");
   return metrics;
 }
 

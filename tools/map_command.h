@@ -19,6 +19,7 @@ struct MapCommandOptions {
   std::vector<Override> overrides;  // after the scenario's own 'set'
   std::optional<std::uint64_t> seed;
   std::string pose_source;  // odometry | truth | both; empty: the scenario's
+  bool video = false;       // DIR/map.mp4: the odometry map growing
 };
 
 // Writes DIR/map.pgm + map.yaml + map.png (the map at the chosen poses; with "both" also

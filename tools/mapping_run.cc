@@ -1,9 +1,14 @@
 #include "tools/mapping_run.h"
 
 #include <algorithm>
+#include <filesystem>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
 #include <stdexcept>
 
 #include "mapper/input_error.h"
+#include "mapper/map_io.h"
 #include "mapper/occupancy_grid.h"
 #include "mapper/odometry.h"
 #include "mapper/scan_inserter.h"
@@ -86,6 +91,27 @@ MappingRunResult RunMapping(const MappingRunOptions& options) {
   const sim::Lidar exact(exact_spec, sim.caster());
   sim::Rng unused(0, "unused");
 
+  // The video: one frame of the odometry map per scan, scaled to about 800 pixels wide.
+  const int scale = std::max(1, 800 / std::max(raster.width, 1));
+  const cv::Size frame_size(raster.width * scale, raster.height * scale);
+  cv::VideoWriter video;
+  const std::string video_temporary =
+      options.video_path.empty() ? std::string() : options.video_path + ".partial.mp4";
+  if (!options.video_path.empty()) {
+    video.open(video_temporary, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), 10.0, frame_size);
+    if (!video.isOpened()) {
+      throw std::runtime_error("cannot open a video writer for '" + options.video_path + "'");
+    }
+  }
+  const auto add_frame = [&] {
+    const mapper::OccupancyValues values = by_odometry.ToValues();
+    std::vector<std::uint8_t> pixels = mapper::MapPicture(values);
+    cv::Mat grey(values.height, values.width, CV_8UC1, pixels.data()), big, colour;
+    cv::resize(grey, big, frame_size, 0, 0, cv::INTER_NEAREST);
+    cv::cvtColor(big, colour, cv::COLOR_GRAY2BGR);
+    video.write(colour);
+  };
+
   // Scans are inserted when they complete, with the poses at their first and last beams.
   const sim::Lidar& lidar = sim.lidar();
   RunSinks sinks;
@@ -107,10 +133,17 @@ MappingRunResult RunMapping(const MappingRunOptions& options) {
     }
     const mapper::Pose2 true_start = PoseAt(result.truth_path, start);
     seen_inserter.Insert(exact.Scan(true_start, start, unused), exact.SensorPose(true_start), seen);
+    if (video.isOpened()) add_frame();
     ++result.scans;
   };
   const RunResult run = RunController(sim, *controller, odometry, sinks, 3600.0);
   result.duration_s = run.duration_s;
+  if (video.isOpened()) {
+    video.release();
+    std::error_code ec;
+    std::filesystem::rename(video_temporary, options.video_path, ec);
+    if (ec) throw std::runtime_error("cannot rename the video to '" + options.video_path + "'");
+  }
   result.map_odometry = by_odometry.ToValues();
   result.map_truth = by_truth.ToValues();
   result.observable.resize(result.truth.data.size());

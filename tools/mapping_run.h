@@ -29,6 +29,9 @@ struct MappingRunOptions {
   bool deskew = true;  // place each beam at its own (interpolated) pose
   std::uint64_t seed = 1;
   std::vector<Override> overrides;
+  // With a path (.mp4): an MP4 of the odometry map growing, one frame per scan (OpenCV
+  // VideoWriter, MPEG-4 part 2 at 10 frames/s), written to a temporary name and renamed.
+  std::string video_path;
 };
 
 struct MappingRunResult {

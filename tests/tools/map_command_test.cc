@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
 #include <sstream>
 
 #include "mapper/input_error.h"
@@ -62,6 +64,36 @@ TEST(MapCommandTest, ARepeatedRunGivesIdenticalMetrics) {
   const nlohmann::json b = Map("unequal_wheels", dir / "b");
   EXPECT_EQ(a.dump(), b.dump());
   EXPECT_GT(a["trajectory"]["ate_rmse_m"].get<double>(), 0.05);  // the odometry turns wrongly
+}
+
+TEST(MapCommandTest, TheVideoShowsTheMapGrowingOneFramePerScan) {
+  const auto dir = odolab::testing::FreshDir();
+  MapCommandOptions options;
+  options.scenario = "tour";
+  options.out_dir = dir.string();
+  options.video = true;
+  std::ostringstream log;
+  const nlohmann::json m = RunMapCommand(options, log);
+  cv::VideoCapture video((dir / "map.mp4").string());
+  ASSERT_TRUE(video.isOpened());
+  cv::Mat first, frame, last;
+  int frames = 0;
+  while (video.read(frame)) {
+    if (frames == 0) first = frame.clone();
+    last = frame.clone();
+    ++frames;
+  }
+  EXPECT_EQ(frames, m["scans"].get<int>());
+  ASSERT_FALSE(first.empty());
+  // The map grows: the last frame has more known (non-grey) pixels than the first.
+  const auto known = [](const cv::Mat& image) {
+    cv::Mat grey, mask;
+    cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
+    cv::inRange(grey, 190, 220, mask);  // the unknown grey, with codec blur
+    return grey.total() - cv::countNonZero(mask);
+  };
+  EXPECT_GT(known(last), 2 * known(first));
+  EXPECT_FALSE(std::filesystem::exists(dir / "map.mp4.partial.mp4"));
 }
 
 TEST(MapCommandTest, BadScenariosNameTheKey) {

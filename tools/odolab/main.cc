@@ -266,6 +266,7 @@ int main(int argc, char** argv) {
       map_cmd->add_option("--seed", map_seed, "run seed (default: the scenario's)");
   map_cmd->add_option("--pose-source", map_options.pose_source, "odometry, truth or both")
       ->check(CLI::IsMember({"odometry", "truth", "both"}));
+  map_cmd->add_flag("--video", map_options.video, "also DIR/map.mp4: the odometry map growing");
 
   odolab::tools::ReplayOptions replay;
   CLI::App* replay_cmd = app.add_subcommand("replay", "map a real laser log (CARMEN)");
