@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <iomanip>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -143,9 +144,18 @@ nlohmann::json RunMapCommand(const MapCommandOptions& options, std::ostream& log
   if (options.video) {
     scenario.run.video_path = (std::filesystem::path(options.out_dir) / "map.mp4").string();
   }
+  if (options.progress) {
+    scenario.run.on_scan = [&log](int scans, double stamp_s) {
+      if (scans % 10 == 0) {
+        log << "\r  simulated " << std::fixed << std::setprecision(1) << stamp_s << " s, " << scans
+            << " scans" << std::defaultfloat << std::flush;
+      }
+    };
+  }
   log << "mapping " << scenario.source << " (" << scenario.run.preset << " preset, "
       << scenario.run.resolution_m << " m cells)\n";
   const MappingRunResult run = RunMapping(scenario.run);
+  if (options.progress) log << "\n";
 
   std::filesystem::create_directories(options.out_dir);
   const std::filesystem::path out(options.out_dir);

@@ -20,6 +20,7 @@ struct MapCommandOptions {
   std::optional<std::uint64_t> seed;
   std::string pose_source;  // odometry | truth | both; empty: the scenario's
   bool video = false;       // DIR/map.mp4: the odometry map growing
+  bool progress = false;    // a status line (simulated time, scans) on 'log', redrawn in place
 };
 
 // Writes DIR/map.pgm + map.yaml + map.png (the map at the chosen poses; with "both" also

@@ -135,6 +135,7 @@ MappingRunResult RunMapping(const MappingRunOptions& options) {
     seen_inserter.Insert(exact.Scan(true_start, start, unused), exact.SensorPose(true_start), seen);
     if (video.isOpened()) add_frame();
     ++result.scans;
+    if (options.on_scan) options.on_scan(result.scans, scan.stamp_s);
   };
   const RunResult run = RunController(sim, *controller, odometry, sinks, 3600.0);
   result.duration_s = run.duration_s;

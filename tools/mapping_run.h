@@ -6,6 +6,7 @@
 #define ODOLAB_TOOLS_MAPPING_RUN_H_
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,8 @@ struct MappingRunOptions {
   // With a path (.mp4): an MP4 of the odometry map growing, one frame per scan (OpenCV
   // VideoWriter, MPEG-4 part 2 at 10 frames/s), written to a temporary name and renamed.
   std::string video_path;
+  // Called after each scan with the scans inserted so far and the simulated time.
+  std::function<void(int scans, double stamp_s)> on_scan;
 };
 
 struct MappingRunResult {

@@ -218,4 +218,21 @@ TEST(CliTest, DemoWritesItsPicturesAndSummary) {
   EXPECT_GE(maps["tile"]["truth_poses"]["occupied_tol1"]["f1"].get<double>(), 0.9);
 }
 
+TEST(CliTest, MapQuietPrintsNothingButStillWritesAndFails) {
+  const auto dir = odolab::testing::FreshDir();
+  const CliRun loud = Odolab("map --scenario tour --out " + (dir / "loud").string());
+  ASSERT_EQ(loud.status, 0) << loud.out;
+  EXPECT_NE(loud.out.find("mapped "), std::string::npos) << loud.out;
+  EXPECT_EQ(loud.out.find('\r'), std::string::npos);  // no progress redraws off a terminal
+  const CliRun quiet = Odolab("map --quiet --scenario tour --out " + (dir / "quiet").string());
+  ASSERT_EQ(quiet.status, 0) << quiet.out;
+  EXPECT_EQ(quiet.out, "");
+  EXPECT_FALSE(cv::imread((dir / "quiet" / "compare.png").string()).empty());
+  // Errors still reach stderr.
+  const CliRun bad =
+      Odolab("map --quiet --scenario tour --set lidar.noise=loud --out " + (dir / "bad").string());
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.out.find("lidar.noise"), std::string::npos) << bad.out;
+}
+
 }  // namespace

@@ -96,6 +96,33 @@ TEST(MapCommandTest, TheVideoShowsTheMapGrowingOneFramePerScan) {
   EXPECT_FALSE(std::filesystem::exists(dir / "map.mp4.partial.mp4"));
 }
 
+TEST(MapCommandTest, TheProgressLineCountsScansAndSimulatedTime) {
+  const auto dir = odolab::testing::FreshDir();
+  MapCommandOptions options;
+  options.scenario = "tour";
+  options.out_dir = dir.string();
+  options.progress = true;
+  std::ostringstream log;
+  const nlohmann::json m = RunMapCommand(options, log);
+  const std::string text = log.str();
+  // One redraw per 10 scans; the last shows the last tenth scan and its time (5 Hz LiDAR).
+  const int scans = m["scans"].get<int>();
+  int redraws = 0;
+  for (std::size_t at = text.find("\r  simulated "); at != std::string::npos;
+       at = text.find("\r  simulated ", at + 1)) {
+    ++redraws;
+  }
+  EXPECT_EQ(redraws, scans / 10);
+  const std::string last = std::to_string(scans / 10 * 10) + " scans\n";
+  EXPECT_NE(text.find(last), std::string::npos) << text;
+  // Without progress the log has no redraws.
+  options.progress = false;
+  options.out_dir = (dir / "quiet").string();
+  std::ostringstream plain;
+  RunMapCommand(options, plain);
+  EXPECT_EQ(plain.str().find('\r'), std::string::npos);
+}
+
 TEST(MapCommandTest, BadScenariosNameTheKey) {
   const auto dir = odolab::testing::FreshDir();
   const std::string path = odolab::testing::WriteFile(

@@ -267,6 +267,8 @@ int main(int argc, char** argv) {
   map_cmd->add_option("--pose-source", map_options.pose_source, "odometry, truth or both")
       ->check(CLI::IsMember({"odometry", "truth", "both"}));
   map_cmd->add_flag("--video", map_options.video, "also DIR/map.mp4: the odometry map growing");
+  bool map_quiet = false;
+  map_cmd->add_flag("--quiet", map_quiet, "no progress or summary on stderr (errors only)");
 
   odolab::tools::ReplayOptions replay;
   CLI::App* replay_cmd = app.add_subcommand("replay", "map a real laser log (CARMEN)");
@@ -355,7 +357,9 @@ int main(int argc, char** argv) {
     if (*map_cmd) {
       map_options.overrides = ParseOverrides(map_set);
       if (map_seed_option->count() > 0) map_options.seed = map_seed;
-      odolab::tools::RunMapCommand(map_options, std::cerr);
+      map_options.progress = !map_quiet && ::isatty(2) != 0;
+      std::ostringstream discarded;
+      odolab::tools::RunMapCommand(map_options, map_quiet ? discarded : std::cerr);
       return 0;
     }
     if (*merge_cmd) {
