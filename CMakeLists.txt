@@ -45,6 +45,15 @@ foreach(module core imgproc imgcodecs videoio)
     INTERFACE_INCLUDE_DIRECTORIES "${OPENCV_INCLUDE_DIR}")
 endforeach()
 
+# OSMesa (libosmesa6-dev): Mesa's off-screen software OpenGL, for the 3D view. The library
+# exports the OpenGL entry points itself.
+find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
+find_library(OSMESA_LIBRARY OSMesa REQUIRED)
+add_library(osmesa::osmesa UNKNOWN IMPORTED)
+set_target_properties(osmesa::osmesa PROPERTIES
+  IMPORTED_LOCATION "${OSMESA_LIBRARY}"
+  INTERFACE_INCLUDE_DIRECTORIES "${OSMESA_INCLUDE_DIR}")
+
 # Named worlds and robots ("turtlebot3_world", "waffle_pi") resolve against this folder unless
 # ODOLAB_WORLDS is set in the environment.
 set(ODOLAB_WORLDS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/worlds")

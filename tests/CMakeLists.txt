@@ -43,6 +43,7 @@ odolab_test(tools_tests
   tools/drive_test.cc
   tools/map_command_test.cc
   tools/mapping_run_test.cc
+  tools/perspective_test.cc
   tools/replay_test.cc
   tools/run_setup_test.cc
   tools/shipped_worlds_test.cc

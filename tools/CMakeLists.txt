@@ -17,6 +17,7 @@ add_library(odolab_tools
   map_command.cc
   mapping_run.cc
   scene.cc
+  render/perspective.cc
   render/raster_image.cc
   render/top_down.cc
   replay.cc
@@ -31,7 +32,7 @@ target_compile_definitions(odolab_tools PRIVATE ODOLAB_WORLDS_DIR="${ODOLAB_WORL
 find_package(Threads REQUIRED)
 target_link_libraries(odolab_tools
   PUBLIC odolab_sim odolab_mapper opencv::core nlohmann_json::nlohmann_json Threads::Threads
-  PRIVATE opencv::imgproc opencv::imgcodecs opencv::videoio)
+  PRIVATE opencv::imgproc opencv::imgcodecs opencv::videoio osmesa::osmesa)
 
 add_executable(odolab odolab/main.cc)
 target_link_libraries(odolab PRIVATE odolab_tools CLI11::CLI11)

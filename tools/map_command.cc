@@ -144,6 +144,9 @@ nlohmann::json RunMapCommand(const MapCommandOptions& options, std::ostream& log
   if (options.video) {
     scenario.run.video_path = (std::filesystem::path(options.out_dir) / "map.mp4").string();
   }
+  if (options.render_3d) {
+    scenario.run.view_path = (std::filesystem::path(options.out_dir) / "view.png").string();
+  }
   if (options.progress) {
     scenario.run.on_scan = [&log](int scans, double stamp_s) {
       if (scans % 10 == 0) {
@@ -179,7 +182,7 @@ nlohmann::json RunMapCommand(const MapCommandOptions& options, std::ostream& log
       << metrics["occupied_tol1"]["f1"].get<double>() << ", odometry ATE "
       << run.trajectory.ate_rmse_m << " m\nwrote " << out.string()
       << "/{map.pgm,map.yaml,map.png,truth.png,compare.png,trajectory.png,metrics.json"
-      << (options.video ? ",map.mp4}\n" : "}\n");
+      << (options.video ? ",map.mp4" : "") << (options.render_3d ? ",view.png}\n" : "}\n");
   return metrics;
 }
 

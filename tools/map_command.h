@@ -20,6 +20,7 @@ struct MapCommandOptions {
   std::optional<std::uint64_t> seed;
   std::string pose_source;  // odometry | truth | both; empty: the scenario's
   bool video = false;       // DIR/map.mp4: the odometry map growing
+  bool render_3d = false;   // DIR/view.png: a 3D view (OSMesa) with the robot and its last scan
   bool progress = false;    // a status line (simulated time, scans) on 'log', redrawn in place
 };
 

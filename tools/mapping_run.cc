@@ -5,6 +5,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
+#include <optional>
 #include <stdexcept>
 
 #include "mapper/input_error.h"
@@ -15,8 +16,10 @@
 #include "sim/ground_truth_raster.h"
 #include "sim/rng.h"
 #include "sim/simulator.h"
+#include "tools/atomic_file.h"
 #include "tools/control/waypoint_follower.h"
 #include "tools/drive_script.h"
+#include "tools/render/perspective.h"
 #include "tools/run_loop.h"
 
 namespace odolab::tools {
@@ -114,6 +117,7 @@ MappingRunResult RunMapping(const MappingRunOptions& options) {
 
   // Scans are inserted when they complete, with the poses at their first and last beams.
   const sim::Lidar& lidar = sim.lidar();
+  std::optional<mapper::LaserScan> last_scan;
   RunSinks sinks;
   sinks.truth = [&](const sim::TruthSample& s) {
     result.truth_path.push_back({s.stamp_s, s.pose});
@@ -134,6 +138,7 @@ MappingRunResult RunMapping(const MappingRunOptions& options) {
     const mapper::Pose2 true_start = PoseAt(result.truth_path, start);
     seen_inserter.Insert(exact.Scan(true_start, start, unused), exact.SensorPose(true_start), seen);
     if (video.isOpened()) add_frame();
+    if (!options.view_path.empty()) last_scan = scan;
     ++result.scans;
     if (options.on_scan) options.on_scan(result.scans, scan.stamp_s);
   };
@@ -144,6 +149,17 @@ MappingRunResult RunMapping(const MappingRunOptions& options) {
     std::error_code ec;
     std::filesystem::rename(video_temporary, options.video_path, ec);
     if (ec) throw std::runtime_error("cannot rename the video to '" + options.video_path + "'");
+  }
+  if (!options.view_path.empty()) {
+    const mapper::Pose2 pose =
+        last_scan ? PoseAt(result.truth_path, last_scan->stamp_s) : sim.pose();
+    const PerspectiveOptions view;
+    const cv::Mat image = RenderPerspective(
+        sim.geometry(),
+        ObliqueCamera(sim.geometry().bounds, static_cast<double>(view.width_px) / view.height_px),
+        RobotOverlay{pose, &setup.robot}, last_scan ? &*last_scan : nullptr, lidar.SensorPose(pose),
+        view);
+    WriteImageAtomically(options.view_path, image);
   }
   result.map_odometry = by_odometry.ToValues();
   result.map_truth = by_truth.ToValues();

@@ -33,6 +33,9 @@ struct MappingRunOptions {
   // With a path (.mp4): an MP4 of the odometry map growing, one frame per scan (OpenCV
   // VideoWriter, MPEG-4 part 2 at 10 frames/s), written to a temporary name and renamed.
   std::string video_path;
+  // With a path (.png): a perspective 3D view (OSMesa) of the world with the robot and its last
+  // scan at the true pose where that scan began.
+  std::string view_path;
   // Called after each scan with the scans inserted so far and the simulated time.
   std::function<void(int scans, double stamp_s)> on_scan;
 };

@@ -32,3 +32,8 @@ cp "$tmp/tour/compare.png" $out/tour_compare.png
 cp "$tmp/tour/trajectory.png" $out/tour_trajectory.png
 cp "$tmp/slippery/compare.png" $out/slippery_compare.png
 rm -rf "$tmp"
+$odolab render --world turtlebot3_world --3d --scan --out $out/turtlebot3_world_3d.png
+tmp=$(mktemp -d)
+$odolab map --scenario house --render-3d --quiet --out "$tmp"
+cp "$tmp/view.png" $out/house_view_3d.png
+rm -rf "$tmp"

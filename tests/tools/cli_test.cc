@@ -197,6 +197,25 @@ TEST(CliTest, RenderWritesDecodablePictures) {
   }
 }
 
+TEST(CliTest, Render3dAndMapRender3dWriteThePerspectiveView) {
+  const auto dir = odolab::testing::FreshDir();
+  const std::string view = (dir / "view.png").string();
+  const CliRun run = Odolab("render --world turtlebot3_house --3d --scan --out " + view);
+  ASSERT_EQ(run.status, 0) << run.out;
+  const cv::Mat picture = cv::imread(view);
+  ASSERT_FALSE(picture.empty());
+  EXPECT_EQ(picture.size(), cv::Size(1280, 800));
+  // The LiDAR's beams are drawn: some pixels are clearly red.
+  cv::Mat channels[3];
+  cv::split(picture, channels);
+  cv::Mat red = channels[2] > channels[1] + 60;
+  EXPECT_GT(cv::countNonZero(red), 500);
+  const CliRun map =
+      Odolab("map --quiet --render-3d --scenario tour --out " + (dir / "m").string());
+  ASSERT_EQ(map.status, 0) << map.out;
+  EXPECT_EQ(cv::imread((dir / "m" / "view.png").string()).size(), cv::Size(1280, 800));
+}
+
 TEST(CliTest, DemoWritesItsPicturesAndSummary) {
   const auto dir = odolab::testing::FreshDir();
   const CliRun run = Odolab("demo --out " + dir.string());

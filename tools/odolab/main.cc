@@ -19,6 +19,7 @@
 #include "tools/demo.h"
 #include "tools/drive.h"
 #include "tools/map_command.h"
+#include "tools/render/perspective.h"
 #include "tools/render/raster_image.h"
 #include "tools/render/top_down.h"
 #include "tools/replay.h"
@@ -103,6 +104,7 @@ struct RenderFlags {
   std::uint64_t seed = 1;
   double pixels_per_m = 100.0;
   double truth_resolution = 0.0;
+  bool three_d = false;
 };
 
 int RunRender(const RenderFlags& flags) {
@@ -124,6 +126,19 @@ int RunRender(const RenderFlags& flags) {
   if (flags.scan) {
     odolab::sim::Rng rng(flags.seed, "lidar");
     scan = lidar.Scan(pose, 0.0, rng);
+  }
+  if (flags.three_d) {
+    const odolab::tools::PerspectiveOptions view;
+    const cv::Mat image = odolab::tools::RenderPerspective(
+        scene.geometry,
+        odolab::tools::ObliqueCamera(scene.geometry.bounds,
+                                     static_cast<double>(view.width_px) / view.height_px),
+        odolab::tools::RobotOverlay{pose, &scene.robot}, scan ? &*scan : nullptr,
+        lidar.SensorPose(pose), view);
+    odolab::tools::WriteImageAtomically(flags.out, image);
+    std::cerr << "wrote " << flags.out << " (" << image.cols << " x " << image.rows
+              << " px, OSMesa)\n";
+    return 0;
   }
   const cv::Mat image = odolab::tools::RenderTopDown(
       scene.world, scene.geometry, odolab::tools::RobotOverlay{pose, &scene.robot},
@@ -267,6 +282,8 @@ int main(int argc, char** argv) {
   map_cmd->add_option("--pose-source", map_options.pose_source, "odometry, truth or both")
       ->check(CLI::IsMember({"odometry", "truth", "both"}));
   map_cmd->add_flag("--video", map_options.video, "also DIR/map.mp4: the odometry map growing");
+  map_cmd->add_flag("--render-3d", map_options.render_3d,
+                    "also DIR/view.png: a 3D view (OSMesa) with the robot and its last scan");
   bool map_quiet = false;
   map_cmd->add_flag("--quiet", map_quiet, "no progress or summary on stderr (errors only)");
 
@@ -290,13 +307,16 @@ int main(int argc, char** argv) {
                        "let max-range readings clear free space up to the usable range");
 
   RenderFlags render;
-  CLI::App* render_cmd = app.add_subcommand("render", "a top-down picture of a world");
+  CLI::App* render_cmd =
+      app.add_subcommand("render", "a top-down (or --3d perspective) picture of a world");
   render_cmd->add_option("--world", render.world, "world name or .yaml path")->required();
   render_cmd->add_option("--out", render.out, "output image (.png)")->required();
   render_cmd->add_option("--robot", render.robot, "robot preset name or path")
       ->capture_default_str();
   render_cmd->add_option("--pose", render.pose, "robot base_link pose X,Y,YAW (default: spawn)");
   render_cmd->add_flag("--scan", render.scan, "draw one LiDAR scan from the robot");
+  render_cmd->add_flag("--3d", render.three_d,
+                       "a perspective view of the extruded world (OSMesa, off-screen)");
   render_cmd->add_option("--seed", render.seed, "noise seed for --scan")->capture_default_str();
   render_cmd->add_option("--pixels-per-m", render.pixels_per_m, "scale")
       ->check(CLI::PositiveNumber)
