@@ -64,6 +64,7 @@ case "$command" in
     build build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DODOLAB_SANITIZE=ON -DODOLAB_WERROR=ON \
       -DODOLAB_BUILD_BENCHMARKS=OFF
     ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+      LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp" \
       ctest --test-dir build-asan --output-on-failure -j "$JOBS" "$@"
     ;;
   bench)

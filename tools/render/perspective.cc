@@ -87,7 +87,10 @@ sim::Polygon Circle(const sim::Vec2& center, double radius_m) {
 }
 
 struct ContextDeleter {
-  void operator()(osmesa_context* context) const { OSMesaDestroyContext(context); }
+  void operator()(osmesa_context* context) const {
+    OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);  // unbind before destroying
+    OSMesaDestroyContext(context);
+  }
 };
 
 }  // namespace
