@@ -153,12 +153,8 @@ MappingRunResult RunMapping(const MappingRunOptions& options) {
   if (!options.view_path.empty()) {
     const mapper::Pose2 pose =
         last_scan ? PoseAt(result.truth_path, last_scan->stamp_s) : sim.pose();
-    const PerspectiveOptions view;
-    const cv::Mat image = RenderPerspective(
-        sim.geometry(),
-        ObliqueCamera(sim.geometry().bounds, static_cast<double>(view.width_px) / view.height_px),
-        RobotOverlay{pose, &setup.robot}, last_scan ? &*last_scan : nullptr, lidar.SensorPose(pose),
-        view);
+    const cv::Mat image = RenderOverview(sim.geometry(), RobotOverlay{pose, &setup.robot},
+                                         last_scan ? &*last_scan : nullptr, lidar.SensorPose(pose));
     WriteImageAtomically(options.view_path, image);
   }
   result.map_odometry = by_odometry.ToValues();

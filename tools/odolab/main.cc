@@ -128,13 +128,9 @@ int RunRender(const RenderFlags& flags) {
     scan = lidar.Scan(pose, 0.0, rng);
   }
   if (flags.three_d) {
-    const odolab::tools::PerspectiveOptions view;
-    const cv::Mat image = odolab::tools::RenderPerspective(
-        scene.geometry,
-        odolab::tools::ObliqueCamera(scene.geometry.bounds,
-                                     static_cast<double>(view.width_px) / view.height_px),
-        odolab::tools::RobotOverlay{pose, &scene.robot}, scan ? &*scan : nullptr,
-        lidar.SensorPose(pose), view);
+    const cv::Mat image = odolab::tools::RenderOverview(
+        scene.geometry, odolab::tools::RobotOverlay{pose, &scene.robot}, scan ? &*scan : nullptr,
+        lidar.SensorPose(pose));
     odolab::tools::WriteImageAtomically(flags.out, image);
     std::cerr << "wrote " << flags.out << " (" << image.cols << " x " << image.rows
               << " px, OSMesa)\n";

@@ -252,4 +252,12 @@ cv::Mat RenderPerspective(const sim::WorldGeometry& geometry, const Camera& came
   return out;
 }
 
+cv::Mat RenderOverview(const sim::WorldGeometry& geometry, const std::optional<RobotOverlay>& robot,
+                       const mapper::LaserScan* scan, const mapper::Pose2& scan_origin,
+                       const PerspectiveOptions& options) {
+  const double aspect = static_cast<double>(options.width_px) / options.height_px;
+  return RenderPerspective(geometry, ObliqueCamera(geometry.bounds, aspect), robot, scan,
+                           scan_origin, options);
+}
+
 }  // namespace odolab::tools

@@ -43,6 +43,11 @@ cv::Mat RenderPerspective(const sim::WorldGeometry& geometry, const Camera& came
                           const std::optional<RobotOverlay>& robot, const mapper::LaserScan* scan,
                           const mapper::Pose2& scan_origin, const PerspectiveOptions& options = {});
 
+// RenderPerspective through ObliqueCamera over the world's bounds: the default view.
+cv::Mat RenderOverview(const sim::WorldGeometry& geometry, const std::optional<RobotOverlay>& robot,
+                       const mapper::LaserScan* scan, const mapper::Pose2& scan_origin,
+                       const PerspectiveOptions& options = {});
+
 // Triangulates a simple counter-clockwise polygon by ear clipping; returns index triples.
 std::vector<std::array<int, 3>> Triangulate(const sim::Polygon& polygon);
 
