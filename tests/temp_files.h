@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 namespace odolab::testing {
@@ -25,6 +26,14 @@ inline std::string WriteFile(const std::filesystem::path& path, const std::strin
   std::ofstream out(path, std::ios::binary);
   out << contents;
   return path.string();
+}
+
+// Returns the whole contents of 'path' (empty when it cannot be read).
+inline std::string ReadAll(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
 }  // namespace odolab::testing

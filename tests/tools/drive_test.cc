@@ -14,12 +14,7 @@
 namespace odolab::tools {
 namespace {
 
-std::string ReadAll(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using odolab::testing::ReadAll;
 
 // 64-bit FNV-1a of the bytes.
 std::uint64_t Hash(const std::string& bytes, std::uint64_t hash = 0xcbf29ce484222325ULL) {

@@ -12,12 +12,7 @@
 namespace odolab::tools {
 namespace {
 
-std::string ReadAll(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using odolab::testing::ReadAll;
 
 SweepOptions Options(const std::filesystem::path& out) {
   SweepOptions options;
