@@ -58,7 +58,9 @@ MapMetrics CompareMaps(const OccupancyValues& estimate, const OccupancyValues& f
     }
     return false;
   };
-  const auto truth_occupied = [&](int x, int y) { return Occupied(truth.at(x, y)); };
+  // Precision asks whether a cell the estimate calls occupied is occupied, seen or not: an
+  // obstacle cell drawn inside a wall is right. Recall and coverage ask what could be seen.
+  const auto truth_occupied = [&](int x, int y) { return Occupied(full_truth.at(x, y)); };
   const auto truth_free = [&](int x, int y) { return Free(truth.at(x, y)); };
   const auto estimate_occupied = [&](int x, int y) { return Occupied(estimate.at(x, y)); };
 
@@ -81,7 +83,7 @@ MapMetrics CompareMaps(const OccupancyValues& estimate, const OccupancyValues& f
       }
       if (Occupied(e)) {
         ++m.estimate_occupied_cells;
-        precise += Occupied(t);
+        precise += truth_occupied(x, y);
         precise_tol1 += any_near(x, y, truth_occupied);
       }
       if (is_surface) {

@@ -5,7 +5,8 @@
 //   truth (same grid) is 100 occupied, 0 free, -1 outside (never observable). The truth's
 //   SURFACE is its occupied cells that touch a free cell (8-neighbourhood): what a LiDAR can see.
 //   coverage        |estimate known  among truth free or surface| / |truth free or surface|
-//   occupied        precision = |estimate occupied on truth occupied| / |estimate occupied|,
+//   occupied        precision = |estimate occupied on truth occupied| / |estimate occupied|
+//                   (truth occupied whether observable or not: a cell inside a wall is right),
 //                   recall = |truth surface estimated occupied| / |truth surface|,
 //                   F1 = 2PR / (P + R), IoU = PR / (P + R - PR)
 //   occupied_tol1   the same, a match counting within one cell (8-neighbourhood)
@@ -41,8 +42,8 @@ struct MapMetrics {
 };
 
 // Returns the metrics of 'estimate' against 'truth'. With 'observable' (one flag per cell), truth
-// cells outside it count as never observable (outside): a robot that explored one room is not
-// scored on the others. Throws std::invalid_argument unless both share width, height, resolution
+// cells outside it count as never observable (outside) for coverage, recall and free accuracy:
+// a robot that explored one room is not scored on the others. Throws std::invalid_argument unless both share width, height, resolution
 // and origin (and 'observable' their size).
 MapMetrics CompareMaps(const OccupancyValues& estimate, const OccupancyValues& truth,
                        const std::vector<std::uint8_t>* observable = nullptr);

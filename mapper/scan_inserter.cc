@@ -1,5 +1,6 @@
 #include "mapper/scan_inserter.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -78,6 +79,8 @@ void ScanInserter::PrepareScan(const LaserScan& scan, const Pose2& sensor,
   const double yaw_change = sensor_end ? WrapAngle(sensor_end->yaw_rad - sensor.yaw_rad) : 0.0;
   double c = std::cos(sensor.yaw_rad);
   double s = std::sin(sensor.yaw_rad);
+  const int past_hit_cells =
+      options_.obstacle_side == ObstacleSide::kPastHit ? options_.obstacle_cells - 1 : 0;
   beams_.clear();
   for (int i = 0; i < n; ++i) {
     const float r = scan.ranges_m[i];
@@ -101,6 +104,18 @@ void ScanInserter::PrepareScan(const LaserScan& scan, const Pose2& sensor,
     beam.hit = hit;
     grid.ToGrid(x, y, beam.x0, beam.y0);
     grid.ToGrid(x + length * dx, y + length * dy, beam.x1, beam.y1);
+    if (hit && past_hit_cells > 0) {
+      // Lengthen the beam by whole cells along its major axis (in grid units), so that the end
+      // cell moves exactly 'past_hit_cells' cells along that axis.
+      const double gx = beam.x1 - beam.x0;
+      const double gy = beam.y1 - beam.y0;
+      const double major = std::max(std::abs(gx), std::abs(gy));
+      if (major > 0.0) {
+        const double scale = past_hit_cells / major;
+        beam.x1 += gx * scale;
+        beam.y1 += gy * scale;
+      }
+    }
     beams_.push_back(beam);
   }
 }

@@ -13,6 +13,13 @@
 //   Lab()      the ROB521 Lab III mapper: ALPHA = 1, BETA = 1 (log-odds +1 / -1, unclamped),
 //              Bresenham lines with both ends (skimage.draw.line), the last NUM_PTS_OBSTACLE = 3
 //              cells of each beam occupied, every beam applied on its own, no-returns skipped.
+//
+// Where the obstacle cells sit (ROB521 solutions differ; the handout says "pixels at the end of
+// a lidar beam"): kBeforeHit, the last 'obstacle_cells' cells of the walk to the end point (the
+// end cell and the ones in front of it), or kPastHit, the end cell and the ones behind it: the
+// beam is lengthened by obstacle_cells - 1 cells along its major axis and the last
+// 'obstacle_cells' of the longer walk are the obstacle. With one obstacle cell both are the end
+// cell alone.
 #ifndef ODOLAB_MAPPER_SCAN_INSERTER_H_
 #define ODOLAB_MAPPER_SCAN_INSERTER_H_
 
@@ -27,6 +34,7 @@
 namespace odolab::mapper {
 
 enum class RayWalk { kExact, kBresenham };
+enum class ObstacleSide { kBeforeHit, kPastHit };
 
 struct ScanInserterOptions {
   float hit_log_odds = 0.8472979f;    // l(0.7)
@@ -34,6 +42,7 @@ struct ScanInserterOptions {
   float min_log_odds = -1.9924302f;   // l(0.12)
   float max_log_odds = 3.4760986f;    // l(0.97)
   int obstacle_cells = 1;             // cells at the end of a hit beam marked occupied
+  ObstacleSide obstacle_side = ObstacleSide::kBeforeHit;
   bool once_per_scan = true;          // each cell updated at most once per scan, occupied first
   bool clear_no_return = true;        // no-return beams clear free space up to range_max
   RayWalk ray_walk = RayWalk::kExact;

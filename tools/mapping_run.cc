@@ -52,6 +52,7 @@ MappingRunResult RunMapping(const MappingRunOptions& options) {
   } catch (const std::invalid_argument& e) {
     throw mapper::InputError("preset", 0, "", e.what());
   }
+  inserter_options.obstacle_side = options.obstacle_side;
   std::unique_ptr<Controller> controller;
   if (!options.script.empty()) {
     controller = LoadDriveScript(options.script);

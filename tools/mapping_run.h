@@ -12,6 +12,7 @@
 
 #include "mapper/map_metrics.h"
 #include "mapper/occupancy_values.h"
+#include "mapper/scan_inserter.h"
 #include "sim/geometry.h"
 #include "tools/control/controller.h"
 #include "tools/run_setup.h"
@@ -26,6 +27,8 @@ struct MappingRunOptions {
   double speed_mps = 0.2;
   PoseSource steer_by = PoseSource::kOdometry;
   std::string preset = "default";  // mapper preset
+  // Where a hit beam's obstacle cells go (see mapper/scan_inserter.h).
+  mapper::ObstacleSide obstacle_side = mapper::ObstacleSide::kBeforeHit;
   double resolution_m = 0.05;
   bool deskew = true;  // place each beam at its own (interpolated) pose
   std::uint64_t seed = 1;

@@ -54,11 +54,19 @@ Scenario LoadScenario(const std::string& name_or_path) {
   }
   if (root.Has("mapper")) {
     const mapper::YamlValue m = root["mapper"];
-    m.RequireMap({"preset", "pose_source", "resolution"});
+    m.RequireMap({"preset", "pose_source", "resolution", "obstacle_side"});
     if (m.Has("preset")) {
       run.preset = m["preset"].String();
       if (run.preset != "default" && run.preset != "lab")
         m["preset"].Fail("must be default or lab");
+    }
+    if (m.Has("obstacle_side")) {
+      const std::string side = m["obstacle_side"].String();
+      if (side != "before_hit" && side != "past_hit") {
+        m["obstacle_side"].Fail("must be before_hit or past_hit");
+      }
+      run.obstacle_side =
+          side == "past_hit" ? mapper::ObstacleSide::kPastHit : mapper::ObstacleSide::kBeforeHit;
     }
     if (m.Has("pose_source")) {
       scenario.pose_source = m["pose_source"].String();

@@ -82,6 +82,30 @@ TEST(MapMetricsTest, FalseFreeCellsLowerTheFreeAccuracy) {
   EXPECT_EQ(m.estimate_occupied_cells, 0);
 }
 
+TEST(MapMetricsTest, ObstacleCellsInsideAWallAreRightEvenWhereUnobservable) {
+  // The wall's face (column 10) is observable, its inside (11) is not, nor what lies beyond.
+  std::vector<std::uint8_t> observable(200, 0);
+  for (int y = 0; y < 10; ++y) {
+    for (int x = 0; x <= 10; ++x) observable[y * 20 + x] = 1;
+  }
+  OccupancyValues e = Ideal();
+  for (int y = 0; y < 10; ++y) e.data[y * 20 + 11] = 100;  // drawn two cells thick, into the wall
+  MapMetrics m = CompareMaps(e, Truth(), &observable);
+  EXPECT_DOUBLE_EQ(m.occupied.precision, 1.0);
+  EXPECT_DOUBLE_EQ(m.occupied.recall, 1.0);
+  EXPECT_EQ(m.truth_surface_cells, 10);
+  // Past the wall (column 12, outside the world) an obstacle cell is wrong.
+  for (int y = 0; y < 10; ++y) e.data[y * 20 + 12] = 100;
+  m = CompareMaps(e, Truth(), &observable);
+  EXPECT_NEAR(m.occupied.precision, 20.0 / 30.0, 1e-12);
+  // Unobservable free space still does not count towards coverage: the ideal map, with the
+  // free half y >= 5 masked out, covers all that remains.
+  for (int y = 5; y < 10; ++y) {
+    for (int x = 0; x < 20; ++x) observable[y * 20 + x] = 0;
+  }
+  EXPECT_DOUBLE_EQ(CompareMaps(Ideal(), Truth(), &observable).coverage, 1.0);
+}
+
 TEST(MapMetricsTest, GridsMustMatch) {
   OccupancyValues e = Ideal();
   e.resolution_m = 0.1;

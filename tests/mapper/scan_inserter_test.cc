@@ -104,6 +104,30 @@ TEST(ScanInserterTest, LabPresetMarksTheLastThreeCellsAndAppliesEveryBeam) {
   EXPECT_FALSE(grid.observed(grid.Index(5, 2)));
 }
 
+TEST(ScanInserterTest, PastHitPutsTheObstacleCellsAtAndBehindTheEndCell) {
+  ScanInserterOptions options = ScanInserterOptions::Lab();
+  options.obstacle_side = ObstacleSide::kPastHit;
+  OccupancyGrid grid = Grid(options);
+  ScanInserter(options).Insert(OneBeam(1.0), kSensor, grid);
+  // The end cell is 12, as above; the obstacle is 12..14 (behind the hit), the free run 2..11.
+  for (int ix = 2; ix <= 11; ++ix) EXPECT_FLOAT_EQ(grid.log_odds(grid.Index(ix, 5)), -1.0f) << ix;
+  for (int ix = 12; ix <= 14; ++ix) EXPECT_FLOAT_EQ(grid.log_odds(grid.Index(ix, 5)), 1.0f) << ix;
+  EXPECT_FALSE(grid.observed(grid.Index(15, 5)));
+  // A diagonal beam (45 degrees, end cell (5, 8) from (2, 5)): lengthened by two cells along
+  // its major axis, so its obstacle is the end cell and the two diagonal cells behind it.
+  OccupancyGrid diagonal = Grid(options);
+  LaserScan scan = OneBeam(static_cast<float>(0.3 * std::sqrt(2.0)));
+  scan.angle_min_rad = M_PI / 4;
+  ScanInserter(options).Insert(scan, kSensor, diagonal);
+  for (int i = 0; i <= 2; ++i) {
+    EXPECT_FLOAT_EQ(diagonal.log_odds(diagonal.Index(2 + i, 5 + i)), -1.0f) << i;
+  }
+  for (int i = 3; i <= 5; ++i) {
+    EXPECT_FLOAT_EQ(diagonal.log_odds(diagonal.Index(2 + i, 5 + i)), 1.0f) << i;
+  }
+  EXPECT_FALSE(diagonal.observed(diagonal.Index(8, 10)));
+}
+
 TEST(ScanInserterTest, RotatedGridFollowsTheStartHeading) {
   // The lab's grid: origin 2 m behind and 2 m right of a start pose facing +y.
   const Pose2 start{1.0, 1.0, M_PI / 2};
@@ -153,6 +177,12 @@ TEST(ScanInserterTest, FastPathEqualsTheReference) {
   bresenham_once.once_per_scan = true;
   bresenham_once.clear_no_return = true;
   variants.push_back(bresenham_once);
+  ScanInserterOptions lab_past_hit = ScanInserterOptions::Lab();
+  lab_past_hit.obstacle_side = ObstacleSide::kPastHit;
+  variants.push_back(lab_past_hit);
+  ScanInserterOptions exact_past_hit = mixed;
+  exact_past_hit.obstacle_side = ObstacleSide::kPastHit;
+  variants.push_back(exact_past_hit);
   for (std::size_t v = 0; v < variants.size(); ++v) {
     const ScanInserterOptions& options = variants[v];
     OccupancyGrid fast(120, 90, 0.05, {-3.0, -2.0, 0.3}, options.min_log_odds,

@@ -27,7 +27,7 @@ nlohmann::json Map(const std::string& scenario, const std::filesystem::path& out
 
 TEST(MapCommandTest, TheDefaultToursMapTheWorldWithTruePoses) {
   const auto dir = odolab::testing::FreshDir();
-  for (const char* scenario : {"tour", "house"}) {
+  for (const char* scenario : {"lab", "tour", "house"}) {
     const nlohmann::json m = Map(scenario, dir / scenario);
     EXPECT_GE(m["truth_poses"]["occupied_tol1"]["f1"].get<double>(), 0.9) << scenario;
     EXPECT_GE(m["truth_poses"]["coverage"].get<double>(), 0.9) << scenario;
@@ -45,6 +45,20 @@ TEST(MapCommandTest, TheDefaultToursMapTheWorldWithTruePoses) {
           << scenario << " " << image;
     }
   }
+}
+
+// The lab mapper's three obstacle cells: before the hit they thicken the wall towards the robot
+// (2 cm in front of it at 1 cm cells), past it into the wall, which the truth has occupied.
+TEST(MapCommandTest, LabObstacleCellsPastTheHitLandOnTheWall) {
+  Scenario lab = LoadScenario("lab");
+  ASSERT_EQ(lab.run.obstacle_side, mapper::ObstacleSide::kPastHit);
+  const MappingRunResult past = RunMapping(lab.run);
+  lab.run.obstacle_side = mapper::ObstacleSide::kBeforeHit;
+  const MappingRunResult before = RunMapping(lab.run);
+  EXPECT_GT(past.metrics_truth.occupied.precision, 0.95);
+  EXPECT_LT(before.metrics_truth.occupied.precision, 0.7);  // 1 in 3 cells in front of the wall
+  EXPECT_LT(before.metrics_truth.occupied_tol1.f1, past.metrics_truth.occupied_tol1.f1 - 0.05);
+  EXPECT_EQ(before.metrics_truth.truth_surface_cells, past.metrics_truth.truth_surface_cells);
 }
 
 // With odometry on mu 0.1 the map is measurably worse: F1 (1 cell) drops by over 0.5, the
@@ -142,6 +156,16 @@ TEST(MapCommandTest, BadScenariosNameTheKey) {
   } catch (const mapper::InputError& e) {
     EXPECT_EQ(e.line(), 3);
     EXPECT_EQ(e.key(), "set.floor.muu");
+  }
+  const std::string side = odolab::testing::WriteFile(
+      dir / "u.yaml",
+      "world: turtlebot3_world\npath: [[0, 0]]\nmapper:\n  preset: lab\n  obstacle_side: after\n");
+  try {
+    LoadScenario(side);
+    ADD_FAILURE();
+  } catch (const mapper::InputError& e) {
+    EXPECT_EQ(e.line(), 5);
+    EXPECT_EQ(e.key(), "mapper.obstacle_side");
   }
   EXPECT_THROW(LoadScenario("no_such_scenario"), mapper::InputError);
 }
