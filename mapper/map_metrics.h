@@ -43,8 +43,8 @@ struct MapMetrics {
 
 // Returns the metrics of 'estimate' against 'truth'. With 'observable' (one flag per cell), truth
 // cells outside it count as never observable (outside) for coverage, recall and free accuracy:
-// a robot that explored one room is not scored on the others. Throws std::invalid_argument unless both share width, height, resolution
-// and origin (and 'observable' their size).
+// a robot that explored one room is not scored on the others. Throws std::invalid_argument unless
+// both share width, height, resolution and origin (and 'observable' their size).
 MapMetrics CompareMaps(const OccupancyValues& estimate, const OccupancyValues& truth,
                        const std::vector<std::uint8_t>* observable = nullptr);
 
