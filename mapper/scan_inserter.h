@@ -42,10 +42,10 @@ struct ScanInserterOptions {
   float min_log_odds = -1.9924302f;   // l(0.12)
   float max_log_odds = 3.4760986f;    // l(0.97)
   int obstacle_cells = 1;             // cells at the end of a hit beam marked occupied
-  ObstacleSide obstacle_side = ObstacleSide::kBeforeHit;
   bool once_per_scan = true;          // each cell updated at most once per scan, occupied first
   bool clear_no_return = true;        // no-return beams clear free space up to range_max
   RayWalk ray_walk = RayWalk::kExact;
+  ObstacleSide obstacle_side = ObstacleSide::kBeforeHit;  // where the obstacle cells go
 
   static ScanInserterOptions Default();
   static ScanInserterOptions Lab();
