@@ -14,6 +14,7 @@ add_library(odolab_tools
   demo.cc
   drive.cc
   drive_script.cc
+  interrupt.cc
   map_command.cc
   mapping_run.cc
   scene.cc

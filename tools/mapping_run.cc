@@ -19,6 +19,7 @@
 #include "tools/atomic_file.h"
 #include "tools/control/waypoint_follower.h"
 #include "tools/drive_script.h"
+#include "tools/interrupt.h"
 #include "tools/render/perspective.h"
 #include "tools/run_loop.h"
 
@@ -101,6 +102,15 @@ MappingRunResult RunMapping(const MappingRunOptions& options) {
   cv::VideoWriter video;
   const std::string video_temporary =
       options.video_path.empty() ? std::string() : options.video_path + ".partial.mp4";
+  // Removes the partial video if the run ends early (an error, an interrupt).
+  struct RemoveUnlessKept {
+    std::string path;
+    bool keep = false;
+    ~RemoveUnlessKept() {
+      std::error_code ec;
+      if (!keep && !path.empty()) std::filesystem::remove(path, ec);
+    }
+  } partial_video{video_temporary};
   if (!options.video_path.empty()) {
     video.open(video_temporary, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), 10.0, frame_size);
     if (!video.isOpened()) {
@@ -143,13 +153,21 @@ MappingRunResult RunMapping(const MappingRunOptions& options) {
     ++result.scans;
     if (options.on_scan) options.on_scan(result.scans, scan.stamp_s);
   };
-  const RunResult run = RunController(sim, *controller, odometry, sinks, 3600.0);
+  const RunResult run = [&] {
+    try {
+      return RunController(sim, *controller, odometry, sinks, 3600.0);
+    } catch (const Interrupted& e) {
+      throw Interrupted(std::string(e.what()) + ", after " + std::to_string(result.scans) +
+                        " scans");
+    }
+  }();
   result.duration_s = run.duration_s;
   if (video.isOpened()) {
     video.release();
     std::error_code ec;
     std::filesystem::rename(video_temporary, options.video_path, ec);
     if (ec) throw std::runtime_error("cannot rename the video to '" + options.video_path + "'");
+    partial_video.keep = true;
   }
   if (!options.view_path.empty()) {
     const mapper::Pose2 pose =

@@ -13,6 +13,7 @@
 #include "mapper/occupancy_grid.h"
 #include "mapper/scan_inserter.h"
 #include "tools/atomic_file.h"
+#include "tools/interrupt.h"
 
 namespace odolab::tools {
 namespace {
@@ -111,7 +112,13 @@ nlohmann::json RunReplay(const ReplayOptions& options, std::ostream& log) {
   mapper::OccupancyGrid grid(width, height, res, origin, inserter_options.min_log_odds,
                              inserter_options.max_log_odds);
   mapper::ScanInserter inserter(inserter_options);
-  for (const mapper::CarmenScan& s : carmen.scans) inserter.Insert(s.scan, s.laser_pose, grid);
+  for (std::size_t i = 0; i < carmen.scans.size(); ++i) {
+    if (InterruptRequested()) {
+      throw Interrupted("at scan " + std::to_string(i) + " of " +
+                        std::to_string(carmen.scans.size()) + " of " + options.log);
+    }
+    inserter.Insert(carmen.scans[i].scan, carmen.scans[i].laser_pose, grid);
+  }
   const mapper::OccupancyValues values = grid.ToValues();
 
   // Hit consistency: do the end points land on occupied cells of the final map?

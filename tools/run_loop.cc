@@ -1,5 +1,9 @@
 #include "tools/run_loop.h"
 
+#include <cstdio>
+
+#include "tools/interrupt.h"
+
 namespace odolab::tools {
 
 mapper::OdometryOptions NominalOdometry(const sim::RobotSpec& robot,
@@ -24,6 +28,11 @@ RunResult RunController(sim::Simulator& sim, Controller& controller, mapper::Odo
   while (!controller.Done() && sim.time_s() - start_s < max_duration_s) {
     const sim::StepEvents events = sim.Step(command);
     if (events.encoder) {
+      if (InterruptRequested()) {
+        char where[64];
+        std::snprintf(where, sizeof where, "at simulated t = %.2f s", sim.time_s());
+        throw Interrupted(where);
+      }
       const mapper::Pose2& estimate = odometry.Update(*events.encoder);
       if (sinks.encoder) sinks.encoder(*events.encoder);
       if (sinks.odometry) sinks.odometry(events.encoder->stamp_s, estimate);

@@ -1,12 +1,17 @@
 // Tests for tools/odolab/main.cc: the CLI as a user runs it (exit codes, JSON, files).
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
+#include <csignal>
 #include <cstdio>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <string>
+#include <vector>
 
 #include "tests/temp_files.h"
 
@@ -252,6 +257,99 @@ TEST(CliTest, MapQuietPrintsNothingButStillWritesAndFails) {
       Odolab("map --quiet --scenario tour --set lidar.noise=loud --out " + (dir / "bad").string());
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.out.find("lidar.noise"), std::string::npos) << bad.out;
+}
+
+}  // namespace
+
+namespace {
+
+// Starts odolab with 'args' (stderr to 'log'), waits until 'log' shows 'marker' (the run has
+// begun, past the signal handler's installation), lets it work 'work_ms', sends SIGINT and
+// returns the exit status (-1 if it did not stop within a minute: then it is killed).
+int InterruptOdolab(const std::vector<std::string>& args, const std::filesystem::path& log,
+                    const std::string& marker, int work_ms) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    ::dup2(fd, 2);
+    std::vector<char*> argv{const_cast<char*>(ODOLAB_TEST_BINARY)};
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    ::execv(ODOLAB_TEST_BINARY, argv.data());
+    ::_exit(127);
+  }
+  const auto wait_for = [&](int timeout_ms, const std::function<bool()>& done) {
+    for (int waited = 0; waited < timeout_ms; waited += 10) {
+      if (done()) return true;
+      ::usleep(10000);
+    }
+    return done();
+  };
+  int status = 0;
+  const auto exited = [&] { return ::waitpid(pid, &status, WNOHANG) == pid; };
+  bool gone = false;
+  if (!wait_for(60000, [&] {
+        gone = gone || exited();
+        return gone || odolab::testing::ReadAll(log).find(marker) != std::string::npos;
+      })) {
+    ::kill(pid, SIGKILL);
+    ::waitpid(pid, &status, 0);
+    return -1;
+  }
+  if (gone) return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  ::usleep(work_ms * 1000);
+  ::kill(pid, SIGINT);
+  if (!wait_for(60000, exited)) {
+    ::kill(pid, SIGKILL);
+    ::waitpid(pid, &status, 0);
+    return -1;
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// Every regular file under 'dir' (none if it does not exist).
+std::vector<std::string> FilesUnder(const std::filesystem::path& dir) {
+  std::vector<std::string> files;
+  if (!std::filesystem::exists(dir)) return files;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(dir)) {
+    if (entry.is_regular_file()) files.push_back(entry.path().string());
+  }
+  return files;
+}
+
+TEST(CliTest, AnInterruptedMappingRunSaysWhereItStoppedAndLeavesNoFile) {
+  const auto dir = odolab::testing::FreshDir();
+  // Twenty laps of the lanes: about two minutes of work, far more than the test waits.
+  std::string path = "path: [";
+  for (int lap = 0; lap < 20; ++lap) {
+    path +=
+        std::string(lap ? ", " : "") + "[0.55, 0.55], [-0.55, 0.55], [-0.55, -0.55], [0.55, -0.55]";
+  }
+  const std::string scenario = odolab::testing::WriteFile(
+      dir / "long.yaml", "world: turtlebot3_world\n" + path + "]\ncontroller: {steer_by: truth}\n");
+  const auto out = dir / "out";
+  const int status = InterruptOdolab(
+      {"map", "--scenario", scenario, "--out", out.string(), "--video", "--render-3d"},
+      dir / "log.txt", "mapping ", 300);
+  const std::string log = odolab::testing::ReadAll(dir / "log.txt");
+  EXPECT_EQ(status, 130) << log;
+  EXPECT_NE(log.find("odolab: interrupted at simulated t = "), std::string::npos) << log;
+  EXPECT_NE(log.find(" scans; no partial file is left"), std::string::npos) << log;
+  EXPECT_EQ(FilesUnder(out), std::vector<std::string>{});  // not even the video's temporary
+}
+
+TEST(CliTest, AnInterruptedSweepCountsItsTrialsAndLeavesNoFile) {
+  const auto dir = odolab::testing::FreshDir();
+  const auto out = dir / "out";
+  const int status =
+      InterruptOdolab({"sweep", "--experiment", "radius", "--vary", "floor.mu=0.5,0.8", "--trials",
+                       "100000", "--out", out.string()},
+                      dir / "log.txt", "radius sweep", 300);
+  const std::string log = odolab::testing::ReadAll(dir / "log.txt");
+  EXPECT_EQ(status, 130) << log;
+  EXPECT_NE(log.find("odolab: interrupted after "), std::string::npos) << log;
+  EXPECT_NE(log.find(" of 200000 trials"), std::string::npos) << log;
+  EXPECT_EQ(FilesUnder(out), std::vector<std::string>{});
 }
 
 }  // namespace

@@ -9,8 +9,12 @@
 #include <exception>
 #include <functional>
 #include <mutex>
+#include <optional>
+#include <string>
 #include <thread>
 #include <vector>
+
+#include "tools/interrupt.h"
 
 namespace odolab::tools {
 
@@ -23,7 +27,8 @@ inline std::uint64_t TrialSeed(std::uint64_t seed, int index) {
 }
 
 // Runs run(i) for i in [0, count) on 'jobs' threads (0: all cores); returns the results in
-// index order. An exception in a trial is rethrown after all threads stop.
+// index order. An exception in a trial is rethrown after all threads stop; an interrupted one
+// as Interrupted saying how many trials had finished.
 template <typename Result>
 std::vector<Result> RunTrials(int count, int jobs, const std::function<Result(int)>& run) {
   std::vector<Result> results(count);
@@ -32,10 +37,17 @@ std::vector<Result> RunTrials(int count, int jobs, const std::function<Result(in
   std::atomic<int> next{0};
   std::exception_ptr failure;
   std::mutex failure_mutex;
+  std::atomic<int> done{0};
+  std::optional<std::string> interrupted;
   const auto worker = [&] {
     for (int i = next++; i < count; i = next++) {
       try {
         results[i] = run(i);
+        ++done;
+      } catch (const Interrupted& e) {
+        std::lock_guard<std::mutex> lock(failure_mutex);
+        if (!interrupted) interrupted = e.what();
+        next = count;
       } catch (...) {
         std::lock_guard<std::mutex> lock(failure_mutex);
         if (!failure) failure = std::current_exception();
@@ -48,6 +60,10 @@ std::vector<Result> RunTrials(int count, int jobs, const std::function<Result(in
   worker();
   for (std::thread& t : threads) t.join();
   if (failure) std::rethrow_exception(failure);
+  if (interrupted) {
+    throw Interrupted("after " + std::to_string(done.load()) + " of " + std::to_string(count) +
+                      " trials (one stopped " + *interrupted + ")");
+  }
   return results;
 }
 

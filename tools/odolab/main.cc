@@ -1,5 +1,5 @@
 // odolab: the command line. Flags in, library call, files out — no logic here.
-// Exit status: 0 success, 1 failure, 2 bad input (a file, a flag).
+// Exit status: 0 success, 1 failure, 2 bad input (a file, a flag), 130 interrupted (SIGINT).
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -18,6 +18,7 @@
 #include "tools/calibrate.h"
 #include "tools/demo.h"
 #include "tools/drive.h"
+#include "tools/interrupt.h"
 #include "tools/map_command.h"
 #include "tools/render/perspective.h"
 #include "tools/render/raster_image.h"
@@ -35,6 +36,7 @@ using odolab::mapper::Pose2;
 
 constexpr int kExitFailure = 1;
 constexpr int kExitBadInput = 2;
+constexpr int kExitInterrupted = 130;  // 128 + SIGINT, as a shell reports a Ctrl-C
 
 // Parses "X,Y,YAW" (metres, metres, radians) given to 'flag'.
 Pose2 ParsePose(const std::string& text, const std::string& flag) {
@@ -147,6 +149,7 @@ int RunRender(const RenderFlags& flags) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  odolab::tools::InstallInterruptHandler();
   CLI::App app{"odolab: a TurtleBot3 simulator with a LiDAR mapper and a calibration harness"};
   app.require_subcommand(1);
 
@@ -408,6 +411,9 @@ int main(int argc, char** argv) {
   } catch (const InputError& e) {
     std::cerr << "odolab: error: " << e.what() << "\n";
     return kExitBadInput;
+  } catch (const odolab::tools::Interrupted& e) {
+    std::cerr << "odolab: interrupted " << e.what() << "; no partial file is left\n";
+    return kExitInterrupted;
   } catch (const std::exception& e) {
     std::cerr << "odolab: failed: " << e.what() << "\n";
     return kExitFailure;
