@@ -2,6 +2,7 @@
 # the odolab CLI (whose main only parses flags and calls library code).
 add_library(odolab_tools
   atomic_file.cc
+  bench.cc
   calibrate.cc
   calibration/experiments.cc
   calibration/statistics.cc
@@ -34,6 +35,15 @@ find_package(Threads REQUIRED)
 target_link_libraries(odolab_tools
   PUBLIC odolab_sim odolab_mapper opencv::core nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE opencv::imgproc opencv::imgcodecs opencv::videoio osmesa::osmesa)
+
+# OctoMap is optional: with liboctomap-dev installed (`bash tools/setup.sh bench`), odolab bench
+# measures its insertPointCloud on the mapper's scans as the baseline.
+find_package(octomap QUIET)
+if(octomap_FOUND)
+  target_compile_definitions(odolab_tools PRIVATE ODOLAB_HAVE_OCTOMAP)
+  target_include_directories(odolab_tools PRIVATE ${OCTOMAP_INCLUDE_DIRS})
+  target_link_libraries(odolab_tools PRIVATE ${OCTOMAP_LIBRARIES})
+endif()
 
 add_executable(odolab odolab/main.cc)
 target_link_libraries(odolab PRIVATE odolab_tools CLI11::CLI11)

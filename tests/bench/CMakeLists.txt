@@ -11,13 +11,6 @@ set_target_properties(sim_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BI
 add_executable(mapper_bench mapper_bench.cc)
 target_link_libraries(mapper_bench PRIVATE odolab_tools benchmark::benchmark benchmark::benchmark_main)
 set_target_properties(mapper_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-# OctoMap is optional: with liboctomap-dev installed the benchmark measures it on the same scans.
-find_package(octomap QUIET)
-if(octomap_FOUND)
-  target_compile_definitions(mapper_bench PRIVATE ODOLAB_HAVE_OCTOMAP)
-  target_include_directories(mapper_bench PRIVATE ${OCTOMAP_INCLUDE_DIRS})
-  target_link_libraries(mapper_bench PRIVATE ${OCTOMAP_LIBRARIES})
-endif()
 
 add_executable(calibration_bench calibration_bench.cc)
 target_link_libraries(calibration_bench PRIVATE odolab_tools benchmark::benchmark benchmark::benchmark_main)

@@ -9,10 +9,10 @@
 #include "sim/box2d_world.h"
 #include "sim/lidar.h"
 #include "sim/ray_caster.h"
-#include "sim/rng.h"
 #include "sim/robot_spec.h"
 #include "sim/world_geometry.h"
 #include "sim/world_spec.h"
+#include "tools/bench.h"
 #include "tools/resolve.h"
 
 namespace {
@@ -29,15 +29,7 @@ Workload MakeWorkload(const std::string& world_name) {
   Workload w;
   w.geometry = odolab::sim::BuildWorldGeometry(
       odolab::sim::LoadWorldSpec(odolab::tools::ResolveWorld(world_name)));
-  const odolab::sim::RayCaster caster(w.geometry);
-  odolab::sim::Rng rng(1, "bench");
-  while (w.origins.size() < 256) {
-    const Vec2 p(rng.Uniform(w.geometry.bounds.min.x(), w.geometry.bounds.max.x()),
-                 rng.Uniform(w.geometry.bounds.min.y(), w.geometry.bounds.max.y()));
-    // Keep origins that are in the free space the robot could reach: a return within 3.5 m.
-    if (!caster.IsInsideSolid(p) && std::isfinite(caster.Cast(p, {1, 0}, 3.5)))
-      w.origins.push_back(p);
-  }
+  w.origins = odolab::tools::ScanOrigins(w.geometry);
   return w;
 }
 

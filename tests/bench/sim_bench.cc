@@ -10,26 +10,13 @@
 
 #include "mapper/odometry.h"
 #include "sim/simulator.h"
-#include "tools/control/waypoint_follower.h"
+#include "tools/bench.h"
 #include "tools/resolve.h"
 #include "tools/run_loop.h"
 
 namespace {
 
 using namespace odolab;
-
-// The lanes between turtlebot3_world's pillars, round and round.
-std::unique_ptr<tools::Controller> Loop(int laps) {
-  tools::WaypointFollowerOptions options;
-  for (int lap = 0; lap < laps; ++lap) {
-    for (const auto& p : {sim::Vec2(0.55, 0.55), sim::Vec2(-0.55, 0.55), sim::Vec2(-0.55, -0.55),
-                          sim::Vec2(0.55, -0.55)}) {
-      options.waypoints.push_back(p);
-    }
-  }
-  options.steer_by = tools::PoseSource::kTruth;  // keeps the robot on the lanes however long
-  return std::make_unique<tools::WaypointFollower>(options);
-}
 
 void BM_RealTimeFactor(benchmark::State& state, bool lidar) {
   const sim::WorldSpec world = sim::LoadWorldSpec(tools::ResolveWorld("turtlebot3_world"));
@@ -41,7 +28,7 @@ void BM_RealTimeFactor(benchmark::State& state, bool lidar) {
     sim::Simulator sim(world, robot, options, 1);
     mapper::Odometry odometry(tools::NominalOdometry(robot, mapper::Integration::kMidpoint),
                               sim.pose());
-    std::unique_ptr<tools::Controller> loop = Loop(20);
+    std::unique_ptr<tools::Controller> loop = tools::LanesLoop(20);
     std::int64_t scans = 0;
     tools::RunSinks sinks;
     sinks.scan = [&](const mapper::LaserScan&, const mapper::Pose2&) { ++scans; };
@@ -77,7 +64,7 @@ void BM_MemoryOverAnHour(benchmark::State& state) {
     sim::Simulator sim(world, robot, {}, 1);
     mapper::Odometry odometry(tools::NominalOdometry(robot, mapper::Integration::kMidpoint),
                               sim.pose());
-    std::unique_ptr<tools::Controller> loop = Loop(1000);
+    std::unique_ptr<tools::Controller> loop = tools::LanesLoop(1000);
     tools::RunController(sim, *loop, odometry, {}, 600.0);
     at_10_min = ResidentKb();
     tools::RunController(sim, *loop, odometry, {}, 3000.0);

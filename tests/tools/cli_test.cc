@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "tests/temp_files.h"
+#include "tools/bench.h"
 
 namespace {
 
@@ -350,6 +351,32 @@ TEST(CliTest, AnInterruptedSweepCountsItsTrialsAndLeavesNoFile) {
   EXPECT_NE(log.find("odolab: interrupted after "), std::string::npos) << log;
   EXPECT_NE(log.find(" of 200000 trials"), std::string::npos) << log;
   EXPECT_EQ(FilesUnder(out), std::vector<std::string>{});
+}
+
+}  // namespace
+
+namespace {
+
+TEST(CliTest, BenchPrintsEveryFigureAsJson) {
+  const CliRun run = OdolabStdout("bench --scale 0.02 --repetitions 1 --json");
+  ASSERT_EQ(run.status, 0) << run.out;
+  const nlohmann::json bench = nlohmann::json::parse(run.out);
+  for (const char* key :
+       {"lidar_rays_per_s", "box2d_rays_per_s", "sim_real_time_factor", "mapper_scans_per_s",
+        "mapper_lab_scans_per_s", "mapper_cells_per_s", "calibration_trials_per_s"}) {
+    ASSERT_TRUE(bench.contains(key)) << key;
+    EXPECT_GT(bench[key].get<double>(), 0.0) << key;
+  }
+  ASSERT_TRUE(bench.contains("octomap_scans_per_s"));
+  EXPECT_EQ(bench["octomap_scans_per_s"].is_null(), !odolab::tools::HaveOctomap());
+  // Each scan visits tens of cells per beam: cells/s far above scans/s.
+  EXPECT_GT(bench["mapper_cells_per_s"].get<double>(),
+            1000.0 * bench["mapper_scans_per_s"].get<double>());
+  EXPECT_NE(bench["machine"].get<std::string>().find("cores"), std::string::npos);
+  const CliRun table = OdolabStdout("bench --scale 0.02 --repetitions 1");
+  ASSERT_EQ(table.status, 0);
+  EXPECT_NE(table.out.find("| LiDAR rays/s"), std::string::npos) << table.out;
+  EXPECT_NE(table.out.find(bench["machine"].get<std::string>()), std::string::npos) << table.out;
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 #include "sim/lidar.h"
 #include "sim/rng.h"
 #include "tools/atomic_file.h"
+#include "tools/bench.h"
 #include "tools/calibrate.h"
 #include "tools/demo.h"
 #include "tools/drive.h"
@@ -325,6 +326,20 @@ int main(int argc, char** argv) {
                    "write the ground-truth raster at this cell size (m) instead")
       ->check(CLI::PositiveNumber);
 
+  odolab::tools::BenchOptions bench;
+  bool bench_json = false;
+  bool bench_markdown = false;
+  CLI::App* bench_cmd =
+      app.add_subcommand("bench", "measure the speed claims on this machine (about 30 s)");
+  bench_cmd->add_flag("--json", bench_json, "print the figures as JSON on stdout");
+  bench_cmd->add_flag("--markdown", bench_markdown, "print the README's table on stdout");
+  bench_cmd->add_option("--repetitions", bench.repetitions, "timed runs per figure (median)")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
+  bench_cmd->add_option("--scale", bench.scale, "scale every workload (1: full)")
+      ->check(CLI::Range(0.001, 100.0))
+      ->capture_default_str();
+
   // An unknown command gets a message naming it (CLI11 would only say one is required).
   if (argc > 1 && argv[1][0] != '-') {
     bool known = false;
@@ -364,6 +379,12 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*render_cmd) return RunRender(render);
+    if (*bench_cmd) {
+      const odolab::tools::BenchResult result = odolab::tools::RunBench(bench, std::cerr);
+      if (bench_json) std::cout << odolab::tools::BenchToJson(result).dump(2) << "\n";
+      if (bench_markdown || !bench_json) std::cout << odolab::tools::BenchToMarkdown(result);
+      return 0;
+    }
     if (*calibrate_cmd) {
       calibrate.overrides = ParseOverrides(calibrate_set);
       calibrate.radius.stop_by = stop_by == "truth"  ? odolab::tools::StopBy::kTruth
