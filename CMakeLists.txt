@@ -16,12 +16,21 @@ option(ODOLAB_WERROR "Treat warnings as errors (CI turns this on)" OFF)
 option(ODOLAB_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(ODOLAB_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ODOLAB_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(ODOLAB_FUZZ "Build the libFuzzer targets (clang; tests/fuzz)" OFF)
 
 # -ffp-contract=off keeps float results identical across optimisation levels (as Box2D does):
 # no fused multiply-add unless we write one.
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
 if(ODOLAB_WERROR)
   add_compile_options(-Werror)
+endif()
+if(ODOLAB_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "ODOLAB_FUZZ needs clang (libFuzzer): configure with CXX=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 if(ODOLAB_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
@@ -63,6 +72,10 @@ include_directories(${CMAKE_CURRENT_SOURCE_DIR})
 add_subdirectory(mapper)
 add_subdirectory(sim)
 add_subdirectory(tools)
+
+if(ODOLAB_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 if(ODOLAB_BUILD_TESTS)
   enable_testing()

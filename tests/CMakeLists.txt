@@ -54,3 +54,20 @@ add_dependencies(tools_tests odolab)
 if(ODOLAB_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+# The fuzz targets' inputs replayed without libFuzzer, in every build: the seed corpus and the
+# inputs that once crashed a target (fuzz/regressions/<target>/). The fuzzing itself is
+# `bash tools/setup.sh fuzz` (clang).
+# Each target's seeds also include the shipped files of its kind.
+set(shipped_world ${ODOLAB_WORLDS_DIR})
+set(shipped_robot ${ODOLAB_WORLDS_DIR}/robots)
+set(shipped_scenario ${ODOLAB_WORLDS_DIR}/scenarios)
+set(shipped_drive_script ${ODOLAB_WORLDS_DIR}/scripts)
+foreach(target world robot scenario drive_script carmen map_server set)
+  add_executable(${target}_fuzz_replay fuzz/${target}_fuzzer.cc fuzz/replay_main.cc)
+  target_link_libraries(${target}_fuzz_replay PRIVATE odolab_tools)
+  add_test(NAME fuzz_inputs.${target}
+    COMMAND ${target}_fuzz_replay ${shipped_${target}}
+            ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${target}
+            ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions/${target})
+endforeach()

@@ -1,10 +1,13 @@
 #include "tools/scenario.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
+#include <vector>
 
 #include "mapper/input_error.h"
 #include "mapper/yaml_reader.h"
+#include "tools/drive_script.h"
 #include "tools/resolve.h"
 
 namespace odolab::tools {
@@ -16,8 +19,17 @@ Scenario LoadScenario(const std::string& name_or_path) {
   if (!is_path) path = WorldsDir() + "/scenarios/" + name_or_path + ".yaml";
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) {
+    std::vector<std::string> names;
+    for (const auto& entry : std::filesystem::directory_iterator(WorldsDir() + "/scenarios", ec)) {
+      if (entry.path().extension() == ".yaml") names.push_back(entry.path().stem().string());
+    }
+    std::sort(names.begin(), names.end());
+    std::string shipped;
+    for (const std::string& name : names) shipped += (shipped.empty() ? "" : ", ") + name;
     throw mapper::InputError("--scenario", 0, "",
-                             "no scenario '" + name_or_path + "' (" + path + ")");
+                             is_path ? "no scenario file '" + path + "'"
+                                     : "no scenario named '" + name_or_path + "' (shipped: " +
+                                           shipped + "; or give a path to a .yaml file)");
   }
   const mapper::YamlValue root = mapper::YamlValue::LoadFile(path);
   root.RequireMap({"world", "robot", "seed", "path", "script", "controller", "mapper", "set"});
@@ -41,6 +53,11 @@ Scenario LoadScenario(const std::string& name_or_path) {
     std::filesystem::path script = root["script"].String();
     if (script.is_relative()) script = std::filesystem::path(path).parent_path() / script;
     run.script = script.string();
+    // Parsed now, so that a missing or bad script is reported before the run starts.
+    if (!std::filesystem::exists(script)) {
+      root["script"].Fail("no such drive script '" + run.script + "'");
+    }
+    LoadDriveScript(run.script);
   }
   if (root.Has("controller")) {
     const mapper::YamlValue c = root["controller"];
@@ -82,6 +99,12 @@ Scenario LoadScenario(const std::string& name_or_path) {
     const mapper::YamlValue set = root["set"];
     if (!set.IsMap()) set.Fail("expected a mapping of override keys to values");
     for (const auto& item : set.node()) {
+      // Found by the scenario fuzzer: a key or value that is a list or a mapping.
+      if (!item.first.IsScalar() || !item.second.IsScalar()) {
+        throw mapper::InputError(path,
+                                 (item.first.IsScalar() ? item.second : item.first).Mark().line + 1,
+                                 "set", "expected KEY: VALUE pairs of plain values");
+      }
       const std::string key = item.first.as<std::string>();
       const std::string value = item.second.as<std::string>();
       set_lines[key] = item.first.Mark().line + 1;

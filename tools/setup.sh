@@ -5,6 +5,8 @@
 #   bash tools/setup.sh test      install, build (warnings are errors), run every test (ctest)
 #   bash tools/setup.sh sanitize  the tests again under AddressSanitizer + UBSan (build-asan/)
 #   bash tools/setup.sh bench     install, build, run the benchmarks
+#   bash tools/setup.sh fuzz      install clang, build the libFuzzer targets (build-fuzz/), run
+#                                 each for ODOLAB_FUZZ_SECONDS (default 60) from its seed corpus
 #   bash tools/setup.sh install   only install what is missing
 #
 # The README's two commands and .ci/run all call this script, so they cannot drift apart.
@@ -77,8 +79,37 @@ case "$command" in
     ./build/mapper_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true "$@"
     ./build/calibration_bench --benchmark_repetitions=3 --benchmark_report_aggregates_only=true "$@"
     ;;
+  fuzz)
+    # libFuzzer comes with Debian's clang 14 (its runtime is only recommended, so named here).
+    PACKAGES+=(clang libclang-rt-14-dev)
+    install_missing
+    CC=clang CXX=clang++ build build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DODOLAB_FUZZ=ON \
+      -DODOLAB_BUILD_TESTS=OFF -DODOLAB_BUILD_BENCHMARKS=OFF
+    seconds=${ODOLAB_FUZZ_SECONDS:-60}
+    repo=$PWD
+    work=$(mktemp -d)
+    trap 'rm -rf "$work"' EXIT
+    # Seeds: the shipped files of each kind, tests/fuzz/corpus/<target>/ and the regressions.
+    declare -A shipped=([world]=worlds [robot]=worlds/robots [scenario]=worlds/scenarios
+      [drive_script]=worlds/scripts)
+    for target in world robot scenario drive_script carmen map_server set; do
+      # New inputs go to a scratch folder; the repo is only read. A crash leaves its input as
+      # build-fuzz/crash-<target>-*: add it to tests/fuzz/regressions/<target>/.
+      mkdir -p "$work/$target"
+      seeds=()
+      for dir in "${shipped[$target]:-}" "tests/fuzz/corpus/$target" "tests/fuzz/regressions/$target"; do
+        [[ -n $dir && -d $dir ]] && seeds+=("$repo/$dir")
+      done
+      echo "fuzz: $target for ${seconds} s" >&2
+      (cd "$work" && "$repo/build-fuzz/fuzz/${target}_fuzzer" -max_total_time="$seconds" \
+        -max_len=8192 -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+        -artifact_prefix="$repo/build-fuzz/crash-$target-" \
+        "$work/$target" "${seeds[@]}" 2>&1 | tail -n 12 >&2) ||
+        { echo "fuzz: $target found a crash (see above)" >&2; exit 1; }
+    done
+    ;;
   *)
-    sed -n '2,10p' "$0" >&2
+    sed -n '2,12p' "$0" >&2
     exit 2
     ;;
 esac
