@@ -1,5 +1,10 @@
 #include "mapper/map_io.h"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -9,6 +14,94 @@
 #include "mapper/yaml_reader.h"
 
 namespace odolab::mapper {
+
+namespace {
+
+// For a binary or plain PGM (P5, P2), the reason its header or data cannot make an image, or ""
+// (also for other formats, left to the decoder): checked before OpenCV, which would print its
+// own message for a truncated file besides failing.
+std::string PgmProblem(const std::filesystem::path& path) {
+  std::FILE* file = std::fopen(path.c_str(), "rb");
+  if (file == nullptr) return "cannot open it";
+  std::string bytes;
+  char buffer[65536];
+  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, file)) > 0;)
+    bytes.append(buffer, n);
+  std::fclose(file);
+  if (bytes.size() < 2 || bytes[0] != 'P' || (bytes[1] != '5' && bytes[1] != '2')) return "";
+  std::size_t at = 2;
+  // The header: width, height and maxval, separated by whitespace and '#' comments.
+  const auto number = [&](long long& value) {
+    while (at < bytes.size()) {
+      if (std::isspace(static_cast<unsigned char>(bytes[at]))) {
+        ++at;
+      } else if (bytes[at] == '#') {
+        while (at < bytes.size() && bytes[at] != '\n') ++at;
+      } else {
+        break;
+      }
+    }
+    if (at >= bytes.size() || !std::isdigit(static_cast<unsigned char>(bytes[at]))) return false;
+    value = 0;
+    while (at < bytes.size() && std::isdigit(static_cast<unsigned char>(bytes[at]))) {
+      value = std::min<long long>(value * 10 + (bytes[at++] - '0'), 1LL << 40);
+    }
+    return true;
+  };
+  long long width = 0, height = 0, maxval = 0;
+  if (!number(width) || !number(height) || !number(maxval)) return "PGM header is incomplete";
+  if (width < 1 || height < 1 || maxval < 1 || maxval > 65535) {
+    return "PGM header has width " + std::to_string(width) + ", height " + std::to_string(height) +
+           ", maxval " + std::to_string(maxval);
+  }
+  if (width * height > 400'000'000) return "PGM would exceed 400 M pixels";
+  const long long pixels = width * height;
+  if (bytes[1] == '5') {
+    const long long need = pixels * (maxval > 255 ? 2 : 1);
+    const long long have = static_cast<long long>(bytes.size()) - static_cast<long long>(at) - 1;
+    if (have < need) {
+      return "PGM data ends after " + std::to_string(std::max(have, 0LL)) + " of " +
+             std::to_string(need) + " bytes (" + std::to_string(width) + " x " +
+             std::to_string(height) + ")";
+    }
+    return "";
+  }
+  for (long long i = 0; i < pixels; ++i) {
+    long long v = 0;
+    if (!number(v)) {
+      return "plain PGM data ends after " + std::to_string(i) + " of " + std::to_string(pixels) +
+             " values";
+    }
+  }
+  return "";
+}
+
+// Sends stderr to /dev/null while it lives: libpng (inside OpenCV) prints "libpng error: ..."
+// for a damaged PNG before the decoder fails, and the user should get one message, ours.
+class SilencedStderr {
+ public:
+  SilencedStderr() {
+    std::fflush(stderr);
+    saved_ = ::dup(2);
+    const int null = ::open("/dev/null", O_WRONLY);
+    if (saved_ >= 0 && null >= 0) ::dup2(null, 2);
+    if (null >= 0) ::close(null);
+  }
+  ~SilencedStderr() {
+    std::fflush(stderr);
+    if (saved_ >= 0) {
+      ::dup2(saved_, 2);
+      ::close(saved_);
+    }
+  }
+  SilencedStderr(const SilencedStderr&) = delete;
+  SilencedStderr& operator=(const SilencedStderr&) = delete;
+
+ private:
+  int saved_ = -1;
+};
+
+}  // namespace
 
 OccupancyValues ReadMapServer(const std::string& yaml_path) {
   const YamlValue root = YamlValue::LoadFile(yaml_path);
@@ -50,7 +143,13 @@ OccupancyValues ReadMapServer(const std::string& yaml_path) {
   if (!std::filesystem::is_regular_file(image_path, ec)) {
     image_value.Fail("image file '" + image_path.string() + "' does not exist");
   }
-  const cv::Mat image = cv::imread(image_path.string(), cv::IMREAD_UNCHANGED);
+  if (const std::string problem = PgmProblem(image_path); !problem.empty()) {
+    image_value.Fail("image '" + image_path.string() + "': " + problem);
+  }
+  const cv::Mat image = [&] {
+    const SilencedStderr quiet;
+    return cv::imread(image_path.string(), cv::IMREAD_UNCHANGED);
+  }();
   if (image.empty()) {
     image_value.Fail("cannot decode image '" + image_path.string() + "' (expected PGM or PNG)");
   }

@@ -38,6 +38,7 @@ odolab_test(mapper_tests
 )
 odolab_test(tools_tests
   tools/calibration_test.cc
+  tools/bad_input_table_test.cc
   tools/cli_test.cc
   tools/controllers_test.cc
   tools/drive_test.cc

@@ -17,7 +17,7 @@ void WriteFileAtomically(const std::string& path, const std::string& contents) {
   const std::string temporary = path + ".tmp." + std::to_string(::getpid());
   std::FILE* file = std::fopen(temporary.c_str(), "wb");
   if (file == nullptr) {
-    throw std::runtime_error("cannot create '" + temporary + "': " + std::strerror(errno));
+    throw std::runtime_error("cannot write '" + path + "': " + std::strerror(errno));
   }
   const bool written = std::fwrite(contents.data(), 1, contents.size(), file) == contents.size();
   const bool flushed = std::fflush(file) == 0 && ::fsync(::fileno(file)) == 0;
@@ -38,7 +38,7 @@ void WriteFileAtomically(const std::string& path, const std::string& contents) {
 AtomicFile::AtomicFile(std::string path)
     : path_(std::move(path)), temporary_(path_ + ".tmp." + std::to_string(::getpid())) {
   out_.open(temporary_, std::ios::binary | std::ios::trunc);
-  if (!out_) throw std::runtime_error("cannot create '" + temporary_ + "'");
+  if (!out_) throw std::runtime_error("cannot write '" + path_ + "': " + std::strerror(errno));
 }
 
 AtomicFile::~AtomicFile() {

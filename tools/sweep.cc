@@ -327,7 +327,17 @@ nlohmann::json RunSweep(const SweepOptions& options, std::ostream& log) {
     for (std::size_t a = 0; a < values.size(); ++a) {
       overrides.push_back(ParseOverride(options.axes[a].key + "=" + values[a]));
     }
-    setups.push_back(LoadRunSetup(options.world, options.robot, overrides, options.seed));
+    try {
+      setups.push_back(LoadRunSetup(options.world, options.robot, overrides, options.seed));
+    } catch (const InputError& e) {
+      // A bad grid value is the --vary flag's, not --set's.
+      for (std::size_t a = 0; a < values.size(); ++a) {
+        if (e.file() == "--set" && e.key() == options.axes[a].key) {
+          throw InputError("--vary", 0, e.key(), e.message());
+        }
+      }
+      throw;
+    }
   }
   std::vector<int> items;
   const int total = static_cast<int>(points.size()) * options.trials;

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <iostream>
+#include <opencv2/core/utils/logger.hpp>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -34,6 +35,21 @@ namespace {
 
 using odolab::mapper::InputError;
 using odolab::mapper::Pose2;
+
+// A seed is a whole number from 0 to 2^64 - 1, never a negative one wrapped round.
+const CLI::Validator kSeedValidator(
+    [](std::string& text) -> std::string {
+      const bool digits =
+          !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
+      const std::string max = "18446744073709551615";
+      const std::string trimmed =
+          text.substr(std::min(text.find_first_not_of('0'), text.size() - 1));
+      const bool fits =
+          trimmed.size() < max.size() || (trimmed.size() == max.size() && trimmed <= max);
+      return digits && fits ? std::string()
+                            : "a seed is a whole number from 0 to " + max + ", got '" + text + "'";
+    },
+    "UINT64");
 
 constexpr int kExitFailure = 1;
 constexpr int kExitBadInput = 2;
@@ -151,20 +167,26 @@ int RunRender(const RenderFlags& flags) {
 
 int main(int argc, char** argv) {
   odolab::tools::InstallInterruptHandler();
+  // One message per bad input: ours (naming the file, line and key), not OpenCV's own as well.
+  cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
   CLI::App app{"odolab: a TurtleBot3 simulator with a LiDAR mapper and a calibration harness"};
   app.require_subcommand(1);
 
   odolab::tools::DemoOptions demo;
   CLI::App* demo_cmd = app.add_subcommand("demo", "the lab end to end on the shipped defaults");
   demo_cmd->add_option("--out", demo.out_dir, "output folder")->capture_default_str();
-  demo_cmd->add_option("--seed", demo.seed, "run seed")->capture_default_str();
+  demo_cmd->add_option("--seed", demo.seed, "run seed")
+      ->check(kSeedValidator)
+      ->capture_default_str();
 
   ScanFlags scan;
   CLI::App* scan_cmd = app.add_subcommand("scan", "one LiDAR scan from a base_link pose");
   scan_cmd->add_option("--world", scan.world, "world name or .yaml path")->required();
   scan_cmd->add_option("--pose", scan.pose, "base_link pose X,Y,YAW (m, m, rad)")->required();
   scan_cmd->add_option("--robot", scan.robot, "robot preset name or path")->capture_default_str();
-  scan_cmd->add_option("--seed", scan.seed, "noise seed")->capture_default_str();
+  scan_cmd->add_option("--seed", scan.seed, "noise seed")
+      ->check(kSeedValidator)
+      ->capture_default_str();
   scan_cmd->add_flag("--no-noise", scan.no_noise, "exact ranges");
   scan_cmd->add_option("--no-return", scan.no_return, "no-return value: inf (default) or zero")
       ->check(CLI::IsMember({"inf", "zero"}));
@@ -179,7 +201,9 @@ int main(int argc, char** argv) {
   drive_cmd->add_option("--robot", drive.robot, "robot preset name or path")->capture_default_str();
   drive_cmd->add_option("--script", drive.script, "drive script (.yaml)")->required();
   drive_cmd->add_option("--out", drive.out_dir, "output folder")->required();
-  drive_cmd->add_option("--seed", drive.seed, "run seed")->capture_default_str();
+  drive_cmd->add_option("--seed", drive.seed, "run seed")
+      ->check(kSeedValidator)
+      ->capture_default_str();
   drive_cmd->add_option("--set", drive_set, "override KEY=VALUE (e.g. floor.mu=0.1)");
   drive_cmd->add_option("--dt", drive.dt_s, "physics step, s")
       ->check(CLI::Range(1e-5, 0.02))
@@ -202,7 +226,9 @@ int main(int argc, char** argv) {
   calibrate_cmd->add_option("--trials", calibrate.trials, "number of trials")
       ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
-  calibrate_cmd->add_option("--seed", calibrate.seed, "run seed")->capture_default_str();
+  calibrate_cmd->add_option("--seed", calibrate.seed, "run seed")
+      ->check(kSeedValidator)
+      ->capture_default_str();
   calibrate_cmd->add_option("--set", calibrate_set, "override KEY=VALUE (e.g. floor.mu=0.05)");
   calibrate_cmd->add_option("--jobs", calibrate.jobs, "threads (0: all cores)")
       ->check(CLI::Range(0, 1024))
@@ -258,7 +284,9 @@ int main(int argc, char** argv) {
   sweep_cmd->add_option("--out", sweep.out_dir, "output folder");
   sweep_cmd->add_option("--world", sweep.world, "world name or path")->capture_default_str();
   sweep_cmd->add_option("--robot", sweep.robot, "robot preset name or path")->capture_default_str();
-  sweep_cmd->add_option("--seed", sweep.seed, "run seed")->capture_default_str();
+  sweep_cmd->add_option("--seed", sweep.seed, "run seed")
+      ->check(kSeedValidator)
+      ->capture_default_str();
   sweep_cmd->add_option("--set", sweep_set, "override KEY=VALUE for every grid point");
   sweep_cmd->add_option("--jobs", sweep.jobs, "threads (0: all cores)")->check(CLI::Range(0, 1024));
   sweep_cmd->add_option("--shard", shard, "run slice K of N (K/N, 0-based)")->capture_default_str();
@@ -278,7 +306,8 @@ int main(int argc, char** argv) {
   map_cmd->add_option("--out", map_options.out_dir, "output folder")->required();
   map_cmd->add_option("--set", map_set, "override KEY=VALUE (after the scenario's own)");
   CLI::Option* map_seed_option =
-      map_cmd->add_option("--seed", map_seed, "run seed (default: the scenario's)");
+      map_cmd->add_option("--seed", map_seed, "run seed (default: the scenario's)")
+          ->check(kSeedValidator);
   map_cmd->add_option("--pose-source", map_options.pose_source, "odometry, truth or both")
       ->check(CLI::IsMember({"odometry", "truth", "both"}));
   map_cmd->add_flag("--video", map_options.video, "also DIR/map.mp4: the odometry map growing");
@@ -317,7 +346,9 @@ int main(int argc, char** argv) {
   render_cmd->add_flag("--scan", render.scan, "draw one LiDAR scan from the robot");
   render_cmd->add_flag("--3d", render.three_d,
                        "a perspective view of the extruded world (OSMesa, off-screen)");
-  render_cmd->add_option("--seed", render.seed, "noise seed for --scan")->capture_default_str();
+  render_cmd->add_option("--seed", render.seed, "noise seed for --scan")
+      ->check(kSeedValidator)
+      ->capture_default_str();
   render_cmd->add_option("--pixels-per-m", render.pixels_per_m, "scale")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();

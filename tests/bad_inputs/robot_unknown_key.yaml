@@ -1,0 +1,1 @@
+wheel_radius: 0.033

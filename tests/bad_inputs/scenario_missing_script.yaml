@@ -1,0 +1,2 @@
+world: turtlebot3_world
+script: no_such_script.yaml

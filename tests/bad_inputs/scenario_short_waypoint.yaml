@@ -1,0 +1,3 @@
+world: turtlebot3_world
+robot: waffle_pi
+path: [[0.5, 0.0], [0.5]]

@@ -1,0 +1,2 @@
+steps:
+  - {straight_m: 1.0, speed_mps: 0}

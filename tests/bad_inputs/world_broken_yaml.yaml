@@ -1,0 +1,3 @@
+name: t
+obstacles: [
+  - {type: box

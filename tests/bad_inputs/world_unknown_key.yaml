@@ -1,0 +1,3 @@
+name: t
+obstacles:
+  - {type: circle, center: [0, 0], radus: 1}

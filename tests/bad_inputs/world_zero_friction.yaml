@@ -1,0 +1,2 @@
+name: t
+floor: {mu: 0}

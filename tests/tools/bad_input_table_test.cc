@@ -1,0 +1,81 @@
+// The README's table of bad inputs, run row by row: each command from the repository root with
+// $OUT a fresh folder, checking the exit status, the first line on stderr, and that a failed run
+// wrote nothing. The table is the test's data, so the docs cannot drift from the program.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "tests/temp_files.h"
+
+namespace {
+
+struct Row {
+  std::string input, command, message;
+  int status = -1;
+};
+
+std::string ReplaceAll(std::string text, const std::string& from, const std::string& to) {
+  for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at)) {
+    text.replace(at, from.size(), to);
+    at += to.size();
+  }
+  return text;
+}
+
+std::vector<Row> ReadTable(const std::filesystem::path& readme) {
+  std::istringstream in(odolab::testing::ReadAll(readme));
+  // | input | `odolab ARGS` | STATUS | `MESSAGE` |
+  const std::regex row(R"(^\| (.+?) \| `odolab (.+?)` \| (\d+) \| `(.*)` \|$)");
+  std::vector<Row> rows;
+  bool inside = false;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("<!-- bad-input-table:begin", 0) == 0) inside = true;
+    if (line.rfind("<!-- bad-input-table:end", 0) == 0) inside = false;
+    std::smatch m;
+    if (inside && std::regex_match(line, m, row)) {
+      rows.push_back({m[1], m[2], m[4], std::stoi(m[3])});
+    }
+  }
+  return rows;
+}
+
+TEST(BadInputTableTest, EveryRowGetsItsStatusAndMessageAndWritesNothing) {
+  const std::filesystem::path root = std::filesystem::path(ODOLAB_TEST_WORLDS_DIR).parent_path();
+  const std::vector<Row> rows = ReadTable(root / "README.md");
+  ASSERT_GE(rows.size(), 30u) << "the README's bad-input table was not found";
+  const auto dir = odolab::testing::FreshDir();
+  int index = 0;
+  for (const Row& row : rows) {
+    const std::filesystem::path out = dir / std::to_string(index++);
+    std::filesystem::create_directories(out);
+    const std::string command = "cd '" + root.string() + "' && " + ODOLAB_TEST_BINARY + " " +
+                                ReplaceAll(row.command, "$OUT", out.string()) + " 2>&1 >/dev/null";
+    FILE* pipe = popen(command.c_str(), "r");
+    ASSERT_NE(pipe, nullptr);
+    std::string err;
+    std::array<char, 4096> buffer;
+    for (std::size_t n; (n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0;) {
+      err.append(buffer.data(), n);
+    }
+    const int status = pclose(pipe);
+    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    EXPECT_EQ(code, row.status) << row.input << ": " << row.command << "\n" << err;
+    const std::string first_line = err.substr(0, err.find('\n'));
+    EXPECT_EQ(first_line, ReplaceAll(row.message, "$OUT", out.string()))
+        << row.input << ": " << row.command;
+    if (row.status != 0) {
+      for (const auto& entry : std::filesystem::recursive_directory_iterator(out)) {
+        EXPECT_FALSE(entry.is_regular_file()) << row.input << " wrote " << entry.path();
+      }
+    }
+  }
+}
+
+}  // namespace
