@@ -52,6 +52,12 @@ odolab_test(tools_tests
 )
 add_dependencies(tools_tests odolab)
 
+# Long runs (an hour of mapping, 10,000 trials): label "soak", which the sanitizer stage skips.
+add_executable(soak_tests tools/soak_test.cc)
+target_link_libraries(soak_tests PRIVATE odolab_tools GTest::gtest GTest::gtest_main)
+target_compile_definitions(soak_tests PRIVATE ODOLAB_TEST_WORLDS_DIR="${ODOLAB_WORLDS_DIR}")
+gtest_discover_tests(soak_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS soak TIMEOUT 1200)
+
 if(ODOLAB_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

@@ -1,5 +1,7 @@
 #include "tools/bench.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -129,6 +131,16 @@ std::unique_ptr<Controller> LanesLoop(int laps) {
   }
   options.steer_by = PoseSource::kTruth;  // keeps the robot on the lanes however long
   return std::make_unique<WaypointFollower>(options);
+}
+
+double ResidentKb() {
+  long pages = 0;
+  long resident = 0;
+  std::FILE* f = std::fopen("/proc/self/statm", "r");
+  if (f == nullptr) return 0.0;
+  if (std::fscanf(f, "%ld %ld", &pages, &resident) != 2) resident = 0;
+  std::fclose(f);
+  return resident * (sysconf(_SC_PAGESIZE) / 1024.0);
 }
 
 bool HaveOctomap() {

@@ -47,6 +47,9 @@ const ScanSet& TurtlebotScans();
 // 'laps' of the lanes between turtlebot3_world's pillars, steered by the true pose.
 std::unique_ptr<Controller> LanesLoop(int laps);
 
+// This process's resident memory (kB), from /proc/self/statm; 0 where that is missing.
+double ResidentKb();
+
 // Whether this build can run OctoMap (found liboctomap-dev at configure time).
 bool HaveOctomap();
 

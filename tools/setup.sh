@@ -3,7 +3,8 @@
 #
 #   bash tools/setup.sh demo      install, build (Release), run `odolab demo --out out`
 #   bash tools/setup.sh test      install, build (warnings are errors), run every test (ctest)
-#   bash tools/setup.sh sanitize  the tests again under AddressSanitizer + UBSan (build-asan/)
+#   bash tools/setup.sh sanitize  the tests again under AddressSanitizer + UBSan (build-asan/),
+#                                 but for the long "soak" ones
 #   bash tools/setup.sh bench     install, build, run the benchmarks
 #   bash tools/setup.sh fuzz      install clang, build the libFuzzer targets (build-fuzz/), run
 #                                 each for ODOLAB_FUZZ_SECONDS (default 60) from its seed corpus
@@ -67,7 +68,7 @@ case "$command" in
       -DODOLAB_BUILD_BENCHMARKS=OFF
     ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
       LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp" \
-      ctest --test-dir build-asan --output-on-failure -j "$JOBS" "$@"
+      ctest --test-dir build-asan --output-on-failure -j "$JOBS" --label-exclude soak "$@"
     ;;
   bench)
     # OctoMap is the mapper benchmark's optional baseline: only this command installs it.

@@ -10,6 +10,7 @@
 #include "mapper/occupancy_grid.h"
 #include "mapper/scan_inserter.h"
 #include "tools/bench.h"
+#include "tools/mapping_run.h"
 
 namespace {
 
@@ -48,5 +49,34 @@ void BM_OctomapInsertPointCloud(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(scans), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_OctomapInsertPointCloud);
+
+// A simulated hour of `odolab map` on turtlebot3_world's lanes (the soak test's run): the
+// resident memory after 10 and after 60 simulated minutes, and what the run records meanwhile
+// by design (the true and odometry trajectories, 30 Hz each), so that growth beyond it shows.
+void BM_MappingMemoryOverAnHour(benchmark::State& state) {
+  tools::MappingRunOptions options;
+  for (int lap = 0; lap < 200; ++lap) {
+    for (const auto& p : {sim::Vec2(0.55, 0.55), sim::Vec2(-0.55, 0.55), sim::Vec2(-0.55, -0.55),
+                          sim::Vec2(0.55, -0.55)}) {
+      options.path.push_back(p);
+    }
+  }
+  options.steer_by = tools::PoseSource::kTruth;
+  double at_10_min = 0.0, at_60_min = 0.0;
+  for (auto _ : state) {
+    options.on_scan = [&](int, double stamp_s) {
+      if (at_10_min == 0.0 && stamp_s >= 600.0) at_10_min = tools::ResidentKb();
+    };
+    const tools::MappingRunResult run = tools::RunMapping(options);
+    at_60_min = tools::ResidentKb();
+    benchmark::DoNotOptimize(run.scans);
+  }
+  // Samples recorded after minute 10: (truth + odometry) x 30 Hz x 3000 s.
+  const double recorded_kb = 2.0 * 30.0 * 3000.0 * sizeof(mapper::StampedPose) / 1024.0;
+  state.counters["rss_at_10_min_kb"] = at_10_min;
+  state.counters["rss_growth_10_to_60_min_kb"] = at_60_min - at_10_min;
+  state.counters["trajectories_recorded_kb"] = recorded_kb;
+}
+BENCHMARK(BM_MappingMemoryOverAnHour)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace

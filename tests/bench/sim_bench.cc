@@ -44,16 +44,6 @@ BENCHMARK_CAPTURE(BM_RealTimeFactor, turtlebot3_world_with_lidar, true)
 BENCHMARK_CAPTURE(BM_RealTimeFactor, turtlebot3_world_no_lidar, false)
     ->Unit(benchmark::kMillisecond);
 
-double ResidentKb() {
-  long pages = 0;
-  long resident = 0;
-  std::FILE* f = std::fopen("/proc/self/statm", "r");
-  if (f == nullptr) return 0.0;
-  if (std::fscanf(f, "%ld %ld", &pages, &resident) != 2) resident = 0;
-  std::fclose(f);
-  return resident * (sysconf(_SC_PAGESIZE) / 1024.0);
-}
-
 // One simulated hour; the resident memory after 10 and after 60 simulated minutes.
 void BM_MemoryOverAnHour(benchmark::State& state) {
   const sim::WorldSpec world = sim::LoadWorldSpec(tools::ResolveWorld("turtlebot3_world"));
@@ -66,9 +56,9 @@ void BM_MemoryOverAnHour(benchmark::State& state) {
                               sim.pose());
     std::unique_ptr<tools::Controller> loop = tools::LanesLoop(1000);
     tools::RunController(sim, *loop, odometry, {}, 600.0);
-    at_10_min = ResidentKb();
+    at_10_min = tools::ResidentKb();
     tools::RunController(sim, *loop, odometry, {}, 3000.0);
-    at_60_min = ResidentKb();
+    at_60_min = tools::ResidentKb();
   }
   state.counters["rss_at_10_min_kb"] = at_10_min;
   state.counters["rss_growth_10_to_60_min_kb"] = at_60_min - at_10_min;
