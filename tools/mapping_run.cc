@@ -1,6 +1,7 @@
 #include "tools/mapping_run.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
@@ -129,6 +130,13 @@ MappingRunResult RunMapping(const MappingRunOptions& options) {
   // Scans are inserted when they complete, with the poses at their first and last beams.
   const sim::Lidar& lidar = sim.lidar();
   std::optional<mapper::LaserScan> last_scan;
+  // The trajectories are the run's one record that grows; reserved for the longest run at once,
+  // so that memory grows only by the samples written (no reallocation peaks over an hour).
+  constexpr double kMaxDurationS = 3600.0;
+  const std::size_t samples =
+      static_cast<std::size_t>(std::ceil(kMaxDurationS * setup.robot.encoder.rate_hz)) + 2;
+  result.truth_path.reserve(samples);
+  result.odometry_path.reserve(samples);
   RunSinks sinks;
   sinks.truth = [&](const sim::TruthSample& s) {
     result.truth_path.push_back({s.stamp_s, s.pose});
@@ -155,7 +163,7 @@ MappingRunResult RunMapping(const MappingRunOptions& options) {
   };
   const RunResult run = [&] {
     try {
-      return RunController(sim, *controller, odometry, sinks, 3600.0);
+      return RunController(sim, *controller, odometry, sinks, kMaxDurationS);
     } catch (const Interrupted& e) {
       throw Interrupted(std::string(e.what()) + ", after " + std::to_string(result.scans) +
                         " scans");
