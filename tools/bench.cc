@@ -121,15 +121,21 @@ const ScanSet& TurtlebotScans() {
   return *scans;
 }
 
-std::unique_ptr<Controller> LanesLoop(int laps) {
-  WaypointFollowerOptions options;
+std::vector<sim::Vec2> LanesPath(int laps) {
+  std::vector<sim::Vec2> path;
   for (int lap = 0; lap < laps; ++lap) {
     for (const auto& p : {sim::Vec2(0.55, 0.55), sim::Vec2(-0.55, 0.55), sim::Vec2(-0.55, -0.55),
                           sim::Vec2(0.55, -0.55)}) {
-      options.waypoints.push_back(p);
+      path.push_back(p);
     }
   }
-  options.steer_by = PoseSource::kTruth;  // keeps the robot on the lanes however long
+  return path;
+}
+
+std::unique_ptr<Controller> LanesLoop(int laps) {
+  WaypointFollowerOptions options;
+  options.waypoints = LanesPath(laps);
+  options.steer_by = PoseSource::kTruth;
   return std::make_unique<WaypointFollower>(options);
 }
 

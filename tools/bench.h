@@ -44,7 +44,9 @@ struct ScanSet {
 };
 const ScanSet& TurtlebotScans();
 
-// 'laps' of the lanes between turtlebot3_world's pillars, steered by the true pose.
+// 'laps' of the lanes between turtlebot3_world's pillars: the waypoints, and a follower of them
+// steered by the true pose (so that it stays on the lanes however long it runs).
+std::vector<sim::Vec2> LanesPath(int laps);
 std::unique_ptr<Controller> LanesLoop(int laps);
 
 // This process's resident memory (kB), from /proc/self/statm; 0 where that is missing.

@@ -55,12 +55,7 @@ BENCHMARK(BM_OctomapInsertPointCloud);
 // by design (the true and odometry trajectories, 30 Hz each), so that growth beyond it shows.
 void BM_MappingMemoryOverAnHour(benchmark::State& state) {
   tools::MappingRunOptions options;
-  for (int lap = 0; lap < 200; ++lap) {
-    for (const auto& p : {sim::Vec2(0.55, 0.55), sim::Vec2(-0.55, 0.55), sim::Vec2(-0.55, -0.55),
-                          sim::Vec2(0.55, -0.55)}) {
-      options.path.push_back(p);
-    }
-  }
+  options.path = tools::LanesPath(200);
   options.steer_by = tools::PoseSource::kTruth;
   double at_10_min = 0.0, at_60_min = 0.0;
   for (auto _ : state) {

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "tests/temp_files.h"
+#include "tools/bench.h"
 #include "tools/mapping_run.h"
 #include "tools/sweep.h"
 
@@ -21,12 +22,7 @@ using odolab::testing::ReadAll;
 MappingRunOptions AnHourOfLaps() {
   MappingRunOptions options;
   // More laps of turtlebot3_world's lanes than an hour can drive: the run's one-hour limit ends it.
-  for (int lap = 0; lap < 200; ++lap) {
-    for (const auto& p : {sim::Vec2(0.55, 0.55), sim::Vec2(-0.55, 0.55), sim::Vec2(-0.55, -0.55),
-                          sim::Vec2(0.55, -0.55)}) {
-      options.path.push_back(p);
-    }
-  }
+  options.path = LanesPath(200);
   options.steer_by = PoseSource::kTruth;
   return options;
 }
