@@ -7,7 +7,6 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -29,19 +28,42 @@ std::string ReplaceAll(std::string text, const std::string& from, const std::str
   return text;
 }
 
+// Splits "| a | b | c |" into {"a", "b", "c"} (no cell holds " | ").
+std::vector<std::string> Cells(const std::string& line) {
+  std::vector<std::string> cells;
+  if (line.size() < 4 || line.rfind("| ", 0) != 0 || line.substr(line.size() - 2) != " |") {
+    return cells;
+  }
+  const std::string inner = line.substr(2, line.size() - 4);
+  for (std::size_t start = 0;;) {
+    const std::size_t bar = inner.find(" | ", start);
+    cells.push_back(
+        inner.substr(start, bar == std::string::npos ? std::string::npos : bar - start));
+    if (bar == std::string::npos) break;
+    start = bar + 3;
+  }
+  return cells;
+}
+
+// The text inside `...`, or "" if 'cell' is not one code span.
+std::string Code(const std::string& cell) {
+  if (cell.size() < 2 || cell.front() != '`' || cell.back() != '`') return "";
+  return cell.substr(1, cell.size() - 2);
+}
+
+// The rows | input | `odolab ARGS` | STATUS | `MESSAGE` | between the table's markers.
 std::vector<Row> ReadTable(const std::filesystem::path& readme) {
   std::istringstream in(odolab::testing::ReadAll(readme));
-  // | input | `odolab ARGS` | STATUS | `MESSAGE` |
-  const std::regex row(R"(^\| (.+?) \| `odolab (.+?)` \| (\d+) \| `(.*)` \|$)");
   std::vector<Row> rows;
   bool inside = false;
   for (std::string line; std::getline(in, line);) {
     if (line.rfind("<!-- bad-input-table:begin", 0) == 0) inside = true;
     if (line.rfind("<!-- bad-input-table:end", 0) == 0) inside = false;
-    std::smatch m;
-    if (inside && std::regex_match(line, m, row)) {
-      rows.push_back({m[1], m[2], m[4], std::stoi(m[3])});
-    }
+    const std::vector<std::string> cells = Cells(line);
+    if (!inside || cells.size() != 4) continue;
+    const std::string command = Code(cells[1]);
+    if (command.rfind("odolab ", 0) != 0) continue;  // the header and the rule
+    rows.push_back({cells[0], command.substr(7), Code(cells[3]), std::stoi(cells[2])});
   }
   return rows;
 }
