@@ -1,5 +1,7 @@
 #include "mapper/scan_inserter.h"
 
+#include <emmintrin.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -13,6 +15,13 @@ namespace {
 // The lab's log-odds are plain floats that never saturate in practice; this bound keeps float
 // arithmetic finite without ever binding (p = 1 - 4e-44).
 constexpr float kUnclamped = 100.0f;
+
+// std::floor to int without a libm call (x86-64 has no floor instruction before SSE4.1); the
+// same value for every v within the int range, which grid coordinates are.
+int FloorToInt(double v) {
+  const int i = static_cast<int>(v);  // truncates towards zero
+  return i - (v < i);
+}
 
 }  // namespace
 
@@ -44,9 +53,7 @@ void ScanInserter::Walk(const Beam& beam) {
   if (options_.ray_walk == RayWalk::kExact) {
     TraceRay(beam.x0, beam.y0, beam.x1, beam.y1, cells_);
   } else {
-    BresenhamLine({static_cast<int>(std::floor(beam.x0)), static_cast<int>(std::floor(beam.y0))},
-                  {static_cast<int>(std::floor(beam.x1)), static_cast<int>(std::floor(beam.y1))},
-                  cells_);
+    BresenhamLine({beam.ix0, beam.iy0}, {beam.ix1, beam.iy1}, cells_);
   }
 }
 
@@ -116,6 +123,10 @@ void ScanInserter::PrepareScan(const LaserScan& scan, const Pose2& sensor,
         beam.y1 += gy * scale;
       }
     }
+    beam.ix0 = FloorToInt(beam.x0);
+    beam.iy0 = FloorToInt(beam.y0);
+    beam.ix1 = FloorToInt(beam.x1);
+    beam.iy1 = FloorToInt(beam.y1);
     beams_.push_back(beam);
   }
 }
@@ -182,25 +193,34 @@ void ScanInserter::UpdateCells(const Beam& beam, int count, int free_count, bool
   const std::uint32_t id = scan_id_;
   std::uint32_t* stamp = stamp_.data();
   std::int64_t updates = 0;
-  const int x0 = static_cast<int>(std::floor(beam.x0));
-  const int y0 = static_cast<int>(std::floor(beam.y0));
-  const int x1 = static_cast<int>(std::floor(beam.x1));
-  const int y1 = static_cast<int>(std::floor(beam.y1));
+  const int x0 = beam.ix0;
+  const int y0 = beam.iy0;
+  const int x1 = beam.ix1;
+  const int y1 = beam.iy1;
   const bool checked = std::min(x0, x1) < 0 || std::min(y0, y1) < 0 || std::max(x0, x1) >= w ||
                        std::max(y0, y1) >= h;
   // A beam wholly inside the grid (nearly all of them) walks flat indices with no checks, its
   // free and hit cells in two loops.
   if (!checked) {
+    // In SSE registers throughout: the compiler would otherwise move the NaN test through the
+    // integer unit and back, and may turn a select into a branch (measured: 2x slower).
+    const __m128 lo_v = _mm_set_ss(lo);
+    const __m128 hi_v = _mm_set_ss(hi);
     const auto apply = [&](int index, float delta) {
+      __m128 delta_v = _mm_set_ss(delta);
       if constexpr (kDedupe) {
         const bool fresh = stamp[index] != id;
         stamp[index] = id;
-        delta = fresh ? delta : 0.0f;
+        // delta if fresh, else 0 (an all-ones or all-zeros mask, no branch).
+        const __m128i keep = _mm_cvtsi32_si128(-static_cast<int>(fresh));
+        delta_v = _mm_and_ps(delta_v, _mm_castsi128_ps(keep));
         updates += fresh;
       }
-      const float old = log_odds[index];
-      const float l = (old == old ? old : 0.0f) + delta;  // NaN: unobserved, starts at 0
-      log_odds[index] = std::min(std::max(l, lo), hi);    // maxss + minss: no branch
+      const __m128 old = _mm_load_ss(log_odds + index);
+      const __m128 known = _mm_and_ps(old, _mm_cmpord_ss(old, old));  // NaN: unobserved, 0
+      // std::min(std::max(l, lo), hi) as maxss + minss, operands in the same order.
+      const __m128 l = _mm_add_ss(known, delta_v);
+      _mm_store_ss(log_odds + index, _mm_min_ss(_mm_max_ss(l, lo_v), hi_v));
     };
     const int first = hits_only ? std::min(free_count, count) : 0;
     if constexpr (!kDedupe) updates += count - first;
@@ -215,11 +235,18 @@ void ScanInserter::UpdateCells(const Beam& beam, int count, int free_count, bool
       const double t_delta_y = dy != 0.0 ? 1.0 / std::abs(dy) : kInf;
       double t_max_x = dx != 0.0 ? ((dx > 0 ? x0 + 1 : x0) - beam.x0) / dx : kInf;
       double t_max_y = dy != 0.0 ? ((dy > 0 ? y0 + 1 : y0) - beam.y0) / dy : kInf;
+      // The next border crossed: x if t_max_x < t_max_y. Both branches are coin tosses, so the
+      // choice is a mask (adding 0.0 to a positive t_max leaves it unchanged, as the reference).
+      __m128d t_max = _mm_set_pd(t_max_y, t_max_x);
+      const __m128d t_delta = _mm_set_pd(t_delta_y, t_delta_x);
       const auto step = [&] {
-        const bool across_x = t_max_x < t_max_y;
-        index += across_x ? step_x : step_y;
-        t_max_x += across_x ? t_delta_x : 0.0;
-        t_max_y += across_x ? 0.0 : t_delta_y;
+        const __m128d across_x = _mm_cmplt_sd(t_max, _mm_unpackhi_pd(t_max, t_max));
+        // lane 0: all ones if across x; lane 1: all ones if across y.
+        const __m128d choose = _mm_xor_pd(_mm_unpacklo_pd(across_x, across_x),
+                                          _mm_castsi128_pd(_mm_set_epi64x(-1, 0)));
+        t_max = _mm_add_pd(t_max, _mm_and_pd(choose, t_delta));
+        const int x_mask = -(_mm_movemask_pd(across_x) & 1);
+        index += (step_x & x_mask) | (step_y & ~x_mask);
       };
       int i = 0;
       for (; i < first; ++i) step();
@@ -244,12 +271,11 @@ void ScanInserter::UpdateCells(const Beam& beam, int count, int free_count, bool
       }
       int d = 2 * ddy - ddx;
       const int end_index = y1 * w + x1;  // the last cell is the end cell, as BresenhamLine ends
+      const int two_ddx = 2 * ddx, two_ddy = 2 * ddy;
       const auto step = [&] {
-        const bool move_minor = d >= 0;
-        index += move_minor ? minor : 0;
-        d -= move_minor ? 2 * ddx : 0;
-        index += major;
-        d += 2 * ddy;
+        const int move_minor = ~(d >> 31);  // all ones if d >= 0: a mask, never a branch
+        index += (minor & move_minor) + major;
+        d += two_ddy - (two_ddx & move_minor);
       };
       const auto cell = [&](int i) { return i == ddx ? end_index : index; };
       int i = 0;
@@ -343,10 +369,8 @@ void ScanInserter::Insert(const LaserScan& scan, const Pose2& sensor, OccupancyG
   // A beam's cell count follows from its end cells: |dx| + |dy| + 1 for the exact walk,
   // max(|dx|, |dy|) + 1 for Bresenham.
   const auto cell_count = [&](const Beam& b) {
-    const int dx =
-        std::abs(static_cast<int>(std::floor(b.x1)) - static_cast<int>(std::floor(b.x0)));
-    const int dy =
-        std::abs(static_cast<int>(std::floor(b.y1)) - static_cast<int>(std::floor(b.y0)));
+    const int dx = std::abs(b.ix1 - b.ix0);
+    const int dy = std::abs(b.iy1 - b.iy0);
     return options_.ray_walk == RayWalk::kExact ? dx + dy + 1 : std::max(dx, dy) + 1;
   };
   if (options_.once_per_scan) {
@@ -357,6 +381,8 @@ void ScanInserter::Insert(const LaserScan& scan, const Pose2& sensor, OccupancyG
         Beam end = beam;
         end.x0 = beam.x1;
         end.y0 = beam.y1;
+        end.ix0 = beam.ix1;
+        end.iy0 = beam.iy1;
         UpdateCells<true>(end, 1, 0, /*hits_only=*/true, grid);
       } else {
         const int n = cell_count(beam);

@@ -76,6 +76,7 @@ class ScanInserter {
   // A beam in grid units, from the sensor to its end point.
   struct Beam {
     double x0, y0, x1, y1;
+    int ix0, iy0, ix1, iy1;  // the cells of the two ends: floor of the above
     bool hit;
   };
   // Fills beams_ with the scan's usable beams; starts a new scan's stamps.
