@@ -23,6 +23,51 @@ int FloorToInt(double v) {
   return i - (v < i);
 }
 
+// OccupancyGrid::Update's arithmetic in SSE registers: clamp((NaN ? 0 : old) + delta), as
+// maxss + minss in std::min(std::max(l, lo), hi)'s operand order. (Left to itself the compiler
+// moves the NaN test through the integer unit and back.)
+inline void AddClamped(float* cell, __m128 delta, __m128 lo, __m128 hi) {
+  const __m128 old = _mm_load_ss(cell);
+  const __m128 known = _mm_and_ps(old, _mm_cmpord_ss(old, old));
+  _mm_store_ss(cell, _mm_min_ss(_mm_max_ss(_mm_add_ss(known, delta), lo), hi));
+}
+
+// 'delta' if 'keep', else +0.0 (a mask, no branch).
+inline __m128 KeepIf(bool keep, __m128 delta) {
+  return _mm_and_ps(delta, _mm_castsi128_ps(_mm_cvtsi32_si128(-static_cast<int>(keep))));
+}
+
+// The exact walk on flat indices (TraceRay's arithmetic, so the same cells), as a state that
+// steps on request. The next border crossed is x if t_max_x < t_max_y; as both outcomes are coin
+// tosses the choice is a mask, not a branch (adding 0.0 to a positive t_max leaves it unchanged,
+// as the reference's 'if' does).
+struct ExactWalk {
+  int index;
+  __m128d t_max, t_delta;  // lane 0: x, lane 1: y
+  int step_x, step_y;
+
+  ExactWalk(double x0, double y0, double x1, double y1, int ix0, int iy0, int w) {
+    const double dx = x1 - x0;
+    const double dy = y1 - y0;
+    step_x = dx > 0 ? 1 : -1;
+    step_y = dy > 0 ? w : -w;
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    t_delta =
+        _mm_set_pd(dy != 0.0 ? 1.0 / std::abs(dy) : kInf, dx != 0.0 ? 1.0 / std::abs(dx) : kInf);
+    t_max = _mm_set_pd(dy != 0.0 ? ((dy > 0 ? iy0 + 1 : iy0) - y0) / dy : kInf,
+                       dx != 0.0 ? ((dx > 0 ? ix0 + 1 : ix0) - x0) / dx : kInf);
+    index = iy0 * w + ix0;
+  }
+  void Step() {
+    const __m128d across_x = _mm_cmplt_sd(t_max, _mm_unpackhi_pd(t_max, t_max));
+    const __m128d choose =
+        _mm_xor_pd(_mm_unpacklo_pd(across_x, across_x), _mm_castsi128_pd(_mm_set_epi64x(-1, 0)));
+    t_max = _mm_add_pd(t_max, _mm_and_pd(choose, t_delta));
+    const int x_mask = -(_mm_movemask_pd(across_x) & 1);
+    index += (step_x & x_mask) | (step_y & ~x_mask);
+  }
+};
+
 }  // namespace
 
 ScanInserterOptions ScanInserterOptions::Default() { return {}; }
@@ -202,8 +247,6 @@ void ScanInserter::UpdateCells(const Beam& beam, int count, int free_count, bool
   // A beam wholly inside the grid (nearly all of them) walks flat indices with no checks, its
   // free and hit cells in two loops.
   if (!checked) {
-    // In SSE registers throughout: the compiler would otherwise move the NaN test through the
-    // integer unit and back, and may turn a select into a branch (measured: 2x slower).
     const __m128 lo_v = _mm_set_ss(lo);
     const __m128 hi_v = _mm_set_ss(hi);
     const auto apply = [&](int index, float delta) {
@@ -211,42 +254,19 @@ void ScanInserter::UpdateCells(const Beam& beam, int count, int free_count, bool
       if constexpr (kDedupe) {
         const bool fresh = stamp[index] != id;
         stamp[index] = id;
-        // delta if fresh, else 0 (an all-ones or all-zeros mask, no branch).
-        const __m128i keep = _mm_cvtsi32_si128(-static_cast<int>(fresh));
-        delta_v = _mm_and_ps(delta_v, _mm_castsi128_ps(keep));
+        delta_v = KeepIf(fresh, delta_v);
         updates += fresh;
       }
-      const __m128 old = _mm_load_ss(log_odds + index);
-      const __m128 known = _mm_and_ps(old, _mm_cmpord_ss(old, old));  // NaN: unobserved, 0
-      // std::min(std::max(l, lo), hi) as maxss + minss, operands in the same order.
-      const __m128 l = _mm_add_ss(known, delta_v);
-      _mm_store_ss(log_odds + index, _mm_min_ss(_mm_max_ss(l, lo_v), hi_v));
+      AddClamped(log_odds + index, delta_v, lo_v, hi_v);
     };
     const int first = hits_only ? std::min(free_count, count) : 0;
     if constexpr (!kDedupe) updates += count - first;
     int index = y0 * w + x0;
     if (options_.ray_walk == RayWalk::kExact) {
-      const double dx = beam.x1 - beam.x0;
-      const double dy = beam.y1 - beam.y0;
-      const int step_x = dx > 0 ? 1 : -1;
-      const int step_y = dy > 0 ? w : -w;
-      constexpr double kInf = std::numeric_limits<double>::infinity();
-      const double t_delta_x = dx != 0.0 ? 1.0 / std::abs(dx) : kInf;
-      const double t_delta_y = dy != 0.0 ? 1.0 / std::abs(dy) : kInf;
-      double t_max_x = dx != 0.0 ? ((dx > 0 ? x0 + 1 : x0) - beam.x0) / dx : kInf;
-      double t_max_y = dy != 0.0 ? ((dy > 0 ? y0 + 1 : y0) - beam.y0) / dy : kInf;
-      // The next border crossed: x if t_max_x < t_max_y. Both branches are coin tosses, so the
-      // choice is a mask (adding 0.0 to a positive t_max leaves it unchanged, as the reference).
-      __m128d t_max = _mm_set_pd(t_max_y, t_max_x);
-      const __m128d t_delta = _mm_set_pd(t_delta_y, t_delta_x);
+      ExactWalk walk(beam.x0, beam.y0, beam.x1, beam.y1, x0, y0, w);
       const auto step = [&] {
-        const __m128d across_x = _mm_cmplt_sd(t_max, _mm_unpackhi_pd(t_max, t_max));
-        // lane 0: all ones if across x; lane 1: all ones if across y.
-        const __m128d choose = _mm_xor_pd(_mm_unpacklo_pd(across_x, across_x),
-                                          _mm_castsi128_pd(_mm_set_epi64x(-1, 0)));
-        t_max = _mm_add_pd(t_max, _mm_and_pd(choose, t_delta));
-        const int x_mask = -(_mm_movemask_pd(across_x) & 1);
-        index += (step_x & x_mask) | (step_y & ~x_mask);
+        walk.Step();
+        index = walk.index;
       };
       int i = 0;
       for (; i < first; ++i) step();
@@ -362,6 +382,50 @@ void ScanInserter::UpdateCells(const Beam& beam, int count, int free_count, bool
   cell_updates_ += updates;
 }
 
+bool ScanInserter::Inside(const Beam& beam, const OccupancyGrid& grid) {
+  return std::min(beam.ix0, beam.ix1) >= 0 && std::min(beam.iy0, beam.iy1) >= 0 &&
+         std::max(beam.ix0, beam.ix1) < grid.width() &&
+         std::max(beam.iy0, beam.iy1) < grid.height();
+}
+
+void ScanInserter::MissTwoExactWalks(const Beam& a, int count_a, const Beam& b, int count_b,
+                                     OccupancyGrid& grid) {
+  const int w = grid.width();
+  float* log_odds = grid.log_odds_data();
+  std::uint32_t* stamp = stamp_.data();
+  const std::uint32_t id = scan_id_;
+  const __m128 miss = _mm_set_ss(options_.miss_log_odds);
+  const __m128 lo = _mm_set_ss(grid.min_log_odds());
+  const __m128 hi = _mm_set_ss(grid.max_log_odds());
+  std::int64_t updates = 0;
+  // UpdateCells' dedupe update: the miss if the cell is fresh in this scan, else nothing.
+  const auto apply = [&](int index) {
+    const bool fresh = stamp[index] != id;
+    stamp[index] = id;
+    updates += fresh;
+    AddClamped(log_odds + index, KeepIf(fresh, miss), lo, hi);
+  };
+  ExactWalk wa(a.x0, a.y0, a.x1, a.y1, a.ix0, a.iy0, w);
+  ExactWalk wb(b.x0, b.y0, b.x1, b.y1, b.ix0, b.iy0, w);
+  const int both = std::min(count_a, count_b);
+  int i = 0;
+  for (; i < both; ++i) {  // a step past a walk's last cell is harmless: its index is not used
+    apply(wa.index);
+    wa.Step();
+    apply(wb.index);
+    wb.Step();
+  }
+  for (int j = i; j < count_a; ++j) {
+    apply(wa.index);
+    wa.Step();
+  }
+  for (int j = i; j < count_b; ++j) {
+    apply(wb.index);
+    wb.Step();
+  }
+  cell_updates_ += updates;
+}
+
 void ScanInserter::Insert(const LaserScan& scan, const Pose2& sensor, OccupancyGrid& grid,
                           const Pose2* sensor_end) {
   PrepareScan(scan, sensor, grid, sensor_end);
@@ -389,10 +453,27 @@ void ScanInserter::Insert(const LaserScan& scan, const Pose2& sensor, OccupancyG
         UpdateCells<true>(beam, n, std::max(0, n - k), /*hits_only=*/true, grid);
       }
     }
-    for (const Beam& beam : beams_) {
+    // The free cells. Every update of this pass is the same miss, once per cell, so the beams
+    // may be walked in any order: two at a time where both are exact walks inside the grid,
+    // which hides the walk's latency (each border choice waits on the last).
+    const int pending_none = -1;
+    int pending = pending_none, pending_count = 0;
+    for (int b = 0; b < static_cast<int>(beams_.size()); ++b) {
+      const Beam& beam = beams_[b];
       const int n = cell_count(beam);
       const int free_count = beam.hit ? std::max(0, n - k) : n;
-      UpdateCells<true>(beam, free_count, free_count, /*hits_only=*/false, grid);
+      if (options_.ray_walk != RayWalk::kExact || free_count <= 0 || !Inside(beam, grid)) {
+        UpdateCells<true>(beam, free_count, free_count, /*hits_only=*/false, grid);
+      } else if (pending == pending_none) {
+        pending = b;
+        pending_count = free_count;
+      } else {
+        MissTwoExactWalks(beams_[pending], pending_count, beam, free_count, grid);
+        pending = pending_none;
+      }
+    }
+    if (pending != pending_none) {
+      UpdateCells<true>(beams_[pending], pending_count, pending_count, false, grid);
     }
     return;
   }

@@ -91,6 +91,13 @@ class ScanInserter {
   void UpdateCells(const Beam& beam, int count, int free_count, bool hits_only,
                    OccupancyGrid& grid);
 
+  // Whether both ends of 'beam' (so all its cells) lie inside 'grid'.
+  static bool Inside(const Beam& beam, const OccupancyGrid& grid);
+  // The once-per-scan miss updates of the first 'count_a' cells of exact walk 'a' and
+  // 'count_b' of 'b', both inside the grid, the two walks interleaved.
+  void MissTwoExactWalks(const Beam& a, int count_a, const Beam& b, int count_b,
+                         OccupancyGrid& grid);
+
   ScanInserterOptions options_;
   std::vector<Beam> beams_;
   // Beam directions in the sensor frame, for the last angle_min / increment / count seen.
