@@ -86,6 +86,12 @@ GroundTruthRaster RasterizeWorld(const WorldGeometry& geometry, const Vec2& orig
   return raster;
 }
 
+double RasterCellCount(const WorldGeometry& geometry, double resolution_m) {
+  const Aabb& bounds = geometry.bounds;
+  return std::max(1.0, std::ceil((bounds.max.x() - bounds.min.x()) / resolution_m)) *
+         std::max(1.0, std::ceil((bounds.max.y() - bounds.min.y()) / resolution_m));
+}
+
 GroundTruthRaster RasterizeWorld(const WorldGeometry& geometry, double resolution_m,
                                  const Vec2& free_seed) {
   const Aabb& bounds = geometry.bounds;

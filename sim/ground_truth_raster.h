@@ -40,6 +40,11 @@ struct GroundTruthRaster {
 GroundTruthRaster RasterizeWorld(const WorldGeometry& geometry, const Vec2& origin, int width,
                                  int height, double resolution_m, const Vec2& free_seed);
 
+// The cells RasterizeWorld(geometry, resolution_m, ...) would make, and the most any caller
+// should ask for (callers check it to refuse a resolution too fine for the world, as bad input).
+double RasterCellCount(const WorldGeometry& geometry, double resolution_m);
+inline constexpr double kMaxRasterCells = 25e6;
+
 // The same over the world's bounds, grown to whole cells.
 GroundTruthRaster RasterizeWorld(const WorldGeometry& geometry, double resolution_m,
                                  const Vec2& free_seed);

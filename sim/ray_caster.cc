@@ -23,6 +23,11 @@ RayCaster::RayCaster(const WorldGeometry& geometry, double cell_size_m)
   }
   origin_x_ = extent.min.x();
   origin_y_ = extent.min.y();
+  // At most kMaxCells cells: a large world gets larger cells (slower casts, bounded memory)
+  // rather than gigabytes of empty ones. The shipped worlds stay far below it.
+  constexpr double kMaxCells = 1 << 20;
+  const double area = (extent.max.x() - origin_x_) * (extent.max.y() - origin_y_);
+  cell_size_ = std::max(cell_size_, std::sqrt(area / kMaxCells));
   nx_ = std::max(1, static_cast<int>(std::ceil((extent.max.x() - origin_x_) / cell_size_)));
   ny_ = std::max(1, static_cast<int>(std::ceil((extent.max.y() - origin_y_) / cell_size_)));
 

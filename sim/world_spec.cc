@@ -1,5 +1,7 @@
 #include "sim/world_spec.h"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "mapper/input_error.h"
@@ -12,9 +14,28 @@ namespace {
 
 using mapper::YamlValue;
 
+// odolab worlds fit in 2 km x 2 km around the origin: every coordinate within +-kLimitM, every
+// length at most 2 kLimitM. (The lab's worlds are metres across; the limit keeps a typo such as
+// 1e7 from asking the ray caster and the truth raster for gigabytes.)
+constexpr double kLimitM = 1000.0;
+
+Vec2 ReadPoint(const YamlValue& value) {
+  const Vec2 p = value.Point2();
+  if (!(std::abs(p.x()) <= kLimitM && std::abs(p.y()) <= kLimitM)) {
+    value.Fail("must lie within 1000 m of the origin in x and y (worlds are at most 2 km across)");
+  }
+  return p;
+}
+
+double ReadLength(const YamlValue& value) {
+  const double length = value.Positive();
+  if (length > 2 * kLimitM) value.Fail("must be at most 2000 m (worlds are at most 2 km across)");
+  return length;
+}
+
 Polygon ReadPoints(const YamlValue& value) {
   Polygon points;
-  for (const YamlValue& element : value.Elements()) points.push_back(element.Point2());
+  for (const YamlValue& element : value.Elements()) points.push_back(ReadPoint(element));
   return points;
 }
 
@@ -43,13 +64,16 @@ Obstacle ReadObstacle(const YamlValue& value, const std::string& base_dir) {
   obstacle.line = value.line();
   if (type == "circle") {
     value.RequireMap({"type", "center", "radius", "label", "approximate"});
-    obstacle.shape = CircleObstacle{value["center"].Point2(), value["radius"].Positive()};
+    obstacle.shape = CircleObstacle{ReadPoint(value["center"]), ReadLength(value["radius"])};
   } else if (type == "box") {
     value.RequireMap({"type", "center", "size", "yaw", "label", "approximate"});
     BoxObstacle box;
-    box.center = value["center"].Point2();
+    box.center = ReadPoint(value["center"]);
     const auto size = value["size"].Numbers<2>();
     if (!(size[0] > 0.0 && size[1] > 0.0)) value["size"].Fail("both sizes must be > 0");
+    if (!(size[0] <= 2 * kLimitM && size[1] <= 2 * kLimitM)) {
+      value["size"].Fail("both sizes must be at most 2000 m (worlds are at most 2 km across)");
+    }
     box.size_m = {size[0], size[1]};
     box.yaw_rad = value.DoubleOr("yaw", 0.0);
     obstacle.shape = box;
@@ -60,7 +84,7 @@ Obstacle ReadObstacle(const YamlValue& value, const std::string& base_dir) {
     value.RequireMap({"type", "points", "thickness", "closed", "label", "approximate"});
     WallObstacle wall;
     wall.points = ReadPoints(value["points"]);
-    if (value.Has("thickness")) wall.thickness_m = value["thickness"].Positive();
+    if (value.Has("thickness")) wall.thickness_m = ReadLength(value["thickness"]);
     if (value.Has("closed")) wall.closed = value["closed"].Bool();
     const std::size_t needed = wall.closed ? 3 : 2;
     if (wall.points.size() < needed) {
@@ -86,6 +110,12 @@ Obstacle ReadObstacle(const YamlValue& value, const std::string& base_dir) {
     image.yaml_path = path.string();
     // Errors inside the map's own files name those files.
     const mapper::OccupancyValues map = mapper::ReadMapServer(image.yaml_path);
+    const double reach = std::max(std::abs(map.origin.x_m), std::abs(map.origin.y_m)) +
+                         std::hypot(map.width, map.height) * map.resolution_m;
+    if (!(reach <= kLimitM)) {
+      yaml_value.Fail("the map reaches " + std::to_string(reach) +
+                      " m from the origin; worlds are at most 2 km across");
+    }
     for (const std::int8_t cell : map.data) {
       image.occupied_cells += cell == mapper::OccupancyValues::kOccupied;
     }
@@ -122,6 +152,9 @@ WorldSpec WorldSpecFromYaml(const YamlValue& root, const std::string& base_dir) 
   }
   if (root.Has("spawn")) {
     const auto spawn = root["spawn"].Numbers<3>();
+    if (!(std::abs(spawn[0]) <= kLimitM && std::abs(spawn[1]) <= kLimitM)) {
+      root["spawn"].Fail("must lie within 1000 m of the origin in x and y");
+    }
     world.spawn = {spawn[0], spawn[1], mapper::WrapAngle(spawn[2])};
   }
   if (root.Has("bounds")) {
@@ -129,6 +162,11 @@ WorldSpec WorldSpecFromYaml(const YamlValue& root, const std::string& base_dir) 
     const auto b = bounds_value.Numbers<4>();
     if (!(b[2] > b[0] && b[3] > b[1])) {
       bounds_value.Fail("expected [xmin, ymin, xmax, ymax] with xmax > xmin and ymax > ymin");
+    }
+    for (const double v : b) {
+      if (!(std::abs(v) <= kLimitM)) {
+        bounds_value.Fail("must lie within 1000 m of the origin (worlds are at most 2 km across)");
+      }
     }
     Aabb bounds;
     bounds.min = {b[0], b[1]};

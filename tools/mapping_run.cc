@@ -70,6 +70,13 @@ MappingRunResult RunMapping(const MappingRunOptions& options) {
                             sim.pose());
 
   // The truth raster fixes the grid that the maps share.
+  if (const double cells = sim::RasterCellCount(sim.geometry(), options.resolution_m);
+      cells > sim::kMaxRasterCells) {
+    throw mapper::InputError("resolution", 0, "",
+                             std::to_string(options.resolution_m) + " m cells make " +
+                                 std::to_string(static_cast<long long>(cells)) +
+                                 " cells over this world; at most 25 M (use coarser cells)");
+  }
   MappingRunResult result;
   const sim::GroundTruthRaster raster = sim::RasterizeWorld(
       sim.geometry(), options.resolution_m, {setup.world.spawn.x_m, setup.world.spawn.y_m});

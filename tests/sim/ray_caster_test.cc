@@ -209,3 +209,22 @@ TEST(RayCasterTest, AgreesWithBox2dRayCast) {
 
 }  // namespace
 }  // namespace odolab::sim
+
+namespace odolab::sim {
+namespace {
+
+// A world 2 km across gets larger cells (at most 2^20 of them), and still the exact distance.
+TEST(RayCasterTest, AWorldTwoKilometresAcrossCastsExactly) {
+  const WorldGeometry geometry = BuildWorldGeometry(
+      ParseWorldSpec("name: wide\nobstacles:\n  - {type: circle, center: [999, 999], radius: 1}\n"
+                     "  - {type: circle, center: [-999, -999], radius: 1}\n",
+                     "inline.yaml", "."));
+  const RayCaster caster(geometry);
+  const Vec2 dir = Vec2(1.0, 1.0).normalized();
+  EXPECT_NEAR(caster.Cast({0.0, 0.0}, dir, 2000.0), 999.0 * std::sqrt(2.0) - 1.0, 1e-9);
+  EXPECT_NEAR(caster.Cast({0.0, 0.0}, -dir, 2000.0), 999.0 * std::sqrt(2.0) - 1.0, 1e-9);
+  EXPECT_TRUE(std::isinf(caster.Cast({0.0, 0.0}, {1.0, 0.0}, 2000.0)));
+}
+
+}  // namespace
+}  // namespace odolab::sim

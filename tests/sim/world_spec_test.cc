@@ -199,3 +199,30 @@ TEST(WorldSpecTest, MissingFileIsAnError) {
 
 }  // namespace
 }  // namespace odolab::sim
+
+namespace odolab::sim {
+namespace {
+
+// Found while fuzzing: two circles 20,000 km apart asked the ray caster for 24 GB. Worlds now
+// fit in 2 km x 2 km, and a larger extent is an error naming the value.
+TEST(WorldSpecTest, CoordinatesAndLengthsStayWithinTwoKilometres) {
+  ExpectError("name: x\nobstacles:\n  - {type: circle, center: [1e7, 0], radius: 1}\n", 3,
+              "obstacles[0].center", "within 1000 m");
+  ExpectError("name: x\nobstacles:\n  - {type: circle, center: [0, 0], radius: 5000}\n", 3,
+              "obstacles[0].radius", "at most 2000 m");
+  ExpectError("name: x\nobstacles:\n  - {type: box, center: [0, 0], size: [1, 1e9]}\n", 3,
+              "obstacles[0].size", "at most 2000 m");
+  ExpectError("name: x\nobstacles:\n  - {type: wall, points: [[0, 0], [0, -2e3]]}\n", 3,
+              "obstacles[0].points[1]", "within 1000 m");
+  ExpectError("name: x\nbounds: [-1e6, -1, 1, 1]\n", 2, "bounds", "within 1000 m");
+  ExpectError("name: x\nspawn: [0, 1001, 0]\n", 2, "spawn", "within 1000 m");
+  // The limit itself is allowed, and the ray caster's memory stays bounded there.
+  const WorldSpec world = ParseWorldSpec(
+      "name: x\nobstacles:\n  - {type: circle, center: [999, 999], radius: 1}\n"
+      "  - {type: circle, center: [-999, -999], radius: 1}\n",
+      "w.yaml", ".");
+  EXPECT_EQ(world.obstacles.size(), 2u);
+}
+
+}  // namespace
+}  // namespace odolab::sim

@@ -130,6 +130,12 @@ int RunRender(const RenderFlags& flags) {
   const odolab::tools::Scene scene = odolab::tools::LoadScene(flags.world, flags.robot);
   if (flags.truth_resolution > 0.0) {
     const Pose2& spawn = scene.world.spawn;
+    const double cells = odolab::sim::RasterCellCount(scene.geometry, flags.truth_resolution);
+    if (cells > odolab::sim::kMaxRasterCells) {
+      throw InputError("--truth", 0, "",
+                       std::to_string(static_cast<long long>(cells)) +
+                           " cells over this world; at most 25 M (use coarser cells)");
+    }
     const odolab::sim::GroundTruthRaster raster =
         odolab::sim::RasterizeWorld(scene.geometry, flags.truth_resolution, {spawn.x_m, spawn.y_m});
     odolab::tools::WriteImageAtomically(flags.out, odolab::tools::RasterImage(raster));
