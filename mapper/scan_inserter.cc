@@ -289,25 +289,43 @@ void ScanInserter::UpdateCells(const Beam& beam, int count, int free_count, bool
         major = y1 - y0 > 0 ? w : -w;
         minor = x1 - x0 > 0 ? 1 : -1;
       }
-      int d = 2 * ddy - ddx;
-      const int end_index = y1 * w + x1;  // the last cell is the end cell, as BresenhamLine ends
-      const int two_ddx = 2 * ddx, two_ddy = 2 * ddy;
-      const auto step = [&] {
-        const int move_minor = ~(d >> 31);  // all ones if d >= 0: a mask, never a branch
-        index += (minor & move_minor) + major;
-        d += two_ddy - (two_ddx & move_minor);
-      };
-      const auto cell = [&](int i) { return i == ddx ? end_index : index; };
-      int i = 0;
-      for (; i < first; ++i) step();
+      // After i major steps the walk has made m_i = floor((2 ddy i + ddx) / (2 ddx)) =
+      // floor(i ddy / ddx + 1/2) minor steps (the error-term loop's count, end cell included:
+      // m_ddx = ddy). In 32.32 fixed point with the slope rounded up, i ddy / ddx + 1/2 is off by
+      // less than ddx 2^-32 < 1 / (2 ddx) while 2 ddx^2 < 2^32, less than its distance to the next
+      // integer: the floor is exact (checked against the loop for every ddx <= 1500 and samples
+      // up to 46,000). Each cell then follows from a 1-cycle add, not the loop's 4-cycle chain.
       const int free_end = std::min(free_count, count);
-      for (; i < free_end; ++i) {
-        apply(cell(i), miss);
-        step();
-      }
-      for (; i < count; ++i) {
-        apply(cell(i), hit);
-        step();
+      int i = 0;
+      if (ddx < 46341) {
+        const std::uint64_t slope =
+            ddx > 0 ? ((static_cast<std::uint64_t>(ddy) << 32) + ddx - 1) / ddx : 0;
+        std::uint64_t acc = std::uint64_t{1} << 31;  // the + 1/2
+        int along = index;                           // the start plus i major steps
+        const auto cell = [&] { return along + static_cast<int>(acc >> 32) * minor; };
+        for (; i < first; ++i, along += major, acc += slope) {
+        }
+        for (; i < free_end; ++i, along += major, acc += slope) apply(cell(), miss);
+        for (; i < count; ++i, along += major, acc += slope) apply(cell(), hit);
+      } else {
+        int d = 2 * ddy - ddx;
+        const int end_index = y1 * w + x1;  // the last cell is the end cell, as BresenhamLine
+        const int two_ddx = 2 * ddx, two_ddy = 2 * ddy;
+        const auto step = [&] {
+          const int move_minor = ~(d >> 31);  // all ones if d >= 0: a mask, never a branch
+          index += (minor & move_minor) + major;
+          d += two_ddy - (two_ddx & move_minor);
+        };
+        const auto cell = [&](int j) { return j == ddx ? end_index : index; };
+        for (; i < first; ++i) step();
+        for (; i < free_end; ++i) {
+          apply(cell(i), miss);
+          step();
+        }
+        for (; i < count; ++i) {
+          apply(cell(i), hit);
+          step();
+        }
       }
     }
     cell_updates_ += updates;
