@@ -18,3 +18,7 @@ add_library(odolab_mapper
 target_link_libraries(odolab_mapper
   PUBLIC odolab_types yaml-cpp Eigen3::Eigen
   PRIVATE opencv::core opencv::imgcodecs)
+# The scan inserter's walks are loops of a few instructions: aligned to 32 bytes they run at the
+# same speed in every binary that links them (unaligned, odolab bench and mapper_bench differed
+# by 13 % on the same code).
+set_source_files_properties(scan_inserter.cc PROPERTIES COMPILE_OPTIONS "-falign-loops=32;-falign-functions=64")
