@@ -17,9 +17,9 @@ namespace odolab::mapper {
 
 namespace {
 
-// For a binary or plain PGM (P5, P2), the reason its header or data cannot make an image, or ""
-// (also for other formats, left to the decoder): checked before OpenCV, which would print its
-// own message for a truncated file besides failing.
+// For a binary or plain PGM (P5, P2), the reason its header or data cannot make an image, and
+// for a PNG a declared size over 400 M pixels; else "" (the rest is left to the decoder).
+// Checked before OpenCV, which would print its own message for a truncated file besides failing.
 std::string PgmProblem(const std::filesystem::path& path) {
   std::FILE* file = std::fopen(path.c_str(), "rb");
   if (file == nullptr) return "cannot open it";
@@ -28,6 +28,22 @@ std::string PgmProblem(const std::filesystem::path& path) {
   for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, file)) > 0;)
     bytes.append(buffer, n);
   std::fclose(file);
+  // A PNG declares its size in the IHDR chunk: refuse a decompression bomb before decoding.
+  if (bytes.size() >= 24 && bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0 &&
+      bytes.compare(12, 4, "IHDR") == 0) {
+    const auto be32 = [&](std::size_t at) {
+      return (static_cast<unsigned long long>(static_cast<unsigned char>(bytes[at])) << 24) |
+             (static_cast<unsigned long long>(static_cast<unsigned char>(bytes[at + 1])) << 16) |
+             (static_cast<unsigned long long>(static_cast<unsigned char>(bytes[at + 2])) << 8) |
+             static_cast<unsigned long long>(static_cast<unsigned char>(bytes[at + 3]));
+    };
+    const unsigned long long width = be32(16), height = be32(20);
+    if (width * height > 400'000'000ULL) {
+      return "PNG declares " + std::to_string(width) + " x " + std::to_string(height) +
+             " pixels, more than 400 M";
+    }
+    return "";
+  }
   if (bytes.size() < 2 || bytes[0] != 'P' || (bytes[1] != '5' && bytes[1] != '2')) return "";
   std::size_t at = 2;
   // The header: width, height and maxval, separated by whitespace and '#' comments.
@@ -148,7 +164,11 @@ OccupancyValues ReadMapServer(const std::string& yaml_path) {
   }
   const cv::Mat image = [&] {
     const SilencedStderr quiet;
-    return cv::imread(image_path.string(), cv::IMREAD_UNCHANGED);
+    try {
+      return cv::imread(image_path.string(), cv::IMREAD_UNCHANGED);
+    } catch (const cv::Exception&) {
+      return cv::Mat();  // a decoder's refusal: reported below as bad input
+    }
   }();
   if (image.empty()) {
     image_value.Fail("cannot decode image '" + image_path.string() + "' (expected PGM or PNG)");

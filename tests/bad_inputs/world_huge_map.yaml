@@ -1,0 +1,3 @@
+name: t
+obstacles:
+  - {type: map_image, yaml: map_huge.yaml}
