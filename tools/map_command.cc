@@ -48,8 +48,11 @@ void ScaleBar(cv::Mat& image, double pixels_per_m, int y) {
               cv::Scalar(30, 30, 30), 1, cv::LINE_AA);
 }
 
-// Agreement of the estimate with the truth, cell by cell (classes as in the metrics).
-cv::Mat Compare(const mapper::OccupancyValues& estimate, const mapper::OccupancyValues& truth) {
+// Agreement of the estimate with the truth, cell by cell (classes as in the metrics): a wall
+// surface the LiDAR could not have seen ('observable' off) is not "missed" but unknown, as the
+// metrics leave it out.
+cv::Mat Compare(const mapper::OccupancyValues& estimate, const mapper::OccupancyValues& truth,
+                const std::vector<std::uint8_t>& observable) {
   const cv::Scalar both(0, 0, 0), missed(40, 40, 220), extra(220, 120, 30), free(255, 255, 255),
       unknown(200, 200, 200), outside(150, 150, 150);
   const int s = Scale(truth);
@@ -70,7 +73,7 @@ cv::Mat Compare(const mapper::OccupancyValues& estimate, const mapper::Occupancy
       cv::Scalar colour = t < 0 ? outside : unknown;
       if (occupied(e)) {
         colour = occupied(t) ? both : extra;
-      } else if (surface) {
+      } else if (surface && observable[static_cast<std::size_t>(iy) * truth.width + ix]) {
         colour = missed;
       } else if (is_free(e)) {
         colour = free;
@@ -167,7 +170,7 @@ nlohmann::json RunMapCommand(const MapCommandOptions& options, std::ostream& log
   WriteMap(out, "map", map);
   if (source == "both") WriteMap(out, "map_truth", run.map_truth);
   WriteImageAtomically((out / "truth.png").string(), Grey(run.truth));
-  WriteImageAtomically((out / "compare.png").string(), Compare(map, run.truth));
+  WriteImageAtomically((out / "compare.png").string(), Compare(map, run.truth, run.observable));
   WriteImageAtomically((out / "trajectory.png").string(), Trajectory(run.truth, run));
   nlohmann::json metrics = MetricsJson(truth_only ? run.metrics_truth : run.metrics_odometry);
   metrics["pose_source"] = truth_only ? "truth" : "odometry";
