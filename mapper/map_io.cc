@@ -60,7 +60,8 @@ std::string PgmProblem(const std::filesystem::path& path) {
     if (at >= bytes.size() || !std::isdigit(static_cast<unsigned char>(bytes[at]))) return false;
     value = 0;
     while (at < bytes.size() && std::isdigit(static_cast<unsigned char>(bytes[at]))) {
-      value = std::min<long long>(value * 10 + (bytes[at++] - '0'), 1LL << 40);
+      // Saturated at 2^31, so that width x height (both checked below) cannot overflow.
+      value = std::min<long long>(value * 10 + (bytes[at++] - '0'), 1LL << 31);
     }
     return true;
   };
