@@ -17,8 +17,9 @@ namespace odolab::mapper {
 
 namespace {
 
-// For a binary or plain PGM (P5, P2), the reason its header or data cannot make an image, and
-// for a PNG a declared size over 400 M pixels; else "" (the rest is left to the decoder).
+// Why the image cannot be read, or "" when it may go to the decoder: anything but a PGM (P5,
+// P2) or a PNG; a PGM whose header or data cannot make an image; a PNG declaring over 400 M
+// pixels.
 // Checked before OpenCV, which would print its own message for a truncated file besides failing.
 std::string PgmProblem(const std::filesystem::path& path) {
   std::FILE* file = std::fopen(path.c_str(), "rb");
@@ -44,7 +45,11 @@ std::string PgmProblem(const std::filesystem::path& path) {
     }
     return "";
   }
-  if (bytes.size() < 2 || bytes[0] != 'P' || (bytes[1] != '5' && bytes[1] != '2')) return "";
+  // Only the two formats map_server maps come in reach OpenCV's decoders (whose other formats
+  // would take any declared size on trust).
+  if (bytes.size() < 2 || bytes[0] != 'P' || (bytes[1] != '5' && bytes[1] != '2')) {
+    return "not a PGM (P5 or P2) or PNG file";
+  }
   std::size_t at = 2;
   // The header: width, height and maxval, separated by whitespace and '#' comments.
   const auto number = [&](long long& value) {

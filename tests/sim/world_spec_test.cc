@@ -167,7 +167,8 @@ TEST(WorldSpecTest, UnreadableMapImageIsAnErrorNamingTheMapFile) {
     EXPECT_EQ(e.file(), (dir / "broken.yaml").string());
     EXPECT_EQ(e.line(), 1);
     EXPECT_EQ(e.key(), "image");
-    EXPECT_NE(std::string(e.what()).find("cannot decode"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("not a PGM (P5 or P2) or PNG file"), std::string::npos)
+        << e.what();
   }
 }
 
