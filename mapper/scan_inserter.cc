@@ -242,8 +242,7 @@ void ScanInserter::UpdateCells(const Beam& beam, int count, int free_count, bool
   const int y0 = beam.iy0;
   const int x1 = beam.ix1;
   const int y1 = beam.iy1;
-  const bool checked = std::min(x0, x1) < 0 || std::min(y0, y1) < 0 || std::max(x0, x1) >= w ||
-                       std::max(y0, y1) >= h;
+  const bool checked = !Inside(beam, grid);
   // A beam wholly inside the grid (nearly all of them) walks flat indices with no checks, its
   // free and hit cells in two loops.
   if (!checked) {
