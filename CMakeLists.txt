@@ -8,6 +8,9 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Position-independent code everywhere, so a Python module (a shared object) can link the
+# libraries.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
@@ -69,8 +72,11 @@ set(ODOLAB_WORLDS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/worlds")
 
 include_directories(${CMAKE_CURRENT_SOURCE_DIR})
 
-add_subdirectory(mapper)
+# The layers, each on the ones before it: base (the shared vocabulary) <- sim (truth) and
+# mapper (estimates), which never include each other <- tools (runs, pictures, the CLI).
+add_subdirectory(mapper/base)
 add_subdirectory(sim)
+add_subdirectory(mapper)
 add_subdirectory(tools)
 
 if(ODOLAB_FUZZ)

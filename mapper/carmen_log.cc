@@ -7,7 +7,7 @@
 #include <numbers>
 #include <sstream>
 
-#include "mapper/input_error.h"
+#include "mapper/base/input_error.h"
 
 namespace odolab::mapper {
 namespace {
@@ -22,7 +22,7 @@ class Tokens {
   const std::string& message() const { return tokens_[0]; }
 
   [[noreturn]] void Fail(const std::string& what) const {
-    throw InputError(file_, line_, tokens_[0], what);
+    throw base::InputError(file_, line_, tokens_[0], what);
   }
   void Need(std::size_t count, const std::string& layout) const {
     if (tokens_.size() < count) {
@@ -56,8 +56,8 @@ class Tokens {
   int line_;
 };
 
-Pose2 PoseAt(const Tokens& t, std::size_t i, const char* field) {
-  return {t.Number(i, field), t.Number(i + 1, field), WrapAngle(t.Number(i + 2, field))};
+base::Pose2 PoseAt(const Tokens& t, std::size_t i, const char* field) {
+  return {t.Number(i, field), t.Number(i + 1, field), base::WrapAngle(t.Number(i + 2, field))};
 }
 
 // FLASER / RLASER n r_1..r_n x y theta odom_x odom_y odom_theta ipc_timestamp host logger_ts
@@ -143,7 +143,7 @@ void GuessFlaserGeometry(int beams, double& start_angle_rad, double& increment_r
 
 CarmenLog ReadCarmenLog(const std::string& path, const CarmenOptions& options) {
   std::ifstream in(path);
-  if (!in) throw InputError(path, 0, "", "cannot open log file");
+  if (!in) throw base::InputError(path, 0, "", "cannot open log file");
   CarmenLog log;
   std::string text;
   int line = 0;
@@ -164,7 +164,7 @@ CarmenLog ReadCarmenLog(const std::string& path, const CarmenOptions& options) {
       ++log.other_lines;
     }
   }
-  if (in.bad()) throw InputError(path, line, "", "read error");
+  if (in.bad()) throw base::InputError(path, line, "", "read error");
   // Raw logs can step backwards in time; consumers want time order.
   std::stable_sort(
       log.scans.begin(), log.scans.end(),

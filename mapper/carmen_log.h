@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "mapper/types.h"
+#include "mapper/base/messages.h"
 
 namespace odolab::mapper {
 
@@ -14,15 +14,15 @@ struct CarmenScan {
   int line = 0;         // 1-based line in the file
   std::string message;  // FLASER, RLASER or ROBOTLASER1
   double timestamp_s = 0.0;
-  LaserScan scan;    // readings at or beyond range_max_m are no-returns
-  Pose2 laser_pose;  // the laser in the world (or odometry) frame
-  Pose2 robot_pose;
+  base::LaserScan scan;    // readings at or beyond range_max_m are no-returns
+  base::Pose2 laser_pose;  // the laser in the world (or odometry) frame
+  base::Pose2 robot_pose;
 };
 
 struct CarmenOdometry {
   int line = 0;
   double timestamp_s = 0.0;
-  Pose2 pose;
+  base::Pose2 pose;
   double tv_mps = 0.0;
   double rv_radps = 0.0;
 };

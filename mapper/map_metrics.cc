@@ -29,23 +29,24 @@ double Ratio(std::int64_t a, std::int64_t b) { return b > 0 ? static_cast<double
 
 }  // namespace
 
-MapMetrics CompareMaps(const OccupancyValues& estimate, const OccupancyValues& full_truth,
+MapMetrics CompareMaps(const base::OccupancyValues& estimate,
+                       const base::OccupancyValues& full_truth,
                        const std::vector<std::uint8_t>* observable) {
   if (estimate.width != full_truth.width || estimate.height != full_truth.height ||
       estimate.resolution_m != full_truth.resolution_m || !(estimate.origin == full_truth.origin)) {
     throw std::invalid_argument("the estimate and the truth must share one grid");
   }
-  OccupancyValues restricted;
+  base::OccupancyValues restricted;
   if (observable != nullptr) {
     if (observable->size() != full_truth.data.size()) {
       throw std::invalid_argument("the observable mask must cover the grid");
     }
     restricted = full_truth;
     for (std::size_t i = 0; i < restricted.data.size(); ++i) {
-      if (!(*observable)[i]) restricted.data[i] = OccupancyValues::kUnknown;
+      if (!(*observable)[i]) restricted.data[i] = base::OccupancyValues::kUnknown;
     }
   }
-  const OccupancyValues& truth = observable != nullptr ? restricted : full_truth;
+  const base::OccupancyValues& truth = observable != nullptr ? restricted : full_truth;
   const int w = truth.width;
   const int h = truth.height;
   const auto index = [w](int x, int y) { return static_cast<std::size_t>(y) * w + x; };

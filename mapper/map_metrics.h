@@ -19,8 +19,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "mapper/occupancy_values.h"
-#include "mapper/types.h"
+#include "mapper/base/messages.h"
+#include "mapper/base/occupancy_values.h"
 
 namespace odolab::mapper {
 
@@ -45,12 +45,12 @@ struct MapMetrics {
 // cells outside it count as never observable (outside) for coverage, recall and free accuracy:
 // a robot that explored one room is not scored on the others. Throws std::invalid_argument unless
 // both share width, height, resolution and origin (and 'observable' their size).
-MapMetrics CompareMaps(const OccupancyValues& estimate, const OccupancyValues& truth,
+MapMetrics CompareMaps(const base::OccupancyValues& estimate, const base::OccupancyValues& truth,
                        const std::vector<std::uint8_t>* observable = nullptr);
 
 struct StampedPose {
   double stamp_s = 0.0;
-  Pose2 pose;
+  base::Pose2 pose;
 };
 
 struct TrajectoryError {

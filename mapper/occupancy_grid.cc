@@ -7,7 +7,7 @@
 
 namespace odolab::mapper {
 
-OccupancyGrid::OccupancyGrid(int width, int height, double resolution_m, const Pose2& origin,
+OccupancyGrid::OccupancyGrid(int width, int height, double resolution_m, const base::Pose2& origin,
                              float min_log_odds, float max_log_odds)
     : width_(width),
       height_(height),
@@ -38,8 +38,8 @@ double OccupancyGrid::Probability(int index) const {
   return observed(index) ? mapper::Probability(log_odds_[index]) : 0.5;
 }
 
-OccupancyValues OccupancyGrid::ToValues() const {
-  OccupancyValues values;
+base::OccupancyValues OccupancyGrid::ToValues() const {
+  base::OccupancyValues values;
   values.width = width_;
   values.height = height_;
   values.resolution_m = resolution_m_;
@@ -49,7 +49,7 @@ OccupancyValues OccupancyGrid::ToValues() const {
     values.data[i] =
         observed(static_cast<int>(i))
             ? static_cast<std::int8_t>(std::lround(100.0 * mapper::Probability(log_odds_[i])))
-            : OccupancyValues::kUnknown;
+            : base::OccupancyValues::kUnknown;
   }
   return values;
 }

@@ -12,21 +12,21 @@
 #include <cstdint>
 #include <vector>
 
-#include "mapper/occupancy_values.h"
-#include "mapper/types.h"
+#include "mapper/base/messages.h"
+#include "mapper/base/occupancy_values.h"
 
 namespace odolab::mapper {
 
 class OccupancyGrid {
  public:
   // A width x height grid of 'resolution_m' cells; log-odds are clamped to [min, max].
-  OccupancyGrid(int width, int height, double resolution_m, const Pose2& origin, float min_log_odds,
-                float max_log_odds);
+  OccupancyGrid(int width, int height, double resolution_m, const base::Pose2& origin,
+                float min_log_odds, float max_log_odds);
 
   int width() const { return width_; }
   int height() const { return height_; }
   double resolution_m() const { return resolution_m_; }
-  const Pose2& origin() const { return origin_; }
+  const base::Pose2& origin() const { return origin_; }
   float min_log_odds() const { return min_log_odds_; }
   float max_log_odds() const { return max_log_odds_; }
 
@@ -53,13 +53,13 @@ class OccupancyGrid {
   float* log_odds_data() { return log_odds_.data(); }
 
   // Returns nav_msgs/OccupancyGrid values: -1 unobserved, else round(100 p).
-  OccupancyValues ToValues() const;
+  base::OccupancyValues ToValues() const;
 
  private:
   int width_;
   int height_;
   double resolution_m_;
-  Pose2 origin_;
+  base::Pose2 origin_;
   double cos_;
   double sin_;
   float min_log_odds_;

@@ -5,8 +5,8 @@
 
 namespace odolab::mapper {
 
-Pose2 IntegrateStep(const Pose2& pose, double ds_left_m, double ds_right_m, double separation_m,
-                    Integration integration) {
+base::Pose2 IntegrateStep(const base::Pose2& pose, double ds_left_m, double ds_right_m,
+                          double separation_m, Integration integration) {
   const double ds = 0.5 * (ds_right_m + ds_left_m);
   const double dtheta = (ds_right_m - ds_left_m) / separation_m;
   double dx = 0.0;
@@ -31,13 +31,13 @@ Pose2 IntegrateStep(const Pose2& pose, double ds_left_m, double ds_right_m, doub
       }
       break;
   }
-  return {pose.x_m + dx, pose.y_m + dy, WrapAngle(pose.yaw_rad + dtheta)};
+  return {pose.x_m + dx, pose.y_m + dy, base::WrapAngle(pose.yaw_rad + dtheta)};
 }
 
-Odometry::Odometry(const OdometryOptions& options, const Pose2& start)
+Odometry::Odometry(const OdometryOptions& options, const base::Pose2& start)
     : options_(options), pose_(start) {}
 
-const Pose2& Odometry::Update(const EncoderSample& sample) {
+const base::Pose2& Odometry::Update(const base::EncoderSample& sample) {
   if (!has_baseline_) {
     has_baseline_ = true;
     last_ = sample;

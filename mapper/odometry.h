@@ -13,7 +13,7 @@
 
 #include <cstdint>
 
-#include "mapper/types.h"
+#include "mapper/base/messages.h"
 
 namespace odolab::mapper {
 
@@ -36,20 +36,20 @@ inline std::int64_t TickDelta(std::int32_t from, std::int32_t to) {
 
 // Returns 'pose' advanced by a step in which the left and right wheels roll ds_left_m and
 // ds_right_m on wheels 'separation_m' apart.
-Pose2 IntegrateStep(const Pose2& pose, double ds_left_m, double ds_right_m, double separation_m,
-                    Integration integration);
+base::Pose2 IntegrateStep(const base::Pose2& pose, double ds_left_m, double ds_right_m,
+                          double separation_m, Integration integration);
 
 // Dead reckoning from a stream of EncoderSample: the first sample sets the baseline.
 class Odometry {
  public:
-  explicit Odometry(const OdometryOptions& options, const Pose2& start = {});
+  explicit Odometry(const OdometryOptions& options, const base::Pose2& start = {});
 
   // Folds in one sample; returns the pose after it.
-  const Pose2& Update(const EncoderSample& sample);
+  const base::Pose2& Update(const base::EncoderSample& sample);
   // Starts again from 'pose' at the next sample (the baseline is kept).
-  void ResetPose(const Pose2& pose) { pose_ = pose; }
+  void ResetPose(const base::Pose2& pose) { pose_ = pose; }
 
-  const Pose2& pose() const { return pose_; }
+  const base::Pose2& pose() const { return pose_; }
   // Ticks counted since the first sample, unwrapped (64-bit).
   std::int64_t left_ticks() const { return left_total_; }
   std::int64_t right_ticks() const { return right_total_; }
@@ -60,9 +60,9 @@ class Odometry {
 
  private:
   OdometryOptions options_;
-  Pose2 pose_;
+  base::Pose2 pose_;
   bool has_baseline_ = false;
-  EncoderSample last_;
+  base::EncoderSample last_;
   std::int64_t left_total_ = 0;
   std::int64_t right_total_ = 0;
 };

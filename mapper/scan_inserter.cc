@@ -102,8 +102,8 @@ void ScanInserter::Walk(const Beam& beam) {
   }
 }
 
-void ScanInserter::PrepareScan(const LaserScan& scan, const Pose2& sensor,
-                               const OccupancyGrid& grid, const Pose2* sensor_end) {
+void ScanInserter::PrepareScan(const base::LaserScan& scan, const base::Pose2& sensor,
+                               const OccupancyGrid& grid, const base::Pose2* sensor_end) {
   const std::size_t cell_count = static_cast<std::size_t>(grid.width()) * grid.height();
   if (stamp_.size() != cell_count) {
     stamp_.assign(cell_count, 0);
@@ -128,7 +128,8 @@ void ScanInserter::PrepareScan(const LaserScan& scan, const Pose2& sensor,
     cached_angle_min_ = scan.angle_min_rad;
     cached_increment_ = scan.angle_increment_rad;
   }
-  const double yaw_change = sensor_end ? WrapAngle(sensor_end->yaw_rad - sensor.yaw_rad) : 0.0;
+  const double yaw_change =
+      sensor_end ? base::WrapAngle(sensor_end->yaw_rad - sensor.yaw_rad) : 0.0;
   double c = std::cos(sensor.yaw_rad);
   double s = std::sin(sensor.yaw_rad);
   const int past_hit_cells =
@@ -176,8 +177,8 @@ void ScanInserter::PrepareScan(const LaserScan& scan, const Pose2& sensor,
   }
 }
 
-void ScanInserter::InsertReference(const LaserScan& scan, const Pose2& sensor, OccupancyGrid& grid,
-                                   const Pose2* sensor_end) {
+void ScanInserter::InsertReference(const base::LaserScan& scan, const base::Pose2& sensor,
+                                   OccupancyGrid& grid, const base::Pose2* sensor_end) {
   PrepareScan(scan, sensor, grid, sensor_end);
   const int k = options_.obstacle_cells;
   const auto update = [&](const Cell& cell, float delta, bool dedupe) {
@@ -443,8 +444,8 @@ void ScanInserter::MissTwoExactWalks(const Beam& a, int count_a, const Beam& b, 
   cell_updates_ += updates;
 }
 
-void ScanInserter::Insert(const LaserScan& scan, const Pose2& sensor, OccupancyGrid& grid,
-                          const Pose2* sensor_end) {
+void ScanInserter::Insert(const base::LaserScan& scan, const base::Pose2& sensor,
+                          OccupancyGrid& grid, const base::Pose2* sensor_end) {
   PrepareScan(scan, sensor, grid, sensor_end);
   const int k = options_.obstacle_cells;
   // A beam's cell count follows from its end cells: |dx| + |dy| + 1 for the exact walk,

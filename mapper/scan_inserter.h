@@ -27,9 +27,9 @@
 #include <string>
 #include <vector>
 
+#include "mapper/base/messages.h"
 #include "mapper/occupancy_grid.h"
 #include "mapper/ray_trace.h"
-#include "mapper/types.h"
 
 namespace odolab::mapper {
 
@@ -60,13 +60,13 @@ class ScanInserter {
   // Inserts 'scan' taken from 'sensor' (the base_scan pose in the map frame when beam 0 fired).
   // With 'sensor_end' (the pose when the last beam fired) each beam is placed at the pose
   // interpolated at its own time: de-skewing a scan taken on the move.
-  void Insert(const LaserScan& scan, const Pose2& sensor, OccupancyGrid& grid,
-              const Pose2* sensor_end = nullptr);
+  void Insert(const base::LaserScan& scan, const base::Pose2& sensor, OccupancyGrid& grid,
+              const base::Pose2* sensor_end = nullptr);
 
   // The same updates by the plain route (each beam's cells collected by TraceRay or
   // BresenhamLine, then OccupancyGrid::Update): the reference Insert is tested against.
-  void InsertReference(const LaserScan& scan, const Pose2& sensor, OccupancyGrid& grid,
-                       const Pose2* sensor_end = nullptr);
+  void InsertReference(const base::LaserScan& scan, const base::Pose2& sensor, OccupancyGrid& grid,
+                       const base::Pose2* sensor_end = nullptr);
 
   const ScanInserterOptions& options() const { return options_; }
   // Cell updates made so far (hits and misses).
@@ -80,8 +80,8 @@ class ScanInserter {
     bool hit;
   };
   // Fills beams_ with the scan's usable beams; starts a new scan's stamps.
-  void PrepareScan(const LaserScan& scan, const Pose2& sensor, const OccupancyGrid& grid,
-                   const Pose2* sensor_end);
+  void PrepareScan(const base::LaserScan& scan, const base::Pose2& sensor,
+                   const OccupancyGrid& grid, const base::Pose2* sensor_end);
   // The cells of one beam, from the sensor's cell to the end's, into cells_.
   void Walk(const Beam& beam);
   // Walks the first 'count' cells of 'beam' from the sensor: the first 'free_count' get the miss

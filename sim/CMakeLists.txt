@@ -15,5 +15,5 @@ add_library(odolab_sim
   world_spec.cc
 )
 target_link_libraries(odolab_sim
-  PUBLIC odolab_mapper Eigen3::Eigen
+  PUBLIC odolab_base Eigen3::Eigen
   PRIVATE box2d::box2d)

@@ -107,7 +107,7 @@ Box2dWorld::RobotBodyState Box2dWorld::StepRobot(const RobotBodyState& state, do
   impl_->world.Step(static_cast<float>(dt_s), 8, 3);
   RobotBodyState out;
   const b2Vec2 p = body->GetPosition();
-  out.base = {p.x, p.y, mapper::WrapAngle(body->GetAngle())};
+  out.base = {p.x, p.y, base::WrapAngle(body->GetAngle())};
   const b2Vec2 v = body->GetLinearVelocity();
   out.com_velocity = {v.x, v.y};
   out.yaw_rate = body->GetAngularVelocity();

@@ -8,7 +8,7 @@
 
 #include <memory>
 
-#include "mapper/types.h"
+#include "mapper/base/messages.h"
 #include "sim/geometry.h"
 #include "sim/world_geometry.h"
 
@@ -34,7 +34,7 @@ class Box2dWorld {
                    const Vec2& com_body);
 
   struct RobotBodyState {
-    mapper::Pose2 base;           // base_link pose
+    base::Pose2 base;             // base_link pose
     Vec2 com_velocity{0.0, 0.0};  // world frame
     double yaw_rate = 0.0;
     bool touching = false;  // the chassis touched a solid during the step

@@ -28,11 +28,11 @@ Vec2 Lidar::BeamDirection(int beam, const Vec2& yaw) const {
   return {yaw.x() * local.x() - yaw.y() * local.y(), yaw.y() * local.x() + yaw.x() * local.y()};
 }
 
-mapper::Pose2 Lidar::SensorPose(const mapper::Pose2& base_pose) const {
+base::Pose2 Lidar::SensorPose(const base::Pose2& base_pose) const {
   return base_pose.Compose(spec_.mount);
 }
 
-double Lidar::TrueRange(int beam, const mapper::Pose2& base_pose) const {
+double Lidar::TrueRange(int beam, const base::Pose2& base_pose) const {
   // One rotation serves both the mount offset and the beam direction.
   const Vec2 yaw(std::cos(base_pose.yaw_rad), std::sin(base_pose.yaw_rad));
   const Vec2 origin(base_pose.x_m + yaw.x() * spec_.mount.x_m - yaw.y() * spec_.mount.y_m,
@@ -64,12 +64,12 @@ float Lidar::Report(double true_range_m, Rng& rng) const {
   return static_cast<float>(std::clamp(noisy, spec_.range_min, spec_.range_max));
 }
 
-float Lidar::MeasureBeam(int beam, const mapper::Pose2& base_pose, Rng& rng) const {
+float Lidar::MeasureBeam(int beam, const base::Pose2& base_pose, Rng& rng) const {
   return Report(TrueRange(beam, base_pose), rng);
 }
 
-mapper::LaserScan Lidar::EmptyScan(double stamp_s) const {
-  mapper::LaserScan scan;
+base::LaserScan Lidar::EmptyScan(double stamp_s) const {
+  base::LaserScan scan;
   scan.stamp_s = stamp_s;
   scan.angle_min_rad = spec_.angle_min;
   scan.angle_increment_rad = spec_.angle_increment();
@@ -80,10 +80,10 @@ mapper::LaserScan Lidar::EmptyScan(double stamp_s) const {
   return scan;
 }
 
-mapper::LaserScan Lidar::Scan(const mapper::Pose2& base_pose, double stamp_s, Rng& rng) const {
-  mapper::LaserScan scan = EmptyScan(stamp_s);
+base::LaserScan Lidar::Scan(const base::Pose2& base_pose, double stamp_s, Rng& rng) const {
+  base::LaserScan scan = EmptyScan(stamp_s);
   scan.ranges_m.resize(spec_.beams);
-  const mapper::Pose2 sensor = SensorPose(base_pose);
+  const base::Pose2 sensor = SensorPose(base_pose);
   const Vec2 origin(sensor.x_m, sensor.y_m);
   ranges_.assign(spec_.beams, 0.0);
   if (!caster_.IsInsideSolid(origin)) {

@@ -18,7 +18,7 @@
 
 #include <vector>
 
-#include "mapper/types.h"
+#include "mapper/base/messages.h"
 #include "sim/ray_caster.h"
 #include "sim/rng.h"
 #include "sim/robot_spec.h"
@@ -31,21 +31,21 @@ class Lidar {
   Lidar(const LidarSpec& spec, const RayCaster& caster);
 
   // Returns the pose of base_scan in the world for the base_link pose 'base_pose'.
-  mapper::Pose2 SensorPose(const mapper::Pose2& base_pose) const;
+  base::Pose2 SensorPose(const base::Pose2& base_pose) const;
 
   // Returns the exact distance (no noise) along beam 'beam' of the sensor on a robot whose
   // base_link is at 'base_pose': +inf beyond range_max, 0.0 if the sensor is inside a solid.
-  double TrueRange(int beam, const mapper::Pose2& base_pose) const;
+  double TrueRange(int beam, const base::Pose2& base_pose) const;
 
   // Returns the reported range of beam 'beam' measured with the robot at 'base_pose', drawing
   // its noise from 'rng'.
-  float MeasureBeam(int beam, const mapper::Pose2& base_pose, Rng& rng) const;
+  float MeasureBeam(int beam, const base::Pose2& base_pose, Rng& rng) const;
 
   // Returns one whole scan taken with the robot standing still at 'base_pose', stamped 'stamp_s'.
-  mapper::LaserScan Scan(const mapper::Pose2& base_pose, double stamp_s, Rng& rng) const;
+  base::LaserScan Scan(const base::Pose2& base_pose, double stamp_s, Rng& rng) const;
 
   // Returns a scan with the metadata filled in and no ranges.
-  mapper::LaserScan EmptyScan(double stamp_s) const;
+  base::LaserScan EmptyScan(double stamp_s) const;
 
   const LidarSpec& spec() const { return spec_; }
 

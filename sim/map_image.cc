@@ -5,7 +5,7 @@
 
 namespace odolab::sim {
 
-std::vector<Aabb> MergeOccupiedCells(const mapper::OccupancyValues& map) {
+std::vector<Aabb> MergeOccupiedCells(const base::OccupancyValues& map) {
   // Open rectangles keyed by their column span [x0, x1); each remembers its first row.
   std::map<std::pair<int, int>, int> open;
   std::vector<Aabb> rects;
@@ -20,12 +20,12 @@ std::vector<Aabb> MergeOccupiedCells(const mapper::OccupancyValues& map) {
     std::map<std::pair<int, int>, int> next;
     if (iy < map.height) {
       for (int ix = 0; ix < map.width;) {
-        if (map.at(ix, iy) != mapper::OccupancyValues::kOccupied) {
+        if (map.at(ix, iy) != base::OccupancyValues::kOccupied) {
           ++ix;
           continue;
         }
         const int start = ix;
-        while (ix < map.width && map.at(ix, iy) == mapper::OccupancyValues::kOccupied) ++ix;
+        while (ix < map.width && map.at(ix, iy) == base::OccupancyValues::kOccupied) ++ix;
         const std::pair<int, int> span{start, ix};
         const auto it = open.find(span);
         next[span] = (it != open.end()) ? it->second : iy;

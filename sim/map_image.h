@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "mapper/occupancy_values.h"
+#include "mapper/base/occupancy_values.h"
 #include "sim/geometry.h"
 
 namespace odolab::sim {
@@ -12,7 +12,7 @@ namespace odolab::sim {
 // Returns rectangles (world frame) that exactly tile the occupied cells (value > 50 after
 // map_server's thresholds, i.e. 100) of 'map': horizontal runs of each row, each merged with the
 // run of identical extent directly below it. The map's origin yaw rotates nothing (as in ROS).
-std::vector<Aabb> MergeOccupiedCells(const mapper::OccupancyValues& map);
+std::vector<Aabb> MergeOccupiedCells(const base::OccupancyValues& map);
 
 }  // namespace odolab::sim
 

@@ -3,14 +3,14 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "mapper/input_error.h"
-#include "mapper/yaml_reader.h"
+#include "mapper/base/input_error.h"
+#include "mapper/base/yaml_reader.h"
 #include "sim/drive_dynamics.h"
 
 namespace odolab::sim {
 namespace {
 
-using mapper::YamlValue;
+using base::YamlValue;
 
 LidarSpec ReadLidar(const YamlValue& value) {
   value.RequireMap({"mount", "beams", "angle_min", "range_min", "range_max", "rate_hz", "noise",
@@ -18,7 +18,7 @@ LidarSpec ReadLidar(const YamlValue& value) {
   LidarSpec lidar;
   if (value.Has("mount")) {
     const auto mount = value["mount"].Numbers<3>();
-    lidar.mount = {mount[0], mount[1], mapper::WrapAngle(mount[2])};
+    lidar.mount = {mount[0], mount[1], base::WrapAngle(mount[2])};
   }
   if (value.Has("beams")) {
     const std::int64_t beams = value["beams"].Int();

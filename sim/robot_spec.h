@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "mapper/types.h"
-#include "mapper/yaml_reader.h"
+#include "mapper/base/messages.h"
+#include "mapper/base/yaml_reader.h"
 #include "sim/geometry.h"
 
 namespace odolab::sim {
@@ -50,12 +50,12 @@ enum class NoReturn {
 };
 
 struct LidarSpec {
-  mapper::Pose2 mount{-0.064, 0.0, 0.0};  // base_scan in base_link (Waffle Pi URDF)
-  int beams = 360;                        // over a full turn, counter-clockwise
-  double angle_min = 0.0;                 // rad, the first beam's angle in base_scan
-  double range_min = 0.12;                // m
-  double range_max = 3.5;                 // m
-  double rate_hz = 5.0;                   // revolutions per second (300 rpm)
+  base::Pose2 mount{-0.064, 0.0, 0.0};  // base_scan in base_link (Waffle Pi URDF)
+  int beams = 360;                      // over a full turn, counter-clockwise
+  double angle_min = 0.0;               // rad, the first beam's angle in base_scan
+  double range_min = 0.12;              // m
+  double range_max = 3.5;               // m
+  double rate_hz = 5.0;                 // revolutions per second (300 rpm)
   RangeNoise noise = RangeNoise::kGaussian;
   double noise_stddev = 0.01;  // m, for RangeNoise::kGaussian
   NoReturn no_return = NoReturn::kInfinity;
@@ -85,12 +85,12 @@ struct RobotSpec {
   LidarSpec lidar;
 };
 
-// Parses the robot preset at 'path'. Throws mapper::InputError naming the file, line and key.
+// Parses the robot preset at 'path'. Throws base::InputError naming the file, line and key.
 RobotSpec LoadRobotSpec(const std::string& path);
 
 // Reads a robot from parsed YAML ('root' names its file): the loader behind the other two, and
 // behind --set overrides.
-RobotSpec RobotSpecFromYaml(const mapper::YamlValue& root);
+RobotSpec RobotSpecFromYaml(const base::YamlValue& root);
 
 // Parses robot YAML from 'text'; messages name 'file_label'.
 RobotSpec ParseRobotSpec(const std::string& text, const std::string& file_label);

@@ -16,15 +16,15 @@ WorldGeometry CheckedGeometry(const WorldSpec& world) { return BuildWorldGeometr
 
 // Returns the pose a fraction f of the way from a to b; the heading is not wrapped (callers
 // that keep it wrap it).
-mapper::Pose2 Interpolate(const mapper::Pose2& a, const mapper::Pose2& b, double f) {
+base::Pose2 Interpolate(const base::Pose2& a, const base::Pose2& b, double f) {
   return {a.x_m + f * (b.x_m - a.x_m), a.y_m + f * (b.y_m - a.y_m),
-          a.yaw_rad + f * mapper::WrapAngle(b.yaw_rad - a.yaw_rad)};
+          a.yaw_rad + f * base::WrapAngle(b.yaw_rad - a.yaw_rad)};
 }
 
 }  // namespace
 
 Simulator::Simulator(const WorldSpec& world, const RobotSpec& robot, const SimOptions& options,
-                     std::uint64_t seed, const std::optional<mapper::Pose2>& start)
+                     std::uint64_t seed, const std::optional<base::Pose2>& start)
     : world_(world),
       robot_(robot),
       options_(options),
@@ -48,7 +48,7 @@ Simulator::Simulator(const WorldSpec& world, const RobotSpec& robot, const SimOp
   for (const Vec2& p : robot_.footprint)
     footprint_radius_m_ = std::max(footprint_radius_m_, p.norm());
 
-  const mapper::Pose2 base = start.value_or(world_.spawn);
+  const base::Pose2 base = start.value_or(world_.spawn);
   yaw_rad_ = base.yaw_rad;
   const double c = std::cos(yaw_rad_);
   const double s = std::sin(yaw_rad_);
@@ -62,12 +62,12 @@ Simulator::Simulator(const WorldSpec& world, const RobotSpec& robot, const SimOp
 
 Simulator::~Simulator() = default;
 
-mapper::Pose2 Simulator::pose() const {
+base::Pose2 Simulator::pose() const {
   const double c = std::cos(yaw_rad_);
   const double s = std::sin(yaw_rad_);
   const Vec2& com = robot_.center_of_mass;
   return {com_position_.x() - (c * com.x() - s * com.y()),
-          com_position_.y() - (s * com.x() + c * com.y()), mapper::WrapAngle(yaw_rad_)};
+          com_position_.y() - (s * com.x() + c * com.y()), base::WrapAngle(yaw_rad_)};
 }
 
 std::int32_t Simulator::Ticks(double angle_rad, std::int32_t initial) const {
@@ -78,7 +78,7 @@ std::int32_t Simulator::Ticks(double angle_rad, std::int32_t initial) const {
                                    static_cast<std::uint32_t>(counted));
 }
 
-mapper::EncoderSample Simulator::encoders() const {
+base::EncoderSample Simulator::encoders() const {
   return {time_s_, Ticks(wheel_angle_[kLeft], options_.initial_left_ticks),
           Ticks(wheel_angle_[kRight], options_.initial_right_ticks)};
 }
@@ -99,19 +99,19 @@ void Simulator::MotorControl(const Twist& command) {
   wheel_target_ = {left, right};
 }
 
-void Simulator::FireBeams(double t0, const mapper::Pose2& p0, double t1, const mapper::Pose2& p1,
+void Simulator::FireBeams(double t0, const base::Pose2& p0, double t1, const base::Pose2& p1,
                           StepEvents& events) {
   const int beams = robot_.lidar.beams;
   const double time_increment = robot_.lidar.time_increment();
   for (;; ++next_beam_) {
     const double fire_time = static_cast<double>(next_beam_) * time_increment;
     if (fire_time >= t1) break;
-    const mapper::Pose2 pose_then = Interpolate(p0, p1, (fire_time - t0) / (t1 - t0));
+    const base::Pose2 pose_then = Interpolate(p0, p1, (fire_time - t0) / (t1 - t0));
     const int beam = static_cast<int>(next_beam_ % beams);
     if (beam == 0) {
       filling_.stamp_s = fire_time;
       filling_start_pose_ = pose_then;
-      filling_start_pose_.yaw_rad = mapper::WrapAngle(pose_then.yaw_rad);
+      filling_start_pose_.yaw_rad = base::WrapAngle(pose_then.yaw_rad);
     }
     filling_.ranges_m[beam] = lidar_.MeasureBeam(beam, pose_then, lidar_rng_);
     if (beam == beams - 1) {
@@ -127,7 +127,7 @@ StepEvents Simulator::Step(const Twist& command) {
   const double dt = options_.dt_s;
   const double t0 = static_cast<double>(step_count_) * dt;
   const double t1 = static_cast<double>(step_count_ + 1) * dt;
-  const mapper::Pose2 pose0 = pose();
+  const base::Pose2 pose0 = pose();
 
   // Motor control ticks due at the start of this step.
   if (static_cast<double>(next_control_tick_) / options_.control_rate_hz < t1) {
@@ -183,7 +183,7 @@ StepEvents Simulator::Step(const Twist& command) {
       const double moved_c = std::cos(after.base.yaw_rad);
       const double moved_s = std::sin(after.base.yaw_rad);
       const Vec2& com = robot_.center_of_mass;
-      yaw_rad_ = yaw_before + mapper::WrapAngle(after.base.yaw_rad - yaw_before);
+      yaw_rad_ = yaw_before + base::WrapAngle(after.base.yaw_rad - yaw_before);
       com_position_ = {after.base.x_m + moved_c * com.x() - moved_s * com.y(),
                        after.base.y_m + moved_s * com.x() + moved_c * com.y()};
       drive_.com_velocity = after.com_velocity;
@@ -192,20 +192,20 @@ StepEvents Simulator::Step(const Twist& command) {
   }
   ++step_count_;
   time_s_ = t1;
-  const mapper::Pose2 pose1 = pose();
+  const base::Pose2 pose1 = pose();
 
   // Encoder (and truth) samples due in [t0, t1), at their exact times.
   const double sample_time = static_cast<double>(next_encoder_sample_) / robot_.encoder.rate_hz;
   if (sample_time < t1) {
     const double f = (sample_time - t0) / dt;
     events.encoder =
-        mapper::EncoderSample{sample_time,
-                              Ticks(angle0[kLeft] + f * (wheel_angle_[kLeft] - angle0[kLeft]),
-                                    options_.initial_left_ticks),
-                              Ticks(angle0[kRight] + f * (wheel_angle_[kRight] - angle0[kRight]),
-                                    options_.initial_right_ticks)};
-    mapper::Pose2 truth = Interpolate(pose0, pose1, f);
-    truth.yaw_rad = mapper::WrapAngle(truth.yaw_rad);
+        base::EncoderSample{sample_time,
+                            Ticks(angle0[kLeft] + f * (wheel_angle_[kLeft] - angle0[kLeft]),
+                                  options_.initial_left_ticks),
+                            Ticks(angle0[kRight] + f * (wheel_angle_[kRight] - angle0[kRight]),
+                                  options_.initial_right_ticks)};
+    base::Pose2 truth = Interpolate(pose0, pose1, f);
+    truth.yaw_rad = base::WrapAngle(truth.yaw_rad);
     events.truth = TruthSample{sample_time, truth};
     ++next_encoder_sample_;
   }

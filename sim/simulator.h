@@ -23,7 +23,7 @@
 #include <memory>
 #include <optional>
 
-#include "mapper/types.h"
+#include "mapper/base/messages.h"
 #include "sim/box2d_world.h"
 #include "sim/drive_dynamics.h"
 #include "sim/friction_field.h"
@@ -53,15 +53,15 @@ struct Twist {
 
 struct TruthSample {
   double stamp_s = 0.0;
-  mapper::Pose2 pose;  // true base_link pose in the world
+  base::Pose2 pose;  // true base_link pose in the world
 };
 
 // What happened during one step. Pointers stay valid until the next Step.
 struct StepEvents {
-  std::optional<mapper::EncoderSample> encoder;
-  std::optional<TruthSample> truth;         // at the encoder sample's time
-  const mapper::LaserScan* scan = nullptr;  // a revolution that completed during the step
-  mapper::Pose2 scan_start_pose;            // true base_link pose when its first beam fired
+  std::optional<base::EncoderSample> encoder;
+  std::optional<TruthSample> truth;       // at the encoder sample's time
+  const base::LaserScan* scan = nullptr;  // a revolution that completed during the step
+  base::Pose2 scan_start_pose;            // true base_link pose when its first beam fired
 };
 
 class Simulator {
@@ -69,7 +69,7 @@ class Simulator {
   // Starts the robot at rest at 'start' (the world's spawn if absent). Throws
   // std::invalid_argument if the options or the robot cannot be simulated.
   Simulator(const WorldSpec& world, const RobotSpec& robot, const SimOptions& options,
-            std::uint64_t seed, const std::optional<mapper::Pose2>& start = std::nullopt);
+            std::uint64_t seed, const std::optional<base::Pose2>& start = std::nullopt);
   ~Simulator();
   Simulator(const Simulator&) = delete;
   Simulator& operator=(const Simulator&) = delete;
@@ -79,12 +79,12 @@ class Simulator {
 
   double time_s() const { return time_s_; }
   // The true base_link pose now.
-  mapper::Pose2 pose() const;
+  base::Pose2 pose() const;
   const DriveState& drive_state() const { return drive_; }
   // True wheel rotation since the start, radians (left, right).
   double wheel_angle_rad(int side) const { return wheel_angle_[side]; }
   // The encoder counters now.
-  mapper::EncoderSample encoders() const;
+  base::EncoderSample encoders() const;
   // Wheel goal speeds set by the last motor-control tick, rad/s.
   const std::array<double, 2>& wheel_targets() const { return wheel_target_; }
   // Steps in which Box2D resolved a contact with a solid.
@@ -103,7 +103,7 @@ class Simulator {
   void MotorControl(const Twist& command);
   std::int32_t Ticks(double angle_rad, std::int32_t initial) const;
   // Fires the LiDAR beams due in (t0, t1], interpolating the pose from p0 to p1.
-  void FireBeams(double t0, const mapper::Pose2& p0, double t1, const mapper::Pose2& p1,
+  void FireBeams(double t0, const base::Pose2& p0, double t1, const base::Pose2& p1,
                  StepEvents& events);
 
   const WorldSpec world_;
@@ -134,9 +134,9 @@ class Simulator {
   std::int64_t next_beam_ = 0;  // index over all beams ever fired
   std::int64_t contact_steps_ = 0;
   // LiDAR double buffer: one revolution being filled, one completed.
-  mapper::LaserScan filling_;
-  mapper::LaserScan completed_;
-  mapper::Pose2 filling_start_pose_;
+  base::LaserScan filling_;
+  base::LaserScan completed_;
+  base::Pose2 filling_start_pose_;
 };
 
 }  // namespace odolab::sim

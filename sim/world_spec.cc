@@ -4,15 +4,15 @@
 #include <cmath>
 #include <filesystem>
 
-#include "mapper/input_error.h"
-#include "mapper/map_io.h"
-#include "mapper/yaml_reader.h"
+#include "mapper/base/input_error.h"
+#include "mapper/base/map_io.h"
+#include "mapper/base/yaml_reader.h"
 #include "sim/map_image.h"
 
 namespace odolab::sim {
 namespace {
 
-using mapper::YamlValue;
+using base::YamlValue;
 
 // odolab worlds fit in 2 km x 2 km around the origin: every coordinate within +-kLimitM, every
 // length at most 2 kLimitM. (The lab's worlds are metres across; the limit keeps a typo such as
@@ -109,7 +109,7 @@ Obstacle ReadObstacle(const YamlValue& value, const std::string& base_dir) {
     MapImageObstacle image;
     image.yaml_path = path.string();
     // Errors inside the map's own files name those files.
-    const mapper::OccupancyValues map = mapper::ReadMapServer(image.yaml_path);
+    const base::OccupancyValues map = base::ReadMapServer(image.yaml_path);
     const double reach = std::max(std::abs(map.origin.x_m), std::abs(map.origin.y_m)) +
                          std::hypot(map.width, map.height) * map.resolution_m;
     if (!(reach <= kLimitM)) {
@@ -117,7 +117,7 @@ Obstacle ReadObstacle(const YamlValue& value, const std::string& base_dir) {
                       " m from the origin; worlds are at most 2 km across");
     }
     for (const std::int8_t cell : map.data) {
-      image.occupied_cells += cell == mapper::OccupancyValues::kOccupied;
+      image.occupied_cells += cell == base::OccupancyValues::kOccupied;
     }
     image.rects = MergeOccupiedCells(map);
     obstacle.shape = std::move(image);
@@ -155,7 +155,7 @@ WorldSpec WorldSpecFromYaml(const YamlValue& root, const std::string& base_dir) 
     if (!(std::abs(spawn[0]) <= kLimitM && std::abs(spawn[1]) <= kLimitM)) {
       root["spawn"].Fail("must lie within 1000 m of the origin in x and y");
     }
-    world.spawn = {spawn[0], spawn[1], mapper::WrapAngle(spawn[2])};
+    world.spawn = {spawn[0], spawn[1], base::WrapAngle(spawn[2])};
   }
   if (root.Has("bounds")) {
     const YamlValue bounds_value = root["bounds"];

@@ -8,8 +8,8 @@
 #include <variant>
 #include <vector>
 
-#include "mapper/types.h"
-#include "mapper/yaml_reader.h"
+#include "mapper/base/messages.h"
+#include "mapper/base/yaml_reader.h"
 #include "sim/geometry.h"
 
 namespace odolab::sim {
@@ -69,13 +69,13 @@ struct WorldSpec {
   double mu_trial_stddev = 0.0;
   double mu_spatial_stddev = 0.0;
   double mu_spatial_scale_m = 0.5;
-  mapper::Pose2 spawn;         // default robot base_link pose
+  base::Pose2 spawn;           // default robot base_link pose
   std::optional<Aabb> bounds;  // the extent of the place; computed from the geometry when absent
   std::vector<Obstacle> obstacles;
   std::vector<FrictionZone> surfaces;
 };
 
-// Parses the world file at 'path'. Throws mapper::InputError naming the file, line and key.
+// Parses the world file at 'path'. Throws base::InputError naming the file, line and key.
 WorldSpec LoadWorldSpec(const std::string& path);
 
 // Parses world YAML from 'text'; messages name 'file_label', and relative map_image paths are
@@ -85,7 +85,7 @@ WorldSpec ParseWorldSpec(const std::string& text, const std::string& file_label,
 
 // Reads a world from parsed YAML ('root' names its file); relative map_image paths are resolved
 // from 'base_dir'. The loader behind the other two, and behind --set overrides.
-WorldSpec WorldSpecFromYaml(const mapper::YamlValue& root, const std::string& base_dir);
+WorldSpec WorldSpecFromYaml(const base::YamlValue& root, const std::string& base_dir);
 
 // Returns the wheel-floor friction coefficient at 'point' (world frame).
 double FrictionAt(const WorldSpec& world, const Vec2& point);

@@ -27,14 +27,16 @@ odolab_test(sim_tests
   sim/robot_spec_test.cc
   sim/world_spec_test.cc
 )
+odolab_test(base_tests
+  mapper/base/map_io_test.cc
+  mapper/base/yaml_reader_test.cc
+)
 odolab_test(mapper_tests
-  mapper/map_io_test.cc
   mapper/map_metrics_test.cc
   mapper/carmen_log_test.cc
   mapper/odometry_test.cc
   mapper/ray_trace_test.cc
   mapper/scan_inserter_test.cc
-  mapper/yaml_reader_test.cc
 )
 odolab_test(tools_tests
   tools/calibration_test.cc

@@ -109,9 +109,9 @@ const ScanSet& TurtlebotScans() {
     const sim::Lidar lidar(sim::LidarSpec{}, caster);
     sim::Rng rng(1, "mapper_bench");
     while (out->scans.size() < 256) {
-      const mapper::Pose2 base{rng.Uniform(-2.3, 2.0), rng.Uniform(-2.0, 2.0),
-                               rng.Uniform(-M_PI, M_PI)};
-      const mapper::Pose2 sensor = lidar.SensorPose(base);
+      const base::Pose2 base{rng.Uniform(-2.3, 2.0), rng.Uniform(-2.0, 2.0),
+                             rng.Uniform(-M_PI, M_PI)};
+      const base::Pose2 sensor = lidar.SensorPose(base);
       if (caster.AnySolidNear({base.x_m, base.y_m}, 0.3)) continue;
       out->scans.push_back(lidar.Scan(base, 0.0, rng));
       out->sensors.push_back(sensor);
@@ -165,8 +165,8 @@ int InsertScansWithOctomap() {
     const ScanSet& scans = TurtlebotScans();
     auto* out = new std::vector<octomap::Pointcloud>(scans.scans.size());
     for (std::size_t i = 0; i < scans.scans.size(); ++i) {
-      const mapper::LaserScan& scan = scans.scans[i];
-      const mapper::Pose2& s = scans.sensors[i];
+      const base::LaserScan& scan = scans.scans[i];
+      const base::Pose2& s = scans.sensors[i];
       for (std::size_t b = 0; b < scan.ranges_m.size(); ++b) {
         const float r = scan.ranges_m[b];
         if (!(r > scan.range_min_m)) continue;

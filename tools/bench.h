@@ -25,7 +25,7 @@
 #include <string>
 #include <vector>
 
-#include "mapper/types.h"
+#include "mapper/base/messages.h"
 #include "sim/geometry.h"
 #include "sim/world_geometry.h"
 #include "tools/control/controller.h"
@@ -39,8 +39,8 @@ std::vector<sim::Vec2> ScanOrigins(const sim::WorldGeometry& geometry);
 // 256 LDS-01 scans (Gaussian noise, no-returns +inf) of turtlebot3_world from base poses at
 // least 0.3 m from any solid, with their sensor (base_scan) poses.
 struct ScanSet {
-  std::vector<mapper::LaserScan> scans;
-  std::vector<mapper::Pose2> sensors;
+  std::vector<base::LaserScan> scans;
+  std::vector<base::Pose2> sensors;
 };
 const ScanSet& TurtlebotScans();
 

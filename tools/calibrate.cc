@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-#include "mapper/input_error.h"
+#include "mapper/base/input_error.h"
 
 namespace odolab::tools {
 namespace {
@@ -109,7 +109,7 @@ nlohmann::json UmbmarkJson(const UmbmarkResult& result, const UmbmarkOptions& op
 
 nlohmann::json RunCalibrate(const CalibrateOptions& options, std::ostream& out, std::ostream& log) {
   if (options.trials < 1 || options.trials > 1000000) {
-    throw mapper::InputError("--trials", 0, "", "must lie in [1, 1000000]");
+    throw base::InputError("--trials", 0, "", "must lie in [1, 1000000]");
   }
   const RunSetup setup =
       LoadRunSetup(options.world, options.robot, options.overrides, options.seed);
@@ -210,7 +210,7 @@ nlohmann::json RunCalibrate(const CalibrateOptions& options, std::ostream& out, 
                   result.e_max_syst_before_m, result.e_max_syst_after_m, result.improvement_factor);
     }
   } else {
-    throw mapper::InputError(
+    throw base::InputError(
         "calibrate", 0, "",
         "unknown experiment '" + options.experiment + "' (radius, separation or umbmark)");
   }

@@ -36,7 +36,7 @@ nlohmann::json UmbmarkJson(const UmbmarkResult& result, const UmbmarkOptions& op
                            std::uint64_t seed);
 
 // Runs the experiment; writes the JSON object or the table to 'out', progress to 'log'.
-// Returns the JSON object either way. Throws mapper::InputError on bad input.
+// Returns the JSON object either way. Throws base::InputError on bad input.
 nlohmann::json RunCalibrate(const CalibrateOptions& options, std::ostream& out, std::ostream& log);
 
 }  // namespace odolab::tools

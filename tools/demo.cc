@@ -5,7 +5,7 @@
 #include <opencv2/core.hpp>
 #include <sstream>
 
-#include "mapper/map_io.h"
+#include "mapper/base/map_io.h"
 #include "sim/lidar.h"
 #include "sim/rng.h"
 #include "tools/atomic_file.h"
@@ -19,8 +19,8 @@
 namespace odolab::tools {
 namespace {
 
-void WriteMapPicture(const std::filesystem::path& path, const mapper::OccupancyValues& map) {
-  std::vector<std::uint8_t> pixels = mapper::MapPicture(map);
+void WriteMapPicture(const std::filesystem::path& path, const base::OccupancyValues& map) {
+  std::vector<std::uint8_t> pixels = base::MapPicture(map);
   WriteImageAtomically(path.string(), cv::Mat(map.height, map.width, CV_8UC1, pixels.data()));
 }
 
@@ -52,8 +52,8 @@ void RunDemo(const DemoOptions& options, std::ostream& log) {
   // One LiDAR scan from the spawn.
   const sim::Lidar lidar(scene.robot.lidar, *scene.caster);
   sim::Rng rng(options.seed, "lidar");
-  const mapper::LaserScan scan = lidar.Scan(scene.world.spawn, 0.0, rng);
-  const mapper::Pose2 sensor = lidar.SensorPose(scene.world.spawn);
+  const base::LaserScan scan = lidar.Scan(scene.world.spawn, 0.0, rng);
+  const base::Pose2 sensor = lidar.SensorPose(scene.world.spawn);
   WriteImageAtomically((out / "scan.png").string(),
                        RenderTopDown(scene.world, scene.geometry, robot, &scan, sensor));
   WriteFileAtomically((out / "scan.json").string(), ScanToJson(scan, sensor).dump(1) + "\n");

@@ -15,20 +15,20 @@
 namespace odolab::tools {
 namespace {
 
-void WritePoseRow(std::ostream& out, double t, const mapper::Pose2& pose) {
+void WritePoseRow(std::ostream& out, double t, const base::Pose2& pose) {
   char row[128];
   std::snprintf(row, sizeof row, "%.6f,%.9f,%.9f,%.9f\n", t, pose.x_m, pose.y_m, pose.yaw_rad);
   out << row;
 }
 
-nlohmann::json PoseJson(const mapper::Pose2& pose) { return {pose.x_m, pose.y_m, pose.yaw_rad}; }
+nlohmann::json PoseJson(const base::Pose2& pose) { return {pose.x_m, pose.y_m, pose.yaw_rad}; }
 
 }  // namespace
 
 void RunDrive(const DriveOptions& options, std::ostream& log) {
   const RunSetup setup =
       LoadRunSetup(options.world, options.robot, options.overrides, options.seed);
-  if (options.script.empty()) throw mapper::InputError("--script", 0, "", "a script is required");
+  if (options.script.empty()) throw base::InputError("--script", 0, "", "a script is required");
   std::unique_ptr<Controller> controller = LoadDriveScript(options.script);
 
   sim::SimOptions sim_options;
@@ -49,7 +49,7 @@ void RunDrive(const DriveOptions& options, std::ostream& log) {
   std::int64_t scan_count = 0;
 
   RunSinks sinks;
-  sinks.encoder = [&](const mapper::EncoderSample& sample) {
+  sinks.encoder = [&](const base::EncoderSample& sample) {
     char row[96];
     std::snprintf(row, sizeof row, "%.6f,%d,%d\n", sample.stamp_s, sample.left_ticks,
                   sample.right_ticks);
@@ -58,11 +58,11 @@ void RunDrive(const DriveOptions& options, std::ostream& log) {
   sinks.truth = [&](const sim::TruthSample& sample) {
     WritePoseRow(truth.stream(), sample.stamp_s, sample.pose);
   };
-  sinks.odometry = [&](double t, const mapper::Pose2& pose) {
+  sinks.odometry = [&](double t, const base::Pose2& pose) {
     WritePoseRow(odometry_file.stream(), t, pose);
   };
   const sim::Lidar& lidar_model = sim.lidar();
-  sinks.scan = [&](const mapper::LaserScan& scan, const mapper::Pose2& start) {
+  sinks.scan = [&](const base::LaserScan& scan, const base::Pose2& start) {
     nlohmann::json line = ScanToJson(scan, lidar_model.SensorPose(start));
     line["true_base_pose"] = PoseJson(start);
     scans.stream() << line.dump() << "\n";

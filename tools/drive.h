@@ -25,7 +25,7 @@ struct DriveOptions {
 
 // Writes into out_dir (see README "odolab drive"): encoders.csv (t,left_ticks,right_ticks),
 // truth.csv (t,x,y,yaw), odometry.csv (t,x,y,yaw), scans.jsonl (one LaserScan per line) and
-// summary.json. Every file is written atomically. Throws mapper::InputError on bad input.
+// summary.json. Every file is written atomically. Throws base::InputError on bad input.
 void RunDrive(const DriveOptions& options, std::ostream& log);
 
 }  // namespace odolab::tools

@@ -12,7 +12,7 @@
 namespace odolab::tools {
 namespace {
 
-using mapper::YamlValue;
+using base::YamlValue;
 
 StopBy ReadStopBy(const YamlValue& step, StopBy fallback) {
   if (!step.Has("stop_by")) return fallback;

@@ -6,17 +6,17 @@
 #include <memory>
 #include <string>
 
-#include "mapper/yaml_reader.h"
+#include "mapper/base/yaml_reader.h"
 #include "tools/control/controller.h"
 
 namespace odolab::tools {
 
-// Returns the script at 'path' as one controller. Throws mapper::InputError naming the file,
+// Returns the script at 'path' as one controller. Throws base::InputError naming the file,
 // line and key.
 std::unique_ptr<Controller> LoadDriveScript(const std::string& path);
 
 // The same from parsed YAML.
-std::unique_ptr<Controller> DriveScriptFromYaml(const mapper::YamlValue& root);
+std::unique_ptr<Controller> DriveScriptFromYaml(const base::YamlValue& root);
 
 }  // namespace odolab::tools
 

@@ -7,8 +7,8 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "mapper/input_error.h"
-#include "mapper/map_io.h"
+#include "mapper/base/input_error.h"
+#include "mapper/base/map_io.h"
 #include "tools/atomic_file.h"
 #include "tools/scenario.h"
 
@@ -16,14 +16,14 @@ namespace odolab::tools {
 namespace {
 
 // Pictures are scaled up by a whole factor so that small grids stay readable.
-int Scale(const mapper::OccupancyValues& map) { return std::max(1, 900 / std::max(map.width, 1)); }
+int Scale(const base::OccupancyValues& map) { return std::max(1, 900 / std::max(map.width, 1)); }
 
-cv::Mat Grey(const mapper::OccupancyValues& map) {
-  std::vector<std::uint8_t> pixels = mapper::MapPicture(map);
+cv::Mat Grey(const base::OccupancyValues& map) {
+  std::vector<std::uint8_t> pixels = base::MapPicture(map);
   return cv::Mat(map.height, map.width, CV_8UC1, pixels.data()).clone();
 }
 
-cv::Point ToPixel(const mapper::OccupancyValues& map, double x, double y, int scale) {
+cv::Point ToPixel(const base::OccupancyValues& map, double x, double y, int scale) {
   const double gx = (x - map.origin.x_m) / map.resolution_m;
   const double gy = (y - map.origin.y_m) / map.resolution_m;
   return {static_cast<int>(std::lround(gx * scale)),
@@ -51,7 +51,7 @@ void ScaleBar(cv::Mat& image, double pixels_per_m, int y) {
 // Agreement of the estimate with the truth, cell by cell (classes as in the metrics): a wall
 // surface the LiDAR could not have seen ('observable' off) is not "missed" but unknown, as the
 // metrics leave it out.
-cv::Mat Compare(const mapper::OccupancyValues& estimate, const mapper::OccupancyValues& truth,
+cv::Mat Compare(const base::OccupancyValues& estimate, const base::OccupancyValues& truth,
                 const std::vector<std::uint8_t>& observable) {
   const cv::Scalar both(0, 0, 0), missed(40, 40, 220), extra(220, 120, 30), free(255, 255, 255),
       unknown(200, 200, 200), outside(150, 150, 150);
@@ -93,7 +93,7 @@ cv::Mat Compare(const mapper::OccupancyValues& estimate, const mapper::Occupancy
   return image;
 }
 
-cv::Mat Trajectory(const mapper::OccupancyValues& truth, const MappingRunResult& run) {
+cv::Mat Trajectory(const base::OccupancyValues& truth, const MappingRunResult& run) {
   const int s = Scale(truth);
   cv::Mat grey;
   cv::resize(Grey(truth), grey, {truth.width * s, truth.height * s}, 0, 0, cv::INTER_NEAREST);
@@ -126,9 +126,9 @@ nlohmann::json MetricsJson(const mapper::MapMetrics& m) {
 }
 
 void WriteMap(const std::filesystem::path& out, const std::string& stem,
-              const mapper::OccupancyValues& map) {
-  WriteFileAtomically((out / (stem + ".pgm")).string(), mapper::EncodeMapServerPgm(map));
-  WriteFileAtomically((out / (stem + ".yaml")).string(), mapper::MapServerYaml(map, stem + ".pgm"));
+              const base::OccupancyValues& map) {
+  WriteFileAtomically((out / (stem + ".pgm")).string(), base::EncodeMapServerPgm(map));
+  WriteFileAtomically((out / (stem + ".yaml")).string(), base::MapServerYaml(map, stem + ".pgm"));
   WriteImageAtomically((out / (stem + ".png")).string(), Grey(map));
 }
 
@@ -141,7 +141,7 @@ nlohmann::json RunMapCommand(const MapCommandOptions& options, std::ostream& log
   const std::string source =
       options.pose_source.empty() ? scenario.pose_source : options.pose_source;
   if (source != "odometry" && source != "truth" && source != "both") {
-    throw mapper::InputError("--pose-source", 0, "", "must be odometry, truth or both");
+    throw base::InputError("--pose-source", 0, "", "must be odometry, truth or both");
   }
   std::filesystem::create_directories(options.out_dir);
   if (options.video) {
@@ -166,7 +166,7 @@ nlohmann::json RunMapCommand(const MapCommandOptions& options, std::ostream& log
   std::filesystem::create_directories(options.out_dir);
   const std::filesystem::path out(options.out_dir);
   const bool truth_only = source == "truth";
-  const mapper::OccupancyValues& map = truth_only ? run.map_truth : run.map_odometry;
+  const base::OccupancyValues& map = truth_only ? run.map_truth : run.map_odometry;
   WriteMap(out, "map", map);
   if (source == "both") WriteMap(out, "map_truth", run.map_truth);
   WriteImageAtomically((out / "truth.png").string(), Grey(run.truth));

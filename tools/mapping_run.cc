@@ -9,8 +9,8 @@
 #include <optional>
 #include <stdexcept>
 
-#include "mapper/input_error.h"
-#include "mapper/map_io.h"
+#include "mapper/base/input_error.h"
+#include "mapper/base/map_io.h"
 #include "mapper/occupancy_grid.h"
 #include "mapper/odometry.h"
 #include "mapper/scan_inserter.h"
@@ -28,7 +28,7 @@ namespace odolab::tools {
 namespace {
 
 // The pose of 'path' at 'stamp_s', interpolated (the ends held).
-mapper::Pose2 PoseAt(const std::vector<mapper::StampedPose>& path, double stamp_s) {
+base::Pose2 PoseAt(const std::vector<mapper::StampedPose>& path, double stamp_s) {
   if (path.empty()) return {};
   if (stamp_s <= path.front().stamp_s) return path.front().pose;
   if (stamp_s >= path.back().stamp_s) return path.back().pose;
@@ -39,8 +39,8 @@ mapper::Pose2 PoseAt(const std::vector<mapper::StampedPose>& path, double stamp_
   const double f = (stamp_s - before->stamp_s) / (after->stamp_s - before->stamp_s);
   return {before->pose.x_m + f * (after->pose.x_m - before->pose.x_m),
           before->pose.y_m + f * (after->pose.y_m - before->pose.y_m),
-          mapper::WrapAngle(before->pose.yaw_rad +
-                            f * mapper::WrapAngle(after->pose.yaw_rad - before->pose.yaw_rad))};
+          base::WrapAngle(before->pose.yaw_rad +
+                          f * base::WrapAngle(after->pose.yaw_rad - before->pose.yaw_rad))};
 }
 
 }  // namespace
@@ -52,7 +52,7 @@ MappingRunResult RunMapping(const MappingRunOptions& options) {
   try {
     inserter_options = mapper::ScanInserterOptions::Preset(options.preset);
   } catch (const std::invalid_argument& e) {
-    throw mapper::InputError("preset", 0, "", e.what());
+    throw base::InputError("preset", 0, "", e.what());
   }
   inserter_options.obstacle_side = options.obstacle_side;
   std::unique_ptr<Controller> controller;
@@ -72,10 +72,10 @@ MappingRunResult RunMapping(const MappingRunOptions& options) {
   // The truth raster fixes the grid that the maps share.
   if (const double cells = sim::RasterCellCount(sim.geometry(), options.resolution_m);
       cells > sim::kMaxRasterCells) {
-    throw mapper::InputError("resolution", 0, "",
-                             std::to_string(options.resolution_m) + " m cells make " +
-                                 std::to_string(static_cast<long long>(cells)) +
-                                 " cells over this world; at most 25 M (use coarser cells)");
+    throw base::InputError("resolution", 0, "",
+                           std::to_string(options.resolution_m) + " m cells make " +
+                               std::to_string(static_cast<long long>(cells)) +
+                               " cells over this world; at most 25 M (use coarser cells)");
   }
   MappingRunResult result;
   const sim::GroundTruthRaster raster = sim::RasterizeWorld(
@@ -126,8 +126,8 @@ MappingRunResult RunMapping(const MappingRunOptions& options) {
     }
   }
   const auto add_frame = [&] {
-    const mapper::OccupancyValues values = by_odometry.ToValues();
-    std::vector<std::uint8_t> pixels = mapper::MapPicture(values);
+    const base::OccupancyValues values = by_odometry.ToValues();
+    std::vector<std::uint8_t> pixels = base::MapPicture(values);
     cv::Mat grey(values.height, values.width, CV_8UC1, pixels.data()), big, colour;
     cv::resize(grey, big, frame_size, 0, 0, cv::INTER_NEAREST);
     cv::cvtColor(big, colour, cv::COLOR_GRAY2BGR);
@@ -136,7 +136,7 @@ MappingRunResult RunMapping(const MappingRunOptions& options) {
 
   // Scans are inserted when they complete, with the poses at their first and last beams.
   const sim::Lidar& lidar = sim.lidar();
-  std::optional<mapper::LaserScan> last_scan;
+  std::optional<base::LaserScan> last_scan;
   // The trajectories are the run's one record that grows; reserved for the longest run at once,
   // so that memory grows only by the samples written (no reallocation peaks over an hour).
   constexpr double kMaxDurationS = 3600.0;
@@ -148,20 +148,18 @@ MappingRunResult RunMapping(const MappingRunOptions& options) {
   sinks.truth = [&](const sim::TruthSample& s) {
     result.truth_path.push_back({s.stamp_s, s.pose});
   };
-  sinks.odometry = [&](double t, const mapper::Pose2& p) {
-    result.odometry_path.push_back({t, p});
-  };
-  sinks.scan = [&](const mapper::LaserScan& scan, const mapper::Pose2&) {
+  sinks.odometry = [&](double t, const base::Pose2& p) { result.odometry_path.push_back({t, p}); };
+  sinks.scan = [&](const base::LaserScan& scan, const base::Pose2&) {
     const double start = scan.stamp_s;
     const double end = scan.stamp_s + scan.time_increment_s * (scan.ranges_m.size() - 1);
     for (auto [path, grid, inserter] :
          {std::tuple{&result.odometry_path, &by_odometry, &odometry_inserter},
           std::tuple{&result.truth_path, &by_truth, &truth_inserter}}) {
-      const mapper::Pose2 first = lidar.SensorPose(PoseAt(*path, start));
-      const mapper::Pose2 last = lidar.SensorPose(PoseAt(*path, end));
+      const base::Pose2 first = lidar.SensorPose(PoseAt(*path, start));
+      const base::Pose2 last = lidar.SensorPose(PoseAt(*path, end));
       inserter->Insert(scan, first, *grid, options.deskew ? &last : nullptr);
     }
-    const mapper::Pose2 true_start = PoseAt(result.truth_path, start);
+    const base::Pose2 true_start = PoseAt(result.truth_path, start);
     seen_inserter.Insert(exact.Scan(true_start, start, unused), exact.SensorPose(true_start), seen);
     if (video.isOpened()) add_frame();
     if (!options.view_path.empty()) last_scan = scan;
@@ -185,8 +183,7 @@ MappingRunResult RunMapping(const MappingRunOptions& options) {
     partial_video.keep = true;
   }
   if (!options.view_path.empty()) {
-    const mapper::Pose2 pose =
-        last_scan ? PoseAt(result.truth_path, last_scan->stamp_s) : sim.pose();
+    const base::Pose2 pose = last_scan ? PoseAt(result.truth_path, last_scan->stamp_s) : sim.pose();
     const cv::Mat image = RenderOverview(sim.geometry(), RobotOverlay{pose, &setup.robot},
                                          last_scan ? &*last_scan : nullptr, lidar.SensorPose(pose));
     WriteImageAtomically(options.view_path, image);

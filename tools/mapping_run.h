@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "mapper/base/occupancy_values.h"
 #include "mapper/map_metrics.h"
-#include "mapper/occupancy_values.h"
 #include "mapper/scan_inserter.h"
 #include "sim/geometry.h"
 #include "tools/control/controller.h"
@@ -44,9 +44,9 @@ struct MappingRunOptions {
 };
 
 struct MappingRunResult {
-  mapper::OccupancyValues truth;         // 100 occupied, 0 free, -1 outside
-  mapper::OccupancyValues map_odometry;  // scans at the odometry poses
-  mapper::OccupancyValues map_truth;     // scans at the true poses
+  base::OccupancyValues truth;           // 100 occupied, 0 free, -1 outside
+  base::OccupancyValues map_odometry;    // scans at the odometry poses
+  base::OccupancyValues map_truth;       // scans at the true poses
   std::vector<std::uint8_t> observable;  // cells an ideal LiDAR saw from the true poses
   mapper::MapMetrics metrics_odometry;
   mapper::MapMetrics metrics_truth;
@@ -57,7 +57,7 @@ struct MappingRunResult {
   double duration_s = 0.0;
 };
 
-// Runs the script and maps. Throws mapper::InputError on bad input.
+// Runs the script and maps. Throws base::InputError on bad input.
 MappingRunResult RunMapping(const MappingRunOptions& options);
 
 }  // namespace odolab::tools

@@ -7,9 +7,9 @@
 #include <opencv2/core.hpp>
 #include <stdexcept>
 
+#include "mapper/base/input_error.h"
+#include "mapper/base/map_io.h"
 #include "mapper/carmen_log.h"
-#include "mapper/input_error.h"
-#include "mapper/map_io.h"
 #include "mapper/occupancy_grid.h"
 #include "mapper/scan_inserter.h"
 #include "tools/atomic_file.h"
@@ -29,7 +29,7 @@ struct EndPoint {
 
 // Calls visit(end point) for every hit of 'scan' from 'laser', with readings past 'usable' cut.
 template <typename Visit>
-void ForEachHit(const mapper::LaserScan& scan, const mapper::Pose2& laser, const Visit& visit) {
+void ForEachHit(const base::LaserScan& scan, const base::Pose2& laser, const Visit& visit) {
   for (std::size_t i = 0; i < scan.ranges_m.size(); ++i) {
     const float r = scan.ranges_m[i];
     if (std::isnan(r) || r <= scan.range_min_m || r >= scan.range_max_m) continue;
@@ -41,7 +41,7 @@ void ForEachHit(const mapper::LaserScan& scan, const mapper::Pose2& laser, const
 // The map-frame extent [xmin, ymin, xmax, ymax] of the occupied cells between the given
 // quantiles of their x and of their y (0 and 1: all of them; all zero if there are none).
 nlohmann::json OccupiedExtent(const mapper::OccupancyGrid& grid,
-                              const mapper::OccupancyValues& values, double low, double high) {
+                              const base::OccupancyValues& values, double low, double high) {
   std::vector<int> xs, ys;
   for (int iy = 0; iy < grid.height(); ++iy) {
     for (int ix = 0; ix < grid.width(); ++ix) {
@@ -57,7 +57,7 @@ nlohmann::json OccupiedExtent(const mapper::OccupancyGrid& grid,
     return v[static_cast<std::size_t>(std::lround(q * (v.size() - 1)))];
   };
   const double res = grid.resolution_m();
-  const mapper::Pose2& o = grid.origin();
+  const base::Pose2& o = grid.origin();
   return {o.x_m + at(xs, low) * res, o.y_m + at(ys, low) * res, o.x_m + (at(xs, high) + 1) * res,
           o.y_m + (at(ys, high) + 1) * res};
 }
@@ -65,16 +65,16 @@ nlohmann::json OccupiedExtent(const mapper::OccupancyGrid& grid,
 }  // namespace
 
 nlohmann::json RunReplay(const ReplayOptions& options, std::ostream& log) {
-  if (!(options.resolution_m > 0.0)) throw mapper::InputError("--resolution", 0, "", "must be > 0");
+  if (!(options.resolution_m > 0.0)) throw base::InputError("--resolution", 0, "", "must be > 0");
   mapper::ScanInserterOptions inserter_options;
   try {
     inserter_options = mapper::ScanInserterOptions::Preset(options.preset);
   } catch (const std::invalid_argument& e) {
-    throw mapper::InputError("--preset", 0, "", e.what());
+    throw base::InputError("--preset", 0, "", e.what());
   }
   mapper::CarmenLog carmen = mapper::ReadCarmenLog(options.log);
   if (carmen.scans.empty()) {
-    throw mapper::InputError(options.log, 0, "", "no FLASER, RLASER or ROBOTLASER1 lines");
+    throw base::InputError(options.log, 0, "", "no FLASER, RLASER or ROBOTLASER1 lines");
   }
   // Cut every scan to the usable range: a reading beyond it becomes a no-return that clears up
   // to it; a true no-return clears only if asked, and is skipped otherwise.
@@ -103,11 +103,11 @@ nlohmann::json RunReplay(const ReplayOptions& options, std::ostream& log) {
     ForEachHit(s.scan, s.laser_pose, [&](const EndPoint& p) { extend(p.x, p.y); });
   }
   const double res = options.resolution_m;
-  const mapper::Pose2 origin{xmin - kMarginM, ymin - kMarginM, 0.0};
+  const base::Pose2 origin{xmin - kMarginM, ymin - kMarginM, 0.0};
   const int width = static_cast<int>(std::ceil((xmax - xmin + 2 * kMarginM) / res));
   const int height = static_cast<int>(std::ceil((ymax - ymin + 2 * kMarginM) / res));
   if (static_cast<double>(width) * height > 4e8) {
-    throw mapper::InputError("--resolution", 0, "", "the map would exceed 400 M cells");
+    throw base::InputError("--resolution", 0, "", "the map would exceed 400 M cells");
   }
   mapper::OccupancyGrid grid(width, height, res, origin, inserter_options.min_log_odds,
                              inserter_options.max_log_odds);
@@ -119,7 +119,7 @@ nlohmann::json RunReplay(const ReplayOptions& options, std::ostream& log) {
     }
     inserter.Insert(carmen.scans[i].scan, carmen.scans[i].laser_pose, grid);
   }
-  const mapper::OccupancyValues values = grid.ToValues();
+  const base::OccupancyValues values = grid.ToValues();
 
   // Hit consistency: do the end points land on occupied cells of the final map?
   std::int64_t hits = 0, exact = 0, within_one = 0;
@@ -146,9 +146,9 @@ nlohmann::json RunReplay(const ReplayOptions& options, std::ostream& log) {
 
   std::filesystem::create_directories(options.out_dir);
   const std::filesystem::path out(options.out_dir);
-  WriteFileAtomically((out / "map.pgm").string(), mapper::EncodeMapServerPgm(values));
-  WriteFileAtomically((out / "map.yaml").string(), mapper::MapServerYaml(values, "map.pgm"));
-  std::vector<std::uint8_t> picture = mapper::MapPicture(values);
+  WriteFileAtomically((out / "map.pgm").string(), base::EncodeMapServerPgm(values));
+  WriteFileAtomically((out / "map.yaml").string(), base::MapServerYaml(values, "map.pgm"));
+  std::vector<std::uint8_t> picture = base::MapPicture(values);
   WriteImageAtomically((out / "map.png").string(), cv::Mat(height, width, CV_8UC1, picture.data()));
   nlohmann::json summary = {
       {"log", options.log},

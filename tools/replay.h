@@ -28,7 +28,7 @@ struct ReplayOptions {
 // "bounds_m_1_to_99_percent" (the same between the 1st and 99th percentiles, robust to a few
 // stray hits through windows), "grid_bounds_m" (the whole grid), "hit_consistency",
 // "hit_consistency_tol1", ...}: the fraction of beam end points that land on an occupied cell of
-// the final map, exactly and within one cell. Returns the summary. Throws mapper::InputError on a
+// the final map, exactly and within one cell. Returns the summary. Throws base::InputError on a
 // bad log or option.
 nlohmann::json RunReplay(const ReplayOptions& options, std::ostream& log);
 

@@ -4,7 +4,7 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "mapper/input_error.h"
+#include "mapper/base/input_error.h"
 
 #ifndef ODOLAB_WORLDS_DIR
 #error "ODOLAB_WORLDS_DIR must be defined by the build"
@@ -25,7 +25,7 @@ std::string Resolve(const std::string& name_or_path, const std::string& subdir,
   std::error_code ec;
   if (LooksLikePath(name_or_path)) {
     if (!fs::is_regular_file(name_or_path, ec)) {
-      throw mapper::InputError(flag, 0, "", what + " file '" + name_or_path + "' does not exist");
+      throw base::InputError(flag, 0, "", what + " file '" + name_or_path + "' does not exist");
     }
     return name_or_path;
   }
@@ -34,9 +34,9 @@ std::string Resolve(const std::string& name_or_path, const std::string& subdir,
     std::string names;
     for (const std::string& name : ShippedNames(subdir))
       names += (names.empty() ? "" : ", ") + name;
-    throw mapper::InputError(flag, 0, "",
-                             "no " + what + " named '" + name_or_path + "' (shipped: " + names +
-                                 "; or give a path to a .yaml file)");
+    throw base::InputError(flag, 0, "",
+                           "no " + what + " named '" + name_or_path + "' (shipped: " + names +
+                               "; or give a path to a .yaml file)");
   }
   return path.lexically_normal().string();
 }

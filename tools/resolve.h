@@ -11,7 +11,7 @@ namespace odolab::tools {
 std::string WorldsDir();
 
 // Returns the path of world 'name_or_path': a path (it contains '/' or ends in .yaml) as given,
-// else WorldsDir()/NAME.yaml. Throws mapper::InputError naming 'flag' if it does not exist.
+// else WorldsDir()/NAME.yaml. Throws base::InputError naming 'flag' if it does not exist.
 std::string ResolveWorld(const std::string& name_or_path, const std::string& flag = "--world");
 
 // The same for robots, named from WorldsDir()/robots/NAME.yaml.

@@ -33,7 +33,7 @@ RunResult RunController(sim::Simulator& sim, Controller& controller, mapper::Odo
         std::snprintf(where, sizeof where, "at simulated t = %.2f s", sim.time_s());
         throw Interrupted(where);
       }
-      const mapper::Pose2& estimate = odometry.Update(*events.encoder);
+      const base::Pose2& estimate = odometry.Update(*events.encoder);
       if (sinks.encoder) sinks.encoder(*events.encoder);
       if (sinks.odometry) sinks.odometry(events.encoder->stamp_s, estimate);
       if (sinks.truth && events.truth) sinks.truth(*events.truth);

@@ -14,19 +14,19 @@
 namespace odolab::tools {
 
 struct RunSinks {
-  std::function<void(const mapper::EncoderSample&)> encoder;
+  std::function<void(const base::EncoderSample&)> encoder;
   std::function<void(const sim::TruthSample&)> truth;
-  std::function<void(double stamp_s, const mapper::Pose2& odometry)> odometry;
+  std::function<void(double stamp_s, const base::Pose2& odometry)> odometry;
   // A completed revolution and the true base_link pose when its first beam fired.
-  std::function<void(const mapper::LaserScan&, const mapper::Pose2& start_truth)> scan;
+  std::function<void(const base::LaserScan&, const base::Pose2& start_truth)> scan;
 };
 
 struct RunResult {
   bool completed = false;  // the controller finished (else the time limit ended the run)
   double duration_s = 0.0;
-  mapper::Pose2 start_truth;
-  mapper::Pose2 end_truth;
-  mapper::Pose2 end_odometry;
+  base::Pose2 start_truth;
+  base::Pose2 end_truth;
+  base::Pose2 end_odometry;
   std::int64_t left_ticks = 0;  // counted during the run, unwrapped
   std::int64_t right_ticks = 0;
 };

@@ -3,15 +3,15 @@
 #include <filesystem>
 #include <sstream>
 
-#include "mapper/input_error.h"
-#include "mapper/yaml_reader.h"
+#include "mapper/base/input_error.h"
+#include "mapper/base/yaml_reader.h"
 #include "tools/resolve.h"
 
 namespace odolab::tools {
 namespace {
 
-using mapper::InputError;
-using mapper::YamlValue;
+using base::InputError;
+using base::YamlValue;
 
 constexpr char kFlag[] = "--set";
 

@@ -22,7 +22,7 @@ struct Override {
   std::string value;  // YAML text: "0.0325", "gaussian", "[1, 2]"
 };
 
-// Parses "KEY=VALUE" as given to --set. Throws mapper::InputError naming --set.
+// Parses "KEY=VALUE" as given to --set. Throws base::InputError naming --set.
 Override ParseOverride(const std::string& text);
 
 struct RunSetup {
@@ -32,7 +32,7 @@ struct RunSetup {
 };
 
 // Loads the world and robot (names or paths) and applies 'overrides' in order; 'seed' unless an
-// override sets it. Throws mapper::InputError naming the file, or --set and the key.
+// override sets it. Throws base::InputError naming the file, or --set and the key.
 RunSetup LoadRunSetup(const std::string& world, const std::string& robot,
                       const std::vector<Override>& overrides, std::uint64_t seed);
 

@@ -4,7 +4,7 @@
 
 namespace odolab::tools {
 
-nlohmann::json ScanToJson(const mapper::LaserScan& scan, const mapper::Pose2& sensor_pose) {
+nlohmann::json ScanToJson(const base::LaserScan& scan, const base::Pose2& sensor_pose) {
   nlohmann::json ranges = nlohmann::json::array();
   for (const float range : scan.ranges_m) {
     if (std::isinf(range) && range > 0.0f) {

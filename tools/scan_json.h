@@ -4,14 +4,14 @@
 
 #include <nlohmann/json.hpp>
 
-#include "mapper/types.h"
+#include "mapper/base/messages.h"
 
 namespace odolab::tools {
 
 // Returns {"origin": [x, y, yaw] (the LiDAR's world pose), "stamp", "angle_min",
 // "angle_increment", "range_min", "range_max", "time_increment", "scan_time", "ranges"}, with
 // +inf (no return) as null and ranges rounded to the micrometre.
-nlohmann::json ScanToJson(const mapper::LaserScan& scan, const mapper::Pose2& sensor_pose);
+nlohmann::json ScanToJson(const base::LaserScan& scan, const base::Pose2& sensor_pose);
 
 }  // namespace odolab::tools
 

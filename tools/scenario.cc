@@ -5,8 +5,8 @@
 #include <map>
 #include <vector>
 
-#include "mapper/input_error.h"
-#include "mapper/yaml_reader.h"
+#include "mapper/base/input_error.h"
+#include "mapper/base/yaml_reader.h"
 #include "tools/drive_script.h"
 #include "tools/resolve.h"
 
@@ -26,12 +26,12 @@ Scenario LoadScenario(const std::string& name_or_path) {
     std::sort(names.begin(), names.end());
     std::string shipped;
     for (const std::string& name : names) shipped += (shipped.empty() ? "" : ", ") + name;
-    throw mapper::InputError("--scenario", 0, "",
-                             is_path ? "no scenario file '" + path + "'"
-                                     : "no scenario named '" + name_or_path + "' (shipped: " +
-                                           shipped + "; or give a path to a .yaml file)");
+    throw base::InputError("--scenario", 0, "",
+                           is_path ? "no scenario file '" + path + "'"
+                                   : "no scenario named '" + name_or_path + "' (shipped: " +
+                                         shipped + "; or give a path to a .yaml file)");
   }
-  const mapper::YamlValue root = mapper::YamlValue::LoadFile(path);
+  const base::YamlValue root = base::YamlValue::LoadFile(path);
   root.RequireMap({"world", "robot", "seed", "path", "script", "controller", "mapper", "set"});
   Scenario scenario;
   scenario.source = path;
@@ -47,7 +47,7 @@ Scenario LoadScenario(const std::string& name_or_path) {
     root.Fail("give exactly one of 'path' (waypoints) and 'script' (a drive script)");
   }
   if (root.Has("path")) {
-    for (const mapper::YamlValue& p : root["path"].Elements()) run.path.push_back(p.Point2());
+    for (const base::YamlValue& p : root["path"].Elements()) run.path.push_back(p.Point2());
     if (run.path.empty()) root["path"].Fail("needs at least one waypoint");
   } else {
     std::filesystem::path script = root["script"].String();
@@ -60,7 +60,7 @@ Scenario LoadScenario(const std::string& name_or_path) {
     LoadDriveScript(run.script);
   }
   if (root.Has("controller")) {
-    const mapper::YamlValue c = root["controller"];
+    const base::YamlValue c = root["controller"];
     c.RequireMap({"speed_mps", "steer_by"});
     if (c.Has("speed_mps")) run.speed_mps = c["speed_mps"].Positive();
     if (c.Has("steer_by")) {
@@ -70,7 +70,7 @@ Scenario LoadScenario(const std::string& name_or_path) {
     }
   }
   if (root.Has("mapper")) {
-    const mapper::YamlValue m = root["mapper"];
+    const base::YamlValue m = root["mapper"];
     m.RequireMap({"preset", "pose_source", "resolution", "obstacle_side"});
     if (m.Has("preset")) {
       run.preset = m["preset"].String();
@@ -96,22 +96,22 @@ Scenario LoadScenario(const std::string& name_or_path) {
   }
   std::map<std::string, int> set_lines;
   if (root.Has("set")) {
-    const mapper::YamlValue set = root["set"];
+    const base::YamlValue set = root["set"];
     if (!set.IsMap()) set.Fail("expected a mapping of override keys to values");
     for (const auto& item : set.node()) {
       // Found by the scenario fuzzer: a key or value that is a list or a mapping.
       if (!item.first.IsScalar() || !item.second.IsScalar()) {
-        throw mapper::InputError(path,
-                                 (item.first.IsScalar() ? item.second : item.first).Mark().line + 1,
-                                 "set", "expected KEY: VALUE pairs of plain values");
+        throw base::InputError(path,
+                               (item.first.IsScalar() ? item.second : item.first).Mark().line + 1,
+                               "set", "expected KEY: VALUE pairs of plain values");
       }
       const std::string key = item.first.as<std::string>();
       const std::string value = item.second.as<std::string>();
       set_lines[key] = item.first.Mark().line + 1;
       try {
         run.overrides.push_back(ParseOverride(key + "=" + value));
-      } catch (const mapper::InputError& e) {
-        throw mapper::InputError(path, set_lines[key], "set." + key, e.message());
+      } catch (const base::InputError& e) {
+        throw base::InputError(path, set_lines[key], "set." + key, e.message());
       }
     }
   }
@@ -119,13 +119,13 @@ Scenario LoadScenario(const std::string& name_or_path) {
   // against this file's line.
   try {
     LoadRunSetup(run.world, run.robot, run.overrides, run.seed);
-  } catch (const mapper::InputError& e) {
+  } catch (const base::InputError& e) {
     if (e.file() == "--set" && set_lines.contains(e.key())) {
-      throw mapper::InputError(path, set_lines[e.key()], "set." + e.key(), e.message());
+      throw base::InputError(path, set_lines[e.key()], "set." + e.key(), e.message());
     }
     if (e.file() == "--world" || e.file() == "--robot") {
       const char* key = e.file() == "--world" ? "world" : "robot";
-      throw mapper::InputError(path, root[key].line(), key, e.message());
+      throw base::InputError(path, root[key].line(), key, e.message());
     }
     throw;
   }

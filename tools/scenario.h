@@ -15,7 +15,7 @@ struct Scenario {
   std::string source;
 };
 
-// Parses the scenario 'name_or_path' (a shipped name or a .yaml path). Throws mapper::InputError
+// Parses the scenario 'name_or_path' (a shipped name or a .yaml path). Throws base::InputError
 // naming the file, line and key.
 Scenario LoadScenario(const std::string& name_or_path);
 

@@ -22,7 +22,7 @@ struct Scene {
 };
 
 // Loads the world and robot named (or pathed) 'world_name' and 'robot_name'. Throws
-// mapper::InputError on bad input.
+// base::InputError on bad input.
 Scene LoadScene(const std::string& world_name, const std::string& robot_name,
                 const std::vector<Override>& overrides = {});
 

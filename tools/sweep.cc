@@ -15,7 +15,7 @@
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
-#include "mapper/input_error.h"
+#include "mapper/base/input_error.h"
 #include "tools/atomic_file.h"
 #include "tools/calibration/experiments.h"
 #include "tools/calibration/statistics.h"
@@ -25,7 +25,7 @@
 namespace odolab::tools {
 namespace {
 
-using mapper::InputError;
+using base::InputError;
 
 // One trial of one grid point, as a row of trials.csv.
 struct Row {

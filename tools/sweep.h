@@ -22,7 +22,7 @@ struct SweepAxis {
   std::vector<std::string> values;  // as written
 };
 
-// Parses "KEY=V1,V2,..." given to --vary. Throws mapper::InputError naming --vary.
+// Parses "KEY=V1,V2,..." given to --vary. Throws base::InputError naming --vary.
 SweepAxis ParseSweepAxis(const std::string& text);
 
 struct SweepOptions {
@@ -45,7 +45,7 @@ struct SweepOptions {
 nlohmann::json RunSweep(const SweepOptions& options, std::ostream& log);
 
 // Joins the parts written by the shards of one sweep into 'out_dir' (trials.csv, sweep.json and
-// the summary files), as if one run had written them. Throws mapper::InputError if the parts do
+// the summary files), as if one run had written them. Throws base::InputError if the parts do
 // not belong together or leave trials out.
 nlohmann::json MergeSweep(const std::vector<std::string>& part_dirs, const std::string& out_dir,
                           std::ostream& log);

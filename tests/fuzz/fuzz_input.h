@@ -1,6 +1,6 @@
 // Helpers for the libFuzzer targets: the loaders read files, so each input is written to a file
 // in a folder of this process's own, and the contract is checked: bad input may throw
-// mapper::InputError (the CLI's exit status 2) and nothing else. Any other exception escapes and
+// base::InputError (the CLI's exit status 2) and nothing else. Any other exception escapes and
 // libFuzzer reports it as a crash, as it does a sanitizer error.
 #ifndef ODOLAB_TESTS_FUZZ_FUZZ_INPUT_H_
 #define ODOLAB_TESTS_FUZZ_FUZZ_INPUT_H_
@@ -15,7 +15,7 @@
 #include <string>
 #include <string_view>
 
-#include "mapper/input_error.h"
+#include "mapper/base/input_error.h"
 
 namespace odolab::fuzz {
 
@@ -55,7 +55,7 @@ template <typename Parse>
 void ExpectOnlyInputErrors(Parse&& parse) {
   try {
     parse();
-  } catch (const mapper::InputError&) {
+  } catch (const base::InputError&) {
   }
 }
 

@@ -1,6 +1,6 @@
 // libFuzzer target: map_server maps, a YAML file and its image. The input is the YAML, a line
 // "#PGM", then the image's bytes (written as map.pgm, which the seed YAMLs name).
-#include "mapper/map_io.h"
+#include "mapper/base/map_io.h"
 #include "tests/fuzz/fuzz_input.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -13,6 +13,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                                    : input.substr(split + kSeparator.size());
   odolab::fuzz::WriteInput(pgm, "map.pgm");
   const std::string path = odolab::fuzz::WriteInput(yaml, "map.yaml");
-  odolab::fuzz::ExpectOnlyInputErrors([&] { odolab::mapper::ReadMapServer(path); });
+  odolab::fuzz::ExpectOnlyInputErrors([&] { odolab::base::ReadMapServer(path); });
   return 0;
 }

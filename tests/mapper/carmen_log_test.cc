@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "mapper/input_error.h"
+#include "mapper/base/input_error.h"
 #include "tests/temp_files.h"
 
 namespace odolab::mapper {
@@ -85,12 +85,12 @@ TEST(CarmenLogTest, MalformedLinesNameTheirLine) {
     try {
       ReadCarmenLog(path);
       ADD_FAILURE() << c.text;
-    } catch (const InputError& e) {
+    } catch (const base::InputError& e) {
       EXPECT_EQ(e.line(), c.line) << e.what();
       EXPECT_NE(std::string(e.what()).find(c.fragment), std::string::npos) << e.what();
     }
   }
-  EXPECT_THROW(ReadCarmenLog((dir / "missing.clf").string()), InputError);
+  EXPECT_THROW(ReadCarmenLog((dir / "missing.clf").string()), base::InputError);
 }
 
 }  // namespace

@@ -12,23 +12,24 @@ namespace odolab::mapper {
 namespace {
 
 // A 20 x 10 truth: free, with a wall 2 cells thick along x = 10, 11 (columns), outside beyond.
-OccupancyValues Truth() {
-  OccupancyValues t;
+base::OccupancyValues Truth() {
+  base::OccupancyValues t;
   t.width = 20;
   t.height = 10;
   t.resolution_m = 0.05;
-  t.data.assign(200, OccupancyValues::kFree);
+  t.data.assign(200, base::OccupancyValues::kFree);
   for (int y = 0; y < 10; ++y) {
     for (int x = 10; x < 20; ++x) {
-      t.data[y * 20 + x] = x < 12 ? OccupancyValues::kOccupied : OccupancyValues::kUnknown;
+      t.data[y * 20 + x] =
+          x < 12 ? base::OccupancyValues::kOccupied : base::OccupancyValues::kUnknown;
     }
   }
   return t;
 }
 
 // What an ideal mapper would see: free up to the wall's face (column 10 occupied), unknown behind.
-OccupancyValues Ideal(int wall_column = 10) {
-  OccupancyValues e = Truth();
+base::OccupancyValues Ideal(int wall_column = 10) {
+  base::OccupancyValues e = Truth();
   for (int y = 0; y < 10; ++y) {
     for (int x = 0; x < 20; ++x) {
       e.data[y * 20 + x] = x < wall_column ? 0 : (x == wall_column ? 100 : -1);
@@ -62,7 +63,7 @@ TEST(MapMetricsTest, AWallOneCellOffIsWrongExactlyAndRightWithinOneCell) {
 }
 
 TEST(MapMetricsTest, HalfAMapCoversHalf) {
-  OccupancyValues e = Ideal();
+  base::OccupancyValues e = Ideal();
   for (int y = 0; y < 5; ++y) {
     for (int x = 0; x < 20; ++x) e.data[y * 20 + x] = -1;
   }
@@ -75,7 +76,7 @@ TEST(MapMetricsTest, HalfAMapCoversHalf) {
 }
 
 TEST(MapMetricsTest, FalseFreeCellsLowerTheFreeAccuracy) {
-  OccupancyValues e = Ideal();
+  base::OccupancyValues e = Ideal();
   for (int y = 0; y < 10; ++y) e.data[y * 20 + 10] = 0;  // the wall's face called free
   const MapMetrics m = CompareMaps(e, Truth());
   EXPECT_NEAR(m.free_accuracy, 100.0 / 110.0, 1e-12);
@@ -88,7 +89,7 @@ TEST(MapMetricsTest, ObstacleCellsInsideAWallAreRightEvenWhereUnobservable) {
   for (int y = 0; y < 10; ++y) {
     for (int x = 0; x <= 10; ++x) observable[y * 20 + x] = 1;
   }
-  OccupancyValues e = Ideal();
+  base::OccupancyValues e = Ideal();
   for (int y = 0; y < 10; ++y) e.data[y * 20 + 11] = 100;  // drawn two cells thick, into the wall
   MapMetrics m = CompareMaps(e, Truth(), &observable);
   EXPECT_DOUBLE_EQ(m.occupied.precision, 1.0);
@@ -107,7 +108,7 @@ TEST(MapMetricsTest, ObstacleCellsInsideAWallAreRightEvenWhereUnobservable) {
 }
 
 TEST(MapMetricsTest, GridsMustMatch) {
-  OccupancyValues e = Ideal();
+  base::OccupancyValues e = Ideal();
   e.resolution_m = 0.1;
   EXPECT_THROW(CompareMaps(e, Truth()), std::invalid_argument);
 }

@@ -18,34 +18,34 @@ TEST(OdometryTest, TickDeltaCrossesTheInt32WrapBothWays) {
 }
 
 // A circle of radius R driven through angle theta: the exact end pose from (0, 0, 0).
-Pose2 ArcEnd(double radius, double theta) {
-  return {radius * std::sin(theta), radius * (1.0 - std::cos(theta)), WrapAngle(theta)};
+base::Pose2 ArcEnd(double radius, double theta) {
+  return {radius * std::sin(theta), radius * (1.0 - std::cos(theta)), base::WrapAngle(theta)};
 }
 
 // Integrates an arc of radius R through theta in n equal steps.
-Pose2 Integrate(double radius, double theta, int steps, Integration integration) {
+base::Pose2 Integrate(double radius, double theta, int steps, Integration integration) {
   // Wheel travel for the arc: left on R - b/2, right on R + b/2.
   const double ds_left = (radius - kSeparation / 2) * theta / steps;
   const double ds_right = (radius + kSeparation / 2) * theta / steps;
-  Pose2 pose;
+  base::Pose2 pose;
   for (int i = 0; i < steps; ++i)
     pose = IntegrateStep(pose, ds_left, ds_right, kSeparation, integration);
   return pose;
 }
 
-double PositionError(const Pose2& a, const Pose2& b) {
+double PositionError(const base::Pose2& a, const base::Pose2& b) {
   return std::hypot(a.x_m - b.x_m, a.y_m - b.y_m);
 }
 
 TEST(OdometryTest, ExactArcIsExactForAnyStep) {
   for (const int steps : {1, 3, 10, 1000}) {
-    const Pose2 pose = Integrate(0.5, 1.2, steps, Integration::kExactArc);
-    const Pose2 truth = ArcEnd(0.5, 1.2);
+    const base::Pose2 pose = Integrate(0.5, 1.2, steps, Integration::kExactArc);
+    const base::Pose2 truth = ArcEnd(0.5, 1.2);
     EXPECT_LT(PositionError(pose, truth), 1e-12) << steps;
     EXPECT_NEAR(pose.yaw_rad, truth.yaw_rad, 1e-12);
   }
   // A straight line (infinite radius) too.
-  const Pose2 straight = IntegrateStep({}, 1.0, 1.0, kSeparation, Integration::kExactArc);
+  const base::Pose2 straight = IntegrateStep({}, 1.0, 1.0, kSeparation, Integration::kExactArc);
   EXPECT_DOUBLE_EQ(straight.x_m, 1.0);
   EXPECT_DOUBLE_EQ(straight.y_m, 0.0);
 }
@@ -55,7 +55,7 @@ TEST(OdometryTest, ExactArcIsExactForAnyStep) {
 TEST(OdometryTest, ErrorShrinksWithTheStepAtEachMethodsOrder) {
   const double radius = 0.8;
   const double theta = 2.0;
-  const Pose2 truth = ArcEnd(radius, theta);
+  const base::Pose2 truth = ArcEnd(radius, theta);
   for (const int steps : {8, 16, 32}) {
     const double euler = PositionError(Integrate(radius, theta, steps, Integration::kEuler), truth);
     const double euler_half =
@@ -100,7 +100,7 @@ TEST(OdometryTest, EncoderStreamReproducesAnArcToTheQuantisation) {
                                                static_cast<std::uint32_t>(left)),
                      static_cast<std::int32_t>(right0 + right)});
   }
-  const Pose2 truth = ArcEnd(radius, M_PI / 2.0);
+  const base::Pose2 truth = ArcEnd(radius, M_PI / 2.0);
   // One tick each way is 51 um of wheel travel.
   EXPECT_LT(PositionError(odometry.pose(), truth), 2 * per_tick);
   EXPECT_NEAR(odometry.pose().yaw_rad, truth.yaw_rad, 2 * per_tick / kSeparation);
@@ -110,7 +110,7 @@ TEST(OdometryTest, EncoderStreamReproducesAnArcToTheQuantisation) {
 TEST(OdometryTest, TheFirstSampleOnlySetsTheBaseline) {
   Odometry odometry({}, {1.0, 2.0, 0.5});
   odometry.Update({0.0, 123456, -999});
-  EXPECT_EQ(odometry.pose(), (Pose2{1.0, 2.0, 0.5}));
+  EXPECT_EQ(odometry.pose(), (base::Pose2{1.0, 2.0, 0.5}));
   EXPECT_EQ(odometry.left_ticks(), 0);
 }
 

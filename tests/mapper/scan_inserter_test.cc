@@ -12,8 +12,8 @@ namespace {
 
 // One beam along +x of 'range', from a sensor at the centre of cell (2, 5) of a 20 x 11 grid of
 // 0.1 m cells.
-LaserScan OneBeam(float range) {
-  LaserScan scan;
+base::LaserScan OneBeam(float range) {
+  base::LaserScan scan;
   scan.angle_min_rad = 0.0;
   scan.angle_increment_rad = 0.01;
   scan.range_min_m = 0.12;
@@ -24,7 +24,7 @@ LaserScan OneBeam(float range) {
 OccupancyGrid Grid(const ScanInserterOptions& o) {
   return OccupancyGrid(20, 11, 0.1, {0.0, 0.0, 0.0}, o.min_log_odds, o.max_log_odds);
 }
-const Pose2 kSensor{0.25, 0.55, 0.0};
+const base::Pose2 kSensor{0.25, 0.55, 0.0};
 
 TEST(ScanInserterTest, DefaultPresetFreesTheRayAndMarksTheEndCell) {
   const ScanInserterOptions options = ScanInserterOptions::Default();
@@ -37,7 +37,7 @@ TEST(ScanInserterTest, DefaultPresetFreesTheRayAndMarksTheEndCell) {
   EXPECT_FLOAT_EQ(grid.log_odds(grid.Index(12, 5)), LogOdds(0.7));
   EXPECT_FALSE(grid.observed(grid.Index(13, 5)));
   EXPECT_FALSE(grid.observed(grid.Index(5, 6)));
-  EXPECT_EQ(grid.ToValues().at(13, 5), OccupancyValues::kUnknown);
+  EXPECT_EQ(grid.ToValues().at(13, 5), base::OccupancyValues::kUnknown);
   EXPECT_EQ(grid.ToValues().at(12, 5), 70);
   EXPECT_EQ(grid.ToValues().at(5, 5), 40);
 }
@@ -61,7 +61,7 @@ TEST(ScanInserterTest, EachCellOnceAPerScanOccupiedWinning) {
   OccupancyGrid grid = Grid(options);
   ScanInserter inserter(options);
   // Two beams along +x in one scan: one ends at cell 8, the other passes through it to 12.
-  LaserScan scan = OneBeam(0.6);
+  base::LaserScan scan = OneBeam(0.6);
   scan.angle_increment_rad = 0.0;  // both beams along +x
   scan.ranges_m = {0.6f, 1.0f};
   inserter.Insert(scan, kSensor, grid);
@@ -92,7 +92,7 @@ TEST(ScanInserterTest, LabPresetMarksTheLastThreeCellsAndAppliesEveryBeam) {
   const ScanInserterOptions options = ScanInserterOptions::Lab();
   OccupancyGrid grid = Grid(options);
   ScanInserter inserter(options);
-  LaserScan scan = OneBeam(1.0);
+  base::LaserScan scan = OneBeam(1.0);
   scan.angle_increment_rad = 0.0;
   scan.ranges_m = {1.0f, 1.0f};  // the same beam twice: both count (no per-scan dedupe)
   inserter.Insert(scan, kSensor, grid);
@@ -116,7 +116,7 @@ TEST(ScanInserterTest, PastHitPutsTheObstacleCellsAtAndBehindTheEndCell) {
   // A diagonal beam (45 degrees, end cell (5, 8) from (2, 5)): lengthened by two cells along
   // its major axis, so its obstacle is the end cell and the two diagonal cells behind it.
   OccupancyGrid diagonal = Grid(options);
-  LaserScan scan = OneBeam(static_cast<float>(0.3 * std::sqrt(2.0)));
+  base::LaserScan scan = OneBeam(static_cast<float>(0.3 * std::sqrt(2.0)));
   scan.angle_min_rad = M_PI / 4;
   ScanInserter(options).Insert(scan, kSensor, diagonal);
   for (int i = 0; i <= 2; ++i) {
@@ -130,8 +130,8 @@ TEST(ScanInserterTest, PastHitPutsTheObstacleCellsAtAndBehindTheEndCell) {
 
 TEST(ScanInserterTest, RotatedGridFollowsTheStartHeading) {
   // The lab's grid: origin 2 m behind and 2 m right of a start pose facing +y.
-  const Pose2 start{1.0, 1.0, M_PI / 2};
-  const Pose2 origin = start.Compose({-2.0, -2.0, 0.0});
+  const base::Pose2 start{1.0, 1.0, M_PI / 2};
+  const base::Pose2 origin = start.Compose({-2.0, -2.0, 0.0});
   OccupancyGrid grid(400, 400, 0.01, origin, -100, 100);
   double gx, gy;
   grid.ToGrid(start.x_m, start.y_m, gx, gy);
@@ -146,10 +146,10 @@ TEST(ScanInserterTest, RotatedGridFollowsTheStartHeading) {
 TEST(ScanInserterTest, DeskewPlacesEachBeamAtItsOwnPose) {
   const ScanInserterOptions options = ScanInserterOptions::Default();
   OccupancyGrid plain = Grid(options), deskewed = Grid(options);
-  LaserScan scan = OneBeam(0.5);
+  base::LaserScan scan = OneBeam(0.5);
   scan.angle_increment_rad = 0.0;
   scan.ranges_m = {0.5f, 0.5f, 0.5f};
-  const Pose2 end{kSensor.x_m + 0.4, kSensor.y_m, 0.0};
+  const base::Pose2 end{kSensor.x_m + 0.4, kSensor.y_m, 0.0};
   ScanInserter(options).Insert(scan, kSensor, plain);
   ScanInserter(options).Insert(scan, kSensor, deskewed, &end);
   // Without de-skew all three beams end in cell 7; with it they end in cells 7, 9 and 11.
@@ -195,7 +195,7 @@ TEST(ScanInserterTest, FastPathEqualsTheReference) {
       return static_cast<double>(state >> 11) * 0x1.0p-53;
     };
     for (int s = 0; s < 60; ++s) {
-      LaserScan scan;
+      base::LaserScan scan;
       scan.angle_min_rad = 0.0;
       scan.angle_increment_rad = 2 * M_PI / 360;
       scan.range_min_m = 0.12;
@@ -205,9 +205,10 @@ TEST(ScanInserterTest, FastPathEqualsTheReference) {
         scan.ranges_m.push_back(
             u < 0.05 ? INFINITY : (u < 0.08 ? 0.0f : static_cast<float>(0.1 + 3.6 * uniform())));
       }
-      const Pose2 sensor{-3.5 + 7.0 * uniform(), -2.5 + 5.0 * uniform(), 2 * M_PI * uniform()};
-      const Pose2 end{sensor.x_m + 0.05, sensor.y_m - 0.02, sensor.yaw_rad + 0.1};
-      const Pose2* deskew = s % 3 == 0 ? &end : nullptr;
+      const base::Pose2 sensor{-3.5 + 7.0 * uniform(), -2.5 + 5.0 * uniform(),
+                               2 * M_PI * uniform()};
+      const base::Pose2 end{sensor.x_m + 0.05, sensor.y_m - 0.02, sensor.yaw_rad + 0.1};
+      const base::Pose2* deskew = s % 3 == 0 ? &end : nullptr;
       fast_inserter.Insert(scan, sensor, fast, deskew);
       plain_inserter.InsertReference(scan, sensor, plain, deskew);
     }

@@ -31,7 +31,7 @@ class LidarTest : public ::testing::Test {
 
 TEST_F(LidarTest, MetadataIsTheLds01s) {
   const Lidar lidar(spec_, caster_);
-  const mapper::LaserScan scan = lidar.EmptyScan(2.0);
+  const base::LaserScan scan = lidar.EmptyScan(2.0);
   EXPECT_DOUBLE_EQ(scan.stamp_s, 2.0);
   EXPECT_DOUBLE_EQ(scan.angle_min_rad, 0.0);
   EXPECT_DOUBLE_EQ(scan.angle_increment_rad, 2.0 * M_PI / 360.0);  // no duplicated 0 / 2 pi beam
@@ -44,12 +44,12 @@ TEST_F(LidarTest, MetadataIsTheLds01s) {
 TEST_F(LidarTest, RangesMatchClosedFormFromTheMount) {
   const Lidar lidar(spec_, caster_);
   // base_link at (-1, 0.5) facing +y (yaw pi/2): the sensor sits 0.064 m behind, at (-1, 0.436).
-  const mapper::Pose2 base{-1.0, 0.5, M_PI / 2.0};
-  const mapper::Pose2 sensor = lidar.SensorPose(base);
+  const base::Pose2 base{-1.0, 0.5, M_PI / 2.0};
+  const base::Pose2 sensor = lidar.SensorPose(base);
   EXPECT_NEAR(sensor.x_m, -1.0, 1e-12);
   EXPECT_NEAR(sensor.y_m, 0.436, 1e-12);
   Rng rng(1, "lidar");
-  const mapper::LaserScan scan = lidar.Scan(base, 0.0, rng);
+  const base::LaserScan scan = lidar.Scan(base, 0.0, rng);
   ASSERT_EQ(scan.ranges_m.size(), 360u);
   // Beam 0 points along the robot's heading (+y): the wall y = 3 is 2.564 m away.
   EXPECT_NEAR(scan.ranges_m[0], 3.0 - 0.436, 1e-6);
@@ -67,7 +67,7 @@ TEST_F(LidarTest, CircleRangeMatchesClosedForm) {
   // Sensor at the origin facing +x (base at (0.064, 0)); beam k at k degrees meets the pillar
   // (1.5, 0) r 0.2 at t = 1.5 cos a - sqrt(0.04 - (1.5 sin a)^2).
   Rng rng(1, "lidar");
-  const mapper::LaserScan scan = lidar.Scan({0.064, 0.0, 0.0}, 0.0, rng);
+  const base::LaserScan scan = lidar.Scan({0.064, 0.0, 0.0}, 0.0, rng);
   for (const int k : {0, 3, 7, 357}) {
     const double a = k * M_PI / 180.0;
     const double s = 1.5 * std::sin(a);
@@ -82,11 +82,11 @@ TEST_F(LidarTest, NoReturnIsInfinityOrZero) {
   const WorldGeometry empty = BuildWorldGeometry(ParseWorldSpec("name: e\n", "e.yaml", "."));
   const RayCaster caster(empty);
   Rng rng(1, "lidar");
-  const mapper::LaserScan inf_scan = Lidar(spec_, caster).Scan({}, 0.0, rng);
+  const base::LaserScan inf_scan = Lidar(spec_, caster).Scan({}, 0.0, rng);
   for (const float r : inf_scan.ranges_m) EXPECT_TRUE(std::isinf(r) && r > 0);
   LidarSpec zero = spec_;
   zero.no_return = NoReturn::kZero;
-  const mapper::LaserScan zero_scan = Lidar(zero, caster).Scan({}, 0.0, rng);
+  const base::LaserScan zero_scan = Lidar(zero, caster).Scan({}, 0.0, rng);
   for (const float r : zero_scan.ranges_m) EXPECT_EQ(r, 0.0f);
 }
 
@@ -94,17 +94,17 @@ TEST_F(LidarTest, TargetsCloserThanRangeMinReadZero) {
   const Lidar lidar(spec_, caster_);
   Rng rng(1, "lidar");
   // Sensor 0.1 m from the pillar's surface x = 1.3, facing it.
-  const mapper::LaserScan near = lidar.Scan({1.2 + 0.064, 0.0, 0.0}, 0.0, rng);
+  const base::LaserScan near = lidar.Scan({1.2 + 0.064, 0.0, 0.0}, 0.0, rng);
   EXPECT_EQ(near.ranges_m[0], 0.0f);
   // 0.13 m away it reads.
-  const mapper::LaserScan ok = lidar.Scan({1.17 + 0.064, 0.0, 0.0}, 0.0, rng);
+  const base::LaserScan ok = lidar.Scan({1.17 + 0.064, 0.0, 0.0}, 0.0, rng);
   EXPECT_NEAR(ok.ranges_m[0], 0.13, 1e-6);
 }
 
 TEST_F(LidarTest, SensorInsideAnObstacleReadsZeroOnEveryBeam) {
   const Lidar lidar(spec_, caster_);
   Rng rng(1, "lidar");
-  const mapper::LaserScan scan = lidar.Scan({1.5 + 0.064, 0.0, 0.0}, 0.0, rng);
+  const base::LaserScan scan = lidar.Scan({1.5 + 0.064, 0.0, 0.0}, 0.0, rng);
   for (const float r : scan.ranges_m) EXPECT_EQ(r, 0.0f);
   EXPECT_EQ(lidar.TrueRange(0, {1.5 + 0.064, 0.0, 0.0}), 0.0);
 }
@@ -177,8 +177,8 @@ TEST_F(LidarTest, MeasureBeamMatchesTheWholeScan) {
   spec_.noise = RangeNoise::kGaussian;
   const Lidar lidar(spec_, caster_);
   Rng a(6, "lidar"), b(6, "lidar");
-  const mapper::Pose2 pose{0.2, 0.1, -0.3};
-  const mapper::LaserScan scan = lidar.Scan(pose, 0.0, a);
+  const base::Pose2 pose{0.2, 0.1, -0.3};
+  const base::LaserScan scan = lidar.Scan(pose, 0.0, a);
   for (int i = 0; i < 360; ++i) EXPECT_EQ(lidar.MeasureBeam(i, pose, b), scan.ranges_m[i]) << i;
 }
 

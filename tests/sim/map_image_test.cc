@@ -11,7 +11,7 @@
 namespace odolab::sim {
 namespace {
 
-using mapper::OccupancyValues;
+using base::OccupancyValues;
 
 // Builds a map from rows written top row first, as the image looks: '#' occupied.
 OccupancyValues MapFromRows(const std::vector<std::string>& rows) {

@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "mapper/input_error.h"
+#include "mapper/base/input_error.h"
 #include "tools/resolve.h"
 
 namespace odolab::sim {
@@ -45,23 +45,23 @@ TEST(RobotSpecTest, BadValuesNameTheKey) {
   try {
     ParseRobotSpec(base + "lidar: {noise: loud}\n", "r.yaml");
     ADD_FAILURE();
-  } catch (const mapper::InputError& e) {
+  } catch (const base::InputError& e) {
     EXPECT_EQ(e.key(), "lidar.noise");
     EXPECT_EQ(e.line(), 9);
   }
   try {
     ParseRobotSpec(base + "encoder: {ticks_per_rev: 0}\n", "r.yaml");
     ADD_FAILURE();
-  } catch (const mapper::InputError& e) {
+  } catch (const base::InputError& e) {
     EXPECT_EQ(e.key(), "encoder.ticks_per_rev");
   }
   try {
     ParseRobotSpec(base + "lidar: {range_min: 4.0}\n", "r.yaml");
     ADD_FAILURE();
-  } catch (const mapper::InputError& e) {
+  } catch (const base::InputError& e) {
     EXPECT_EQ(e.key(), "lidar.range_max");
   }
-  EXPECT_THROW(ParseRobotSpec(base + "wheel_radius: 0.03\n", "r.yaml"), mapper::InputError);
+  EXPECT_THROW(ParseRobotSpec(base + "wheel_radius: 0.03\n", "r.yaml"), base::InputError);
 }
 
 }  // namespace

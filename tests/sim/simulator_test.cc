@@ -14,7 +14,7 @@
 namespace odolab::sim {
 namespace {
 
-using mapper::Pose2;
+using base::Pose2;
 
 WorldSpec HallWithMu(double mu) {
   WorldSpec world = LoadWorldSpec(tools::ResolveWorld("calibration_hall"));
@@ -47,7 +47,7 @@ DriveRun Drive(Simulator& sim, double duration_s, const std::function<Twist(doub
   DriveRun run;
   run.start = sim.pose();
   run.ideal = run.start;
-  const mapper::EncoderSample first = sim.encoders();
+  const base::EncoderSample first = sim.encoders();
   double left0 = sim.wheel_angle_rad(kLeft);
   double right0 = sim.wheel_angle_rad(kRight);
   const RobotSpec& robot = sim.robot();
@@ -65,7 +65,7 @@ DriveRun Drive(Simulator& sim, double duration_s, const std::function<Twist(doub
     if (events.truth) run.path.push_back(events.truth->pose);
   }
   run.end = sim.pose();
-  const mapper::EncoderSample last = sim.encoders();
+  const base::EncoderSample last = sim.encoders();
   run.left_ticks = mapper::TickDelta(first.left_ticks, last.left_ticks);
   run.right_ticks = mapper::TickDelta(first.right_ticks, last.right_ticks);
   return run;
@@ -84,7 +84,7 @@ TEST(SimulatorTest, NoSlipLimitMatchesTheWheelKinematicsWithinAMillimetre) {
   const DriveRun run = Drive(sim, 5.0, [](double) { return Twist{0.2, 0.0}; });
   EXPECT_NEAR(Distance(run.start, run.end), 1.0, 0.02);  // about 1 m
   EXPECT_LT(Distance(run.end, run.ideal), 1e-3);
-  EXPECT_LT(std::abs(mapper::WrapAngle(run.end.yaw_rad - run.ideal.yaw_rad)), 1e-4);
+  EXPECT_LT(std::abs(base::WrapAngle(run.end.yaw_rad - run.ideal.yaw_rad)), 1e-4);
 }
 
 TEST(SimulatorTest, SteadyCruiseHasAlmostNoSlip) {
@@ -148,14 +148,14 @@ TEST(SimulatorTest, TenTurnsInPlaceGiveTheLabsTickCount) {
   const double duration = 20.0 * M_PI;
   while (sim.time_s() < duration + 3.0) {
     sim.Step(sim.time_s() < duration ? Twist{0.0, 1.0} : Twist{});
-    yaw_turned += mapper::WrapAngle(sim.pose().yaw_rad - last_yaw);
+    yaw_turned += base::WrapAngle(sim.pose().yaw_rad - last_yaw);
     last_yaw = sim.pose().yaw_rad;
   }
   const double turns = yaw_turned / (2.0 * M_PI);
   EXPECT_NEAR(turns, 10.0, 0.05);
   EXPECT_NEAR(20480.0 * 0.287 / 0.033, 178114.0, 1.0);  // the lab's number, to the tick
   const double expected = 20480.0 * 0.287 / 0.033 * turns / 10.0;
-  const mapper::EncoderSample ticks = sim.encoders();
+  const base::EncoderSample ticks = sim.encoders();
   EXPECT_NEAR(ticks.right_ticks, expected, 2e-3 * expected);
   EXPECT_NEAR(-ticks.left_ticks, expected, 2e-3 * expected);
 }
@@ -196,12 +196,12 @@ TEST(SimulatorTest, InPlaceTurnsWithCasterDragOverCount) {
   double last_yaw = sim.pose().yaw_rad;
   while (sim.time_s() < 4.0 * M_PI + 2.0) {
     sim.Step(sim.time_s() < 4.0 * M_PI ? Twist{0.0, 1.0} : Twist{});
-    yaw_turned += mapper::WrapAngle(sim.pose().yaw_rad - last_yaw);
+    yaw_turned += base::WrapAngle(sim.pose().yaw_rad - last_yaw);
     last_yaw = sim.pose().yaw_rad;
   }
   // The ticks the true turn would take without slip, and the ones counted.
   const double no_slip = yaw_turned * 0.5 * 0.287 / 0.033 * 4096.0 / (2.0 * M_PI);
-  const mapper::EncoderSample ticks = sim.encoders();
+  const base::EncoderSample ticks = sim.encoders();
   EXPECT_GT(ticks.right_ticks, no_slip * 1.001);
   EXPECT_GT(-ticks.left_ticks, no_slip * 1.001);
 }
@@ -247,7 +247,7 @@ TEST(SimulatorTest, ResultsConvergeAcrossStepSizes) {
   }
   for (std::size_t k = 1; k < ends.size(); ++k) {
     EXPECT_LT(Distance(ends[k], ends[0]), 2e-3) << k;
-    EXPECT_LT(std::abs(mapper::WrapAngle(ends[k].yaw_rad - ends[0].yaw_rad)), 2e-3) << k;
+    EXPECT_LT(std::abs(base::WrapAngle(ends[k].yaw_rad - ends[0].yaw_rad)), 2e-3) << k;
   }
 }
 
@@ -256,7 +256,7 @@ TEST(SimulatorTest, EncoderCountersWrapAroundLikeInt32) {
   options.initial_left_ticks = 2147483647 - 1000;
   options.initial_right_ticks = -2147483647 + 1000;
   Simulator sim(HallWithMu(0.8), WafflePi(), options, 1);
-  mapper::EncoderSample first = sim.encoders();
+  base::EncoderSample first = sim.encoders();
   std::int64_t left = 0;
   std::int64_t right = 0;
   while (sim.time_s() < 3.0) {
@@ -314,7 +314,7 @@ obstacles:
   robot.lidar.noise = RangeNoise::kNone;
   SimOptions options;
   Simulator sim(world, robot, options, 1, Pose2{0.0, 0.0, 0.0});
-  const mapper::LaserScan* scan = nullptr;
+  const base::LaserScan* scan = nullptr;
   Pose2 start;
   int scans = 0;
   while (scans < 5) {  // the first revolutions are spent accelerating

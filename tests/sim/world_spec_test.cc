@@ -5,13 +5,13 @@
 
 #include <string>
 
-#include "mapper/input_error.h"
+#include "mapper/base/input_error.h"
 #include "tests/temp_files.h"
 
 namespace odolab::sim {
 namespace {
 
-using mapper::InputError;
+using base::InputError;
 
 constexpr char kDemoRoom[] = R"(name: demo_room
 floor: {mu: 0.8}

@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "mapper/input_error.h"
+#include "mapper/base/input_error.h"
 #include "tests/temp_files.h"
 #include "tools/drive_script.h"
 
@@ -118,7 +118,7 @@ TEST(DriveTest, BadScriptsNameTheLineAndKey) {
     try {
       LoadDriveScript(path);
       ADD_FAILURE() << c.text;
-    } catch (const mapper::InputError& e) {
+    } catch (const base::InputError& e) {
       EXPECT_EQ(e.line(), c.line) << e.what();
       EXPECT_EQ(e.key(), c.key) << e.what();
     }

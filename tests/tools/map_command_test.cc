@@ -8,7 +8,7 @@
 #include <opencv2/videoio.hpp>
 #include <sstream>
 
-#include "mapper/input_error.h"
+#include "mapper/base/input_error.h"
 #include "tests/temp_files.h"
 #include "tools/scenario.h"
 
@@ -144,7 +144,7 @@ TEST(MapCommandTest, BadScenariosNameTheKey) {
   try {
     LoadScenario(path);
     ADD_FAILURE();
-  } catch (const mapper::InputError& e) {
+  } catch (const base::InputError& e) {
     EXPECT_EQ(e.line(), 3);
     EXPECT_EQ(e.key(), "mapper.preset");
   }
@@ -153,7 +153,7 @@ TEST(MapCommandTest, BadScenariosNameTheKey) {
   try {
     LoadScenario(set);
     ADD_FAILURE();
-  } catch (const mapper::InputError& e) {
+  } catch (const base::InputError& e) {
     EXPECT_EQ(e.line(), 3);
     EXPECT_EQ(e.key(), "set.floor.muu");
   }
@@ -163,11 +163,11 @@ TEST(MapCommandTest, BadScenariosNameTheKey) {
   try {
     LoadScenario(side);
     ADD_FAILURE();
-  } catch (const mapper::InputError& e) {
+  } catch (const base::InputError& e) {
     EXPECT_EQ(e.line(), 5);
     EXPECT_EQ(e.key(), "mapper.obstacle_side");
   }
-  EXPECT_THROW(LoadScenario("no_such_scenario"), mapper::InputError);
+  EXPECT_THROW(LoadScenario("no_such_scenario"), base::InputError);
 }
 
 }  // namespace

@@ -35,7 +35,7 @@ TEST(PerspectiveTest, ABoxCoversExactlyWhereItsCornersProject) {
   PerspectiveOptions options;
   const Camera camera =
       ObliqueCamera(empty.bounds, static_cast<double>(options.width_px) / options.height_px);
-  const mapper::Pose2 nowhere{0.0, 0.0, 0.0};
+  const base::Pose2 nowhere{0.0, 0.0, 0.0};
   const cv::Mat a = RenderPerspective(empty, camera, std::nullopt, nullptr, nowhere, options);
   const cv::Mat b = RenderPerspective(boxed, camera, std::nullopt, nullptr, nowhere, options);
   ASSERT_EQ(a.size(), cv::Size(options.width_px, options.height_px));
@@ -74,13 +74,13 @@ TEST(PerspectiveTest, BeamsEndAtTheirRanges) {
   const sim::WorldGeometry world = Room();
   PerspectiveOptions options;
   const Camera camera = ObliqueCamera(world.bounds, 1.6);
-  mapper::LaserScan scan;
+  base::LaserScan scan;
   scan.angle_min_rad = 0.0;
   scan.angle_increment_rad = M_PI / 2.0;
   scan.range_min_m = 0.12;
   scan.range_max_m = 3.5;
   scan.ranges_m = {2.0f, std::numeric_limits<float>::infinity(), 0.0f, 0.0f};  // one beam: +x
-  const mapper::Pose2 sensor{0.0, 0.0, 0.0};
+  const base::Pose2 sensor{0.0, 0.0, 0.0};
   const cv::Mat image = RenderPerspective(world, camera, std::nullopt, &scan, sensor, options);
   // A beam passes within a pixel of 'p' (the 1-pixel lines are area-averaged): a pixel there is
   // clearly redder than the grey floor.

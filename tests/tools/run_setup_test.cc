@@ -3,12 +3,12 @@
 
 #include <gtest/gtest.h>
 
-#include "mapper/input_error.h"
+#include "mapper/base/input_error.h"
 
 namespace odolab::tools {
 namespace {
 
-using mapper::InputError;
+using base::InputError;
 
 RunSetup Load(const std::vector<std::string>& sets) {
   std::vector<Override> overrides;

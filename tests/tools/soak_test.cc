@@ -27,7 +27,7 @@ MappingRunOptions AnHourOfLaps() {
   return options;
 }
 
-bool Finite(const mapper::Pose2& p) {
+bool Finite(const base::Pose2& p) {
   return std::isfinite(p.x_m) && std::isfinite(p.y_m) && std::isfinite(p.yaw_rad);
 }
 

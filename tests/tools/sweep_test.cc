@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "mapper/input_error.h"
+#include "mapper/base/input_error.h"
 #include "tests/temp_files.h"
 
 namespace odolab::tools {
@@ -46,7 +46,7 @@ TEST(SweepTest, ShardsMergeIntoExactlyTheUnshardedResult) {
   }
   EXPECT_TRUE(std::filesystem::exists(dir / "merged" / "sweep.png"));
   // A missing shard is an error, not a smaller result.
-  EXPECT_THROW(MergeSweep({parts[0], parts[1]}, (dir / "bad").string(), log), mapper::InputError);
+  EXPECT_THROW(MergeSweep({parts[0], parts[1]}, (dir / "bad").string(), log), base::InputError);
 }
 
 TEST(SweepTest, SummaryHasTheBiasAndThePrediction) {
@@ -83,14 +83,14 @@ TEST(SweepTest, SummaryHasTheBiasAndThePrediction) {
 }
 
 TEST(SweepTest, BadAxesAreRejected) {
-  EXPECT_THROW(ParseSweepAxis("floor.mu"), mapper::InputError);
-  EXPECT_THROW(ParseSweepAxis("floor.mu=0.1,,0.2"), mapper::InputError);
-  EXPECT_THROW(ParseSweepAxis("gravity=1,2"), mapper::InputError);
+  EXPECT_THROW(ParseSweepAxis("floor.mu"), base::InputError);
+  EXPECT_THROW(ParseSweepAxis("floor.mu=0.1,,0.2"), base::InputError);
+  EXPECT_THROW(ParseSweepAxis("gravity=1,2"), base::InputError);
   const auto dir = odolab::testing::FreshDir();
   SweepOptions options = Options(dir);
   options.axes = {ParseSweepAxis("floor.mu=0.8,-1")};
   std::ostringstream log;
-  EXPECT_THROW(RunSweep(options, log), mapper::InputError);  // checked before any trial runs
+  EXPECT_THROW(RunSweep(options, log), base::InputError);  // checked before any trial runs
   EXPECT_FALSE(std::filesystem::exists(dir / "trials.csv"));
 }
 

@@ -18,12 +18,11 @@ constexpr double kTwoPi = 2.0 * std::numbers::pi;
 constexpr double kTrialLimitS = 600.0;
 
 // The trial's start: the world's spawn moved by the seeded jitter.
-mapper::Pose2 StartPose(const sim::WorldSpec& world, const TrialVariation& variation,
-                        sim::Rng& rng) {
-  mapper::Pose2 start = world.spawn;
+base::Pose2 StartPose(const sim::WorldSpec& world, const TrialVariation& variation, sim::Rng& rng) {
+  base::Pose2 start = world.spawn;
   start.x_m += rng.Uniform(-variation.start_jitter_m, variation.start_jitter_m);
   start.y_m += rng.Uniform(-variation.start_jitter_m, variation.start_jitter_m);
-  start.yaw_rad = mapper::WrapAngle(
+  start.yaw_rad = base::WrapAngle(
       start.yaw_rad + rng.Uniform(-variation.start_yaw_jitter_rad, variation.start_yaw_jitter_rad));
   return start;
 }
@@ -47,7 +46,7 @@ RadiusTrial RunRadiusTrial(const sim::WorldSpec& world, const sim::RobotSpec& ro
   trial.index = index;
   trial.seed = TrialSeed(seed, index);
   sim::Rng rng(trial.seed, "trial");
-  const mapper::Pose2 start = StartPose(world, options.variation, rng);
+  const base::Pose2 start = StartPose(world, options.variation, rng);
   sim::Simulator sim(world, robot, CalibrationSim(options.dt_s), trial.seed, start);
   mapper::Odometry odometry(NominalOdometry(robot, mapper::Integration::kMidpoint), start);
   DriveStraight drive(
@@ -61,8 +60,7 @@ RadiusTrial RunRadiusTrial(const sim::WorldSpec& world, const sim::RobotSpec& ro
   trial.right_ticks = run.right_ticks;
   trial.wheel_angle_sum_rad =
       TicksToRadians(run.left_ticks + run.right_ticks, robot.encoder.ticks_per_rev);
-  trial.true_heading_change_rad =
-      mapper::WrapAngle(run.end_truth.yaw_rad - run.start_truth.yaw_rad);
+  trial.true_heading_change_rad = base::WrapAngle(run.end_truth.yaw_rad - run.start_truth.yaw_rad);
   // The lab's formula: x = r/2 sum(dphi_r + dphi_l).
   trial.radius_m = 2.0 * trial.tape_m / trial.wheel_angle_sum_rad;
   return trial;
@@ -92,7 +90,7 @@ SeparationTrial RunSeparationTrial(const sim::WorldSpec& world, const sim::Robot
   trial.index = index;
   trial.seed = TrialSeed(seed, index);
   sim::Rng rng(trial.seed, "trial");
-  const mapper::Pose2 start = StartPose(world, options.variation, rng);
+  const base::Pose2 start = StartPose(world, options.variation, rng);
   sim::Simulator sim(world, robot, CalibrationSim(options.dt_s), trial.seed, start);
   mapper::Odometry odometry(NominalOdometry(robot, mapper::Integration::kMidpoint), start);
   RotateInPlace rotate({static_cast<double>(options.turns), options.yaw_rate_radps,
@@ -103,11 +101,11 @@ SeparationTrial RunSeparationTrial(const sim::WorldSpec& world, const sim::Robot
   double last_yaw = start.yaw_rad;
   RunSinks sinks;
   sinks.truth = [&](const sim::TruthSample& sample) {
-    turned += mapper::WrapAngle(sample.pose.yaw_rad - last_yaw);
+    turned += base::WrapAngle(sample.pose.yaw_rad - last_yaw);
     last_yaw = sample.pose.yaw_rad;
   };
   const RunResult run = RunController(sim, rotate, odometry, sinks, kTrialLimitS);
-  turned += mapper::WrapAngle(run.end_truth.yaw_rad - last_yaw);
+  turned += base::WrapAngle(run.end_truth.yaw_rad - last_yaw);
   trial.true_turns = turned / kTwoPi;
   trial.left_ticks = run.left_ticks;
   trial.right_ticks = run.right_ticks;

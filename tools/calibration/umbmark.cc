@@ -25,7 +25,7 @@ ReturnError RunSquare(const sim::WorldSpec& world, const sim::RobotSpec& robot,
   sim_options.dt_s = options.dt_s;
   sim_options.lidar_enabled = false;
   sim::Simulator sim(world, robot, sim_options, seed);
-  const mapper::Pose2 start = sim.pose();
+  const base::Pose2 start = sim.pose();
   mapper::Odometry odometry(NominalOdometry(robot, mapper::Integration::kExactArc), start);
   const std::unique_ptr<Controller> square = MakeSquarePath(
       {options.side_m, direction, options.speed_mps, options.yaw_rate_radps, StopBy::kOdometry});

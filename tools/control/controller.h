@@ -7,15 +7,15 @@
 #include <algorithm>
 #include <cmath>
 
-#include "mapper/types.h"
+#include "mapper/base/messages.h"
 #include "sim/simulator.h"
 
 namespace odolab::tools {
 
 struct ControlInput {
   double t_s = 0.0;
-  mapper::Pose2 odometry;  // the robot's own estimate (what a real robot steers by)
-  mapper::Pose2 truth;     // the true pose (what a tape measure or a laser pointer sees)
+  base::Pose2 odometry;  // the robot's own estimate (what a real robot steers by)
+  base::Pose2 truth;     // the true pose (what a tape measure or a laser pointer sees)
 };
 
 // Which pose a controller judges progress or steers by.
@@ -62,7 +62,7 @@ class Ramp {
 // servos' lag, so that the next step (or the measurement) starts from standstill.
 inline constexpr double kSettleS = 0.5;
 
-inline const mapper::Pose2& Select(const ControlInput& input, PoseSource source) {
+inline const base::Pose2& Select(const ControlInput& input, PoseSource source) {
   return source == PoseSource::kTruth ? input.truth : input.odometry;
 }
 

@@ -6,7 +6,7 @@ namespace odolab::tools {
 namespace {
 
 // Distance from 'start' along its heading to 'now'.
-double Progress(const mapper::Pose2& start, const mapper::Pose2& now) {
+double Progress(const base::Pose2& start, const base::Pose2& now) {
   return (now.x_m - start.x_m) * std::cos(start.yaw_rad) +
          (now.y_m - start.y_m) * std::sin(start.yaw_rad);
 }
@@ -42,10 +42,9 @@ sim::Twist DriveStraight::Command(const ControlInput& input) {
       }
       case StopBy::kOdometry:
       case StopBy::kTruth: {
-        const mapper::Pose2& start =
+        const base::Pose2& start =
             options_.stop_by == StopBy::kTruth ? start_truth_ : start_odometry_;
-        const mapper::Pose2& now =
-            options_.stop_by == StopBy::kTruth ? input.truth : input.odometry;
+        const base::Pose2& now = options_.stop_by == StopBy::kTruth ? input.truth : input.odometry;
         left = goal - direction * Progress(start, now);
         target = std::min(v_max, std::sqrt(2.0 * a * std::max(0.0, left)));
         break;

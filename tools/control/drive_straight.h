@@ -31,8 +31,8 @@ class DriveStraight : public Controller {
   Ramp ramp_;
   bool started_ = false;
   double start_s_ = 0.0;
-  mapper::Pose2 start_odometry_;
-  mapper::Pose2 start_truth_;
+  base::Pose2 start_odometry_;
+  base::Pose2 start_truth_;
   double stopped_at_s_ = -1.0;
   bool done_ = false;
 };

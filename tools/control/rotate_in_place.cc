@@ -15,7 +15,7 @@ sim::Twist RotateInPlace::Command(const ControlInput& input) {
     start_s_ = input.t_s;
     last_yaw_ = yaw;
   }
-  turned_ += mapper::WrapAngle(yaw - last_yaw_);
+  turned_ += base::WrapAngle(yaw - last_yaw_);
   last_yaw_ = yaw;
 
   const double goal = std::abs(options_.turns) * 2.0 * std::numbers::pi;

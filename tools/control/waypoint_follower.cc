@@ -10,7 +10,7 @@ WaypointFollower::WaypointFollower(const WaypointFollowerOptions& options)
       angular_(options.angular_acceleration_radps2) {}
 
 sim::Twist WaypointFollower::Command(const ControlInput& input) {
-  const mapper::Pose2& pose = Select(input, options_.steer_by);
+  const base::Pose2& pose = Select(input, options_.steer_by);
   // Skip the waypoints already within reach.
   while (next_ < options_.waypoints.size() &&
          std::hypot(options_.waypoints[next_].x() - pose.x_m,
@@ -24,7 +24,7 @@ sim::Twist WaypointFollower::Command(const ControlInput& input) {
     const double dx = goal.x() - pose.x_m;
     const double dy = goal.y() - pose.y_m;
     const double distance = std::hypot(dx, dy);
-    const double error = mapper::WrapAngle(std::atan2(dy, dx) - pose.yaw_rad);
+    const double error = base::WrapAngle(std::atan2(dy, dx) - pose.yaw_rad);
     w = std::clamp(options_.heading_gain * error, -options_.yaw_rate_radps,
                    options_.yaw_rate_radps);
     if (std::abs(error) < kTurnFirstRad) {

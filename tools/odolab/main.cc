@@ -11,7 +11,7 @@
 #include <sstream>
 #include <string>
 
-#include "mapper/input_error.h"
+#include "mapper/base/input_error.h"
 #include "sim/ground_truth_raster.h"
 #include "sim/lidar.h"
 #include "sim/rng.h"
@@ -33,8 +33,8 @@
 
 namespace {
 
-using odolab::mapper::InputError;
-using odolab::mapper::Pose2;
+using odolab::base::InputError;
+using odolab::base::Pose2;
 
 // A seed is a whole number from 0 to 2^64 - 1, never a negative one wrapped round.
 const CLI::Validator kSeedValidator(
@@ -68,7 +68,7 @@ Pose2 ParsePose(const std::string& text, const std::string& flag) {
     if (!std::isfinite(v))
       throw InputError(flag, 0, "", "values must be finite, got '" + text + "'");
   }
-  return {values[0], values[1], odolab::mapper::WrapAngle(values[2])};
+  return {values[0], values[1], odolab::base::WrapAngle(values[2])};
 }
 
 std::vector<odolab::tools::Override> ParseOverrides(const std::vector<std::string>& texts) {
@@ -96,7 +96,7 @@ int RunScan(const ScanFlags& flags) {
   if (flags.no_return == "zero") scene.robot.lidar.no_return = odolab::sim::NoReturn::kZero;
   const odolab::sim::Lidar lidar(scene.robot.lidar, *scene.caster);
   odolab::sim::Rng rng(flags.seed, "lidar");
-  const odolab::mapper::LaserScan scan = lidar.Scan(pose, 0.0, rng);
+  const odolab::base::LaserScan scan = lidar.Scan(pose, 0.0, rng);
   const Pose2 sensor = lidar.SensorPose(pose);
   if (flags.json) {
     std::cout << odolab::tools::ScanToJson(scan, sensor).dump() << "\n";
@@ -146,7 +146,7 @@ int RunRender(const RenderFlags& flags) {
   const Pose2 pose = flags.pose.empty() ? scene.world.spawn : ParsePose(flags.pose, "--pose");
   odolab::tools::TopDownOptions options;
   options.pixels_per_m = flags.pixels_per_m;
-  std::optional<odolab::mapper::LaserScan> scan;
+  std::optional<odolab::base::LaserScan> scan;
   const odolab::sim::Lidar lidar(scene.robot.lidar, *scene.caster);
   if (flags.scan) {
     odolab::sim::Rng rng(flags.seed, "lidar");

@@ -143,8 +143,8 @@ Camera ObliqueCamera(const sim::Aabb& bounds, double aspect) {
 }
 
 cv::Mat RenderPerspective(const sim::WorldGeometry& geometry, const Camera& camera,
-                          const std::optional<RobotOverlay>& robot, const mapper::LaserScan* scan,
-                          const mapper::Pose2& scan_origin, const PerspectiveOptions& options) {
+                          const std::optional<RobotOverlay>& robot, const base::LaserScan* scan,
+                          const base::Pose2& scan_origin, const PerspectiveOptions& options) {
   const int s = std::max(1, options.supersampling);
   const int width = options.width_px * s, height = options.height_px * s;
   std::unique_ptr<osmesa_context, ContextDeleter> context(
@@ -211,12 +211,12 @@ cv::Mat RenderPerspective(const sim::WorldGeometry& geometry, const Camera& came
   if (robot && robot->robot != nullptr) {
     sim::Polygon body;
     for (const sim::Vec2& p : robot->robot->footprint) {
-      const mapper::Pose2 q = robot->base_pose.Compose({p.x(), p.y(), 0.0});
+      const base::Pose2 q = robot->base_pose.Compose({p.x(), p.y(), 0.0});
       body.emplace_back(q.x_m, q.y_m);
     }
     if (sim::SignedArea(body) < 0.0) std::reverse(body.begin(), body.end());
     Extrude(body, 0.0, options.robot_height_m, Vec3(0.22, 0.22, 0.26));
-    const mapper::Pose2 nose = robot->base_pose.Compose({0.12, 0.0, 0.0});
+    const base::Pose2 nose = robot->base_pose.Compose({0.12, 0.0, 0.0});
     glColor3d(0.95, 0.75, 0.1);  // the heading
     glBegin(GL_LINES);
     glVertex3d(robot->base_pose.x_m, robot->base_pose.y_m, options.robot_height_m);
@@ -253,7 +253,7 @@ cv::Mat RenderPerspective(const sim::WorldGeometry& geometry, const Camera& came
 }
 
 cv::Mat RenderOverview(const sim::WorldGeometry& geometry, const std::optional<RobotOverlay>& robot,
-                       const mapper::LaserScan* scan, const mapper::Pose2& scan_origin,
+                       const base::LaserScan* scan, const base::Pose2& scan_origin,
                        const PerspectiveOptions& options) {
   const double aspect = static_cast<double>(options.width_px) / options.height_px;
   return RenderPerspective(geometry, ObliqueCamera(geometry.bounds, aspect), robot, scan,

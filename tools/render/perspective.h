@@ -10,7 +10,7 @@
 #include <optional>
 #include <vector>
 
-#include "mapper/types.h"
+#include "mapper/base/messages.h"
 #include "sim/geometry.h"
 #include "sim/world_geometry.h"
 #include "tools/render/top_down.h"
@@ -40,12 +40,12 @@ Camera ObliqueCamera(const sim::Aabb& bounds, double aspect);
 // drawn from 'scan_origin' (the sensor pose) at the LiDAR's height. Throws std::runtime_error
 // when OSMesa cannot make a context.
 cv::Mat RenderPerspective(const sim::WorldGeometry& geometry, const Camera& camera,
-                          const std::optional<RobotOverlay>& robot, const mapper::LaserScan* scan,
-                          const mapper::Pose2& scan_origin, const PerspectiveOptions& options = {});
+                          const std::optional<RobotOverlay>& robot, const base::LaserScan* scan,
+                          const base::Pose2& scan_origin, const PerspectiveOptions& options = {});
 
 // RenderPerspective through ObliqueCamera over the world's bounds: the default view.
 cv::Mat RenderOverview(const sim::WorldGeometry& geometry, const std::optional<RobotOverlay>& robot,
-                       const mapper::LaserScan* scan, const mapper::Pose2& scan_origin,
+                       const base::LaserScan* scan, const base::Pose2& scan_origin,
                        const PerspectiveOptions& options = {});
 
 // Triangulates a simple counter-clockwise polygon by ear clipping; returns index triples.

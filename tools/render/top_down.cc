@@ -88,8 +88,8 @@ void DrawScaleBar(cv::Mat& image, const PixelFrame& frame) {
 }
 
 cv::Mat RenderTopDown(const sim::WorldSpec& world, const sim::WorldGeometry& geometry,
-                      const std::optional<RobotOverlay>& robot, const mapper::LaserScan* scan,
-                      const mapper::Pose2& scan_origin, const TopDownOptions& options) {
+                      const std::optional<RobotOverlay>& robot, const base::LaserScan* scan,
+                      const base::Pose2& scan_origin, const TopDownOptions& options) {
   const PixelFrame frame(geometry.bounds, options);
   cv::Mat image(frame.size(), CV_8UC3, kBackground);
 
@@ -159,11 +159,11 @@ cv::Mat RenderTopDown(const sim::WorldSpec& world, const sim::WorldGeometry& geo
   if (robot && robot->robot != nullptr) {
     sim::Polygon outline;
     for (const sim::Vec2& p : robot->robot->footprint) {
-      const mapper::Pose2 corner = robot->base_pose.Compose({p.x(), p.y(), 0.0});
+      const base::Pose2 corner = robot->base_pose.Compose({p.x(), p.y(), 0.0});
       outline.emplace_back(corner.x_m, corner.y_m);
     }
     FillPolygon(image, frame, outline, kRobot);
-    const mapper::Pose2 nose = robot->base_pose.Compose({0.25, 0.0, 0.0});
+    const base::Pose2 nose = robot->base_pose.Compose({0.25, 0.0, 0.0});
     cv::arrowedLine(image, frame.ToFixed({robot->base_pose.x_m, robot->base_pose.y_m}),
                     frame.ToFixed({nose.x_m, nose.y_m}), cv::Scalar(255, 255, 255), 2, cv::LINE_AA,
                     PixelFrame::kShift, 0.3);

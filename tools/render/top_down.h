@@ -6,7 +6,7 @@
 #include <opencv2/core.hpp>
 #include <optional>
 
-#include "mapper/types.h"
+#include "mapper/base/messages.h"
 #include "sim/geometry.h"
 #include "sim/robot_spec.h"
 #include "sim/world_geometry.h"
@@ -41,15 +41,15 @@ class PixelFrame {
 
 // A robot to draw: its base_link pose and preset.
 struct RobotOverlay {
-  mapper::Pose2 base_pose;
+  base::Pose2 base_pose;
   const sim::RobotSpec* robot = nullptr;
 };
 
 // Returns a BGR picture of 'world' with optional robot and scan (rays drawn from the scan's
 // sensor pose 'scan_origin').
 cv::Mat RenderTopDown(const sim::WorldSpec& world, const sim::WorldGeometry& geometry,
-                      const std::optional<RobotOverlay>& robot, const mapper::LaserScan* scan,
-                      const mapper::Pose2& scan_origin, const TopDownOptions& options = {});
+                      const std::optional<RobotOverlay>& robot, const base::LaserScan* scan,
+                      const base::Pose2& scan_origin, const TopDownOptions& options = {});
 
 // Draws a scale bar of a round length (1, 2 or 5 x 10^k m) in the lower-left corner.
 void DrawScaleBar(cv::Mat& image, const PixelFrame& frame);

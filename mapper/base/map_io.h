@@ -1,14 +1,14 @@
 // ROS map_server files: a YAML description plus a PGM/PNG image (see README "File formats").
-#ifndef ODOLAB_MAPPER_MAP_IO_H_
-#define ODOLAB_MAPPER_MAP_IO_H_
+#ifndef ODOLAB_MAPPER_BASE_MAP_IO_H_
+#define ODOLAB_MAPPER_BASE_MAP_IO_H_
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
-#include "mapper/occupancy_values.h"
+#include "mapper/base/occupancy_values.h"
 
-namespace odolab::mapper {
+namespace odolab::base {
 
 // Returns the map described by the map_server YAML at 'yaml_path' (keys image, resolution, origin,
 // occupied_thresh, free_thresh, negate, optional mode trinary|scale|raw), with pixels converted as
@@ -29,6 +29,6 @@ std::string MapServerYaml(const OccupancyValues& map, const std::string& image_f
 // with free pure white (255), occupied black, unknown and undecided grey (205). Encode it as PNG.
 std::vector<std::uint8_t> MapPicture(const OccupancyValues& map);
 
-}  // namespace odolab::mapper
+}  // namespace odolab::base
 
-#endif  // ODOLAB_MAPPER_MAP_IO_H_
+#endif  // ODOLAB_MAPPER_BASE_MAP_IO_H_

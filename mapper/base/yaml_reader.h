@@ -2,8 +2,8 @@
 // YAML). Every accessor either returns a checked value or throws InputError naming the file, the
 // line and the dotted key path ("obstacles[2].radius"). Unknown keys are errors, so a typo never
 // falls back silently to a default.
-#ifndef ODOLAB_MAPPER_YAML_READER_H_
-#define ODOLAB_MAPPER_YAML_READER_H_
+#ifndef ODOLAB_MAPPER_BASE_YAML_READER_H_
+#define ODOLAB_MAPPER_BASE_YAML_READER_H_
 
 #include <yaml-cpp/yaml.h>
 
@@ -15,9 +15,9 @@
 #include <string_view>
 #include <vector>
 
-#include "mapper/input_error.h"
+#include "mapper/base/input_error.h"
 
-namespace odolab::mapper {
+namespace odolab::base {
 
 class YamlValue {
  public:
@@ -85,6 +85,6 @@ class YamlValue {
   int fallback_line_;
 };
 
-}  // namespace odolab::mapper
+}  // namespace odolab::base
 
-#endif  // ODOLAB_MAPPER_YAML_READER_H_
+#endif  // ODOLAB_MAPPER_BASE_YAML_READER_H_

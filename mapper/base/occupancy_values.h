@@ -4,15 +4,15 @@
 // 'origin' is the world pose of the lower-left corner of cell (0, 0) (yaw is carried but, as in
 // ROS, ignored by most consumers); data is row-major from (0, 0), so cell (ix, iy) is at
 // data[iy * width + ix]. Images are flipped on export so that row 0 is the top (max y).
-#ifndef ODOLAB_MAPPER_OCCUPANCY_VALUES_H_
-#define ODOLAB_MAPPER_OCCUPANCY_VALUES_H_
+#ifndef ODOLAB_MAPPER_BASE_OCCUPANCY_VALUES_H_
+#define ODOLAB_MAPPER_BASE_OCCUPANCY_VALUES_H_
 
 #include <cstdint>
 #include <vector>
 
-#include "mapper/types.h"
+#include "mapper/base/messages.h"
 
-namespace odolab::mapper {
+namespace odolab::base {
 
 struct OccupancyValues {
   static constexpr std::int8_t kUnknown = -1;
@@ -28,6 +28,6 @@ struct OccupancyValues {
   std::int8_t at(int ix, int iy) const { return data[static_cast<std::size_t>(iy) * width + ix]; }
 };
 
-}  // namespace odolab::mapper
+}  // namespace odolab::base
 
-#endif  // ODOLAB_MAPPER_OCCUPANCY_VALUES_H_
+#endif  // ODOLAB_MAPPER_BASE_OCCUPANCY_VALUES_H_

@@ -1,12 +1,12 @@
-// Tests for mapper/map_io.h.
-#include "mapper/map_io.h"
+// Tests for mapper/base/map_io.h.
+#include "mapper/base/map_io.h"
 
 #include <gtest/gtest.h>
 
-#include "mapper/input_error.h"
+#include "mapper/base/input_error.h"
 #include "tests/temp_files.h"
 
-namespace odolab::mapper {
+namespace odolab::base {
 namespace {
 
 // Writes a 3 x 2 PGM (rows top first) and its YAML; returns the YAML path.
@@ -105,4 +105,4 @@ TEST(MapIoTest, WrittenMapsReloadToTheSameClasses) {
 }
 
 }  // namespace
-}  // namespace odolab::mapper
+}  // namespace odolab::base

@@ -1,15 +1,15 @@
 // The messages that cross from the simulator (truth) to the robot's software (estimates), in the
 // spirit of ROS geometry_msgs/Pose2D, sensor_msgs/LaserScan and turtlebot3_msgs/SensorState.
 // sim/ produces them; mapper/ consumes them; neither side needs the other's headers for this.
-#ifndef ODOLAB_MAPPER_TYPES_H_
-#define ODOLAB_MAPPER_TYPES_H_
+#ifndef ODOLAB_MAPPER_BASE_MESSAGES_H_
+#define ODOLAB_MAPPER_BASE_MESSAGES_H_
 
 #include <cmath>
 #include <cstdint>
 #include <numbers>
 #include <vector>
 
-namespace odolab::mapper {
+namespace odolab::base {
 
 // Returns 'angle_rad' wrapped to (-pi, pi].
 inline double WrapAngle(double angle_rad) {
@@ -62,6 +62,6 @@ struct EncoderSample {
   std::int32_t right_ticks = 0;
 };
 
-}  // namespace odolab::mapper
+}  // namespace odolab::base
 
-#endif  // ODOLAB_MAPPER_TYPES_H_
+#endif  // ODOLAB_MAPPER_BASE_MESSAGES_H_

@@ -1,4 +1,4 @@
-#include "mapper/map_io.h"
+#include "mapper/base/map_io.h"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -11,9 +11,9 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
-#include "mapper/yaml_reader.h"
+#include "mapper/base/yaml_reader.h"
 
-namespace odolab::mapper {
+namespace odolab::base {
 
 namespace {
 
@@ -268,4 +268,4 @@ std::vector<std::uint8_t> MapPicture(const OccupancyValues& map) {
   return pixels;
 }
 
-}  // namespace odolab::mapper
+}  // namespace odolab::base

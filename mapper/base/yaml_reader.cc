@@ -1,11 +1,11 @@
-#include "mapper/yaml_reader.h"
+#include "mapper/base/yaml_reader.h"
 
 #include <cmath>
 #include <fstream>
 #include <set>
 #include <sstream>
 
-namespace odolab::mapper {
+namespace odolab::base {
 
 YamlValue::YamlValue(YAML::Node node, std::string file, std::string key, int fallback_line)
     : node_(std::move(node)),
@@ -149,4 +149,4 @@ double YamlValue::NonNegative() const {
   return value;
 }
 
-}  // namespace odolab::mapper
+}  // namespace odolab::base

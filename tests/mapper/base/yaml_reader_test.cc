@@ -1,9 +1,9 @@
-// Tests for mapper/yaml_reader.h.
-#include "mapper/yaml_reader.h"
+// Tests for mapper/base/yaml_reader.h.
+#include "mapper/base/yaml_reader.h"
 
 #include <gtest/gtest.h>
 
-namespace odolab::mapper {
+namespace odolab::base {
 namespace {
 
 TEST(YamlReaderTest, ChildrenCarryTheirLineAndDottedKey) {
@@ -47,4 +47,4 @@ TEST(YamlReaderTest, EmptyDocumentIsNotAMapping) {
 }
 
 }  // namespace
-}  // namespace odolab::mapper
+}  // namespace odolab::base

@@ -1,13 +1,13 @@
 // InputError: the one exception for bad user input (a world file, a scenario, a log, a flag).
 // It names the file, the 1-based line (0 when there is none, as for a flag) and the key, so the
 // CLI can print one clear message and exit with status 2.
-#ifndef ODOLAB_MAPPER_INPUT_ERROR_H_
-#define ODOLAB_MAPPER_INPUT_ERROR_H_
+#ifndef ODOLAB_MAPPER_BASE_INPUT_ERROR_H_
+#define ODOLAB_MAPPER_BASE_INPUT_ERROR_H_
 
 #include <stdexcept>
 #include <string>
 
-namespace odolab::mapper {
+namespace odolab::base {
 
 class InputError : public std::runtime_error {
  public:
@@ -44,6 +44,6 @@ class InputError : public std::runtime_error {
   std::string message_;
 };
 
-}  // namespace odolab::mapper
+}  // namespace odolab::base
 
-#endif  // ODOLAB_MAPPER_INPUT_ERROR_H_
+#endif  // ODOLAB_MAPPER_BASE_INPUT_ERROR_H_
