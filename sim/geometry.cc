@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "mapper/base/pose2.h"
+
 namespace odolab::sim {
 namespace {
 
@@ -145,14 +147,12 @@ bool CircleTouchesBox(const Vec2& center, double radius, const Vec2& lo, const V
 }
 
 Polygon BoxCorners(const Vec2& center, double width, double height, double yaw_rad) {
-  const double c = std::cos(yaw_rad);
-  const double s = std::sin(yaw_rad);
+  const base::Pose2 box{center.x(), center.y(), yaw_rad};
   const double hw = 0.5 * width;
   const double hh = 0.5 * height;
   Polygon corners;
   for (const Vec2& local : {Vec2(-hw, -hh), Vec2(hw, -hh), Vec2(hw, hh), Vec2(-hw, hh)}) {
-    corners.emplace_back(center.x() + c * local.x() - s * local.y(),
-                         center.y() + s * local.x() + c * local.y());
+    corners.push_back(box.Apply(local));
   }
   return corners;
 }

@@ -33,10 +33,8 @@ base::Pose2 Lidar::SensorPose(const base::Pose2& base_pose) const {
 }
 
 double Lidar::TrueRange(int beam, const base::Pose2& base_pose) const {
-  // One rotation serves both the mount offset and the beam direction.
   const Vec2 yaw(std::cos(base_pose.yaw_rad), std::sin(base_pose.yaw_rad));
-  const Vec2 origin(base_pose.x_m + yaw.x() * spec_.mount.x_m - yaw.y() * spec_.mount.y_m,
-                    base_pose.y_m + yaw.y() * spec_.mount.x_m + yaw.x() * spec_.mount.y_m);
+  const Vec2 origin = base_pose.Apply(spec_.mount.translation());
   if (caster_.IsInsideSolid(origin)) return 0.0;
   return caster_.Cast(origin, BeamDirection(beam, yaw), spec_.range_max);
 }

@@ -12,15 +12,6 @@ namespace {
 // Box2D: the robot cannot reach it within one step at any speed it can drive.
 constexpr double kContactMarginM = 0.05;
 
-WorldGeometry CheckedGeometry(const WorldSpec& world) { return BuildWorldGeometry(world); }
-
-// Returns the pose a fraction f of the way from a to b; the heading is not wrapped (callers
-// that keep it wrap it).
-base::Pose2 Interpolate(const base::Pose2& a, const base::Pose2& b, double f) {
-  return {a.x_m + f * (b.x_m - a.x_m), a.y_m + f * (b.y_m - a.y_m),
-          a.yaw_rad + f * base::WrapAngle(b.yaw_rad - a.yaw_rad)};
-}
-
 }  // namespace
 
 Simulator::Simulator(const WorldSpec& world, const RobotSpec& robot, const SimOptions& options,
@@ -28,7 +19,7 @@ Simulator::Simulator(const WorldSpec& world, const RobotSpec& robot, const SimOp
     : world_(world),
       robot_(robot),
       options_(options),
-      geometry_(CheckedGeometry(world_)),
+      geometry_(BuildWorldGeometry(world_)),
       caster_(std::make_unique<RayCaster>(geometry_)),
       box2d_(std::make_unique<Box2dWorld>(geometry_)),
       model_(MakeDriveModel(robot_, options.gravity_mps2)),
@@ -50,10 +41,7 @@ Simulator::Simulator(const WorldSpec& world, const RobotSpec& robot, const SimOp
 
   const base::Pose2 base = start.value_or(world_.spawn);
   yaw_rad_ = base.yaw_rad;
-  const double c = std::cos(yaw_rad_);
-  const double s = std::sin(yaw_rad_);
-  const Vec2& com = robot_.center_of_mass;
-  com_position_ = {base.x_m + c * com.x() - s * com.y(), base.y_m + s * com.x() + c * com.y()};
+  com_position_ = base.Apply(robot_.center_of_mass);
   inputs_.caster_mu.assign(robot_.casters.size(), world_.floor_mu);
   filling_ = lidar_.EmptyScan(0.0);
   filling_.ranges_m.assign(robot_.lidar.beams, 0.0f);
@@ -63,11 +51,8 @@ Simulator::Simulator(const WorldSpec& world, const RobotSpec& robot, const SimOp
 Simulator::~Simulator() = default;
 
 base::Pose2 Simulator::pose() const {
-  const double c = std::cos(yaw_rad_);
-  const double s = std::sin(yaw_rad_);
-  const Vec2& com = robot_.center_of_mass;
-  return {com_position_.x() - (c * com.x() - s * com.y()),
-          com_position_.y() - (s * com.x() + c * com.y()), base::WrapAngle(yaw_rad_)};
+  const Vec2 base = com_position_ - base::Pose2{0.0, 0.0, yaw_rad_}.Rotate(robot_.center_of_mass);
+  return {base.x(), base.y(), base::WrapAngle(yaw_rad_)};
 }
 
 std::int32_t Simulator::Ticks(double angle_rad, std::int32_t initial) const {
@@ -83,7 +68,7 @@ base::EncoderSample Simulator::encoders() const {
           Ticks(wheel_angle_[kRight], options_.initial_right_ticks)};
 }
 
-void Simulator::MotorControl(const Twist& command) {
+void Simulator::MotorControl(const base::Twist& command) {
   const double half_track = 0.5 * robot_.nominal.wheel_separation;
   double left =
       (command.linear_mps - command.angular_radps * half_track) / robot_.nominal.wheel_radius_left;
@@ -106,12 +91,13 @@ void Simulator::FireBeams(double t0, const base::Pose2& p0, double t1, const bas
   for (;; ++next_beam_) {
     const double fire_time = static_cast<double>(next_beam_) * time_increment;
     if (fire_time >= t1) break;
-    const base::Pose2 pose_then = Interpolate(p0, p1, (fire_time - t0) / (t1 - t0));
+    // The step's own heading, continuous (not wrapped), as the chassis integrates it.
+    const base::Pose2 pose_then =
+        base::Interpolate(p0, p1, (fire_time - t0) / (t1 - t0), /*wrap=*/false);
     const int beam = static_cast<int>(next_beam_ % beams);
     if (beam == 0) {
       filling_.stamp_s = fire_time;
-      filling_start_pose_ = pose_then;
-      filling_start_pose_.yaw_rad = base::WrapAngle(pose_then.yaw_rad);
+      filling_start_pose_ = {pose_then.x_m, pose_then.y_m, base::WrapAngle(pose_then.yaw_rad)};
     }
     filling_.ranges_m[beam] = lidar_.MeasureBeam(beam, pose_then, lidar_rng_);
     if (beam == beams - 1) {
@@ -122,7 +108,7 @@ void Simulator::FireBeams(double t0, const base::Pose2& p0, double t1, const bas
   }
 }
 
-StepEvents Simulator::Step(const Twist& command) {
+StepEvents Simulator::Step(const base::Twist& command) {
   StepEvents events;
   const double dt = options_.dt_s;
   const double t0 = static_cast<double>(step_count_) * dt;
@@ -145,11 +131,8 @@ StepEvents Simulator::Step(const Twist& command) {
   }
 
   // Friction under each contact.
-  const double c = std::cos(yaw_rad_);
-  const double s = std::sin(yaw_rad_);
-  const auto world_point = [&](const Vec2& body) {
-    return Vec2(pose0.x_m + c * body.x() - s * body.y(), pose0.y_m + s * body.x() + c * body.y());
-  };
+  const base::Pose2 chassis{pose0.x_m, pose0.y_m, yaw_rad_};
+  const auto world_point = [&](const Vec2& body) { return chassis.Apply(body); };
   for (int w = 0; w < 2; ++w)
     inputs_.wheel_mu[w] = friction_.MuAt(world_point(model_.wheel_contact_body[w]));
   for (std::size_t k = 0; k < robot_.casters.size(); ++k) {
@@ -180,12 +163,8 @@ StepEvents Simulator::Step(const Twist& command) {
         box2d_->StepRobot({pose0, drive_.com_velocity, drive_.yaw_rate}, dt);
     if (after.touching) {
       ++contact_steps_;
-      const double moved_c = std::cos(after.base.yaw_rad);
-      const double moved_s = std::sin(after.base.yaw_rad);
-      const Vec2& com = robot_.center_of_mass;
       yaw_rad_ = yaw_before + base::WrapAngle(after.base.yaw_rad - yaw_before);
-      com_position_ = {after.base.x_m + moved_c * com.x() - moved_s * com.y(),
-                       after.base.y_m + moved_s * com.x() + moved_c * com.y()};
+      com_position_ = after.base.Apply(robot_.center_of_mass);
       drive_.com_velocity = after.com_velocity;
       drive_.yaw_rate = after.yaw_rate;
     }
@@ -204,9 +183,7 @@ StepEvents Simulator::Step(const Twist& command) {
                                   options_.initial_left_ticks),
                             Ticks(angle0[kRight] + f * (wheel_angle_[kRight] - angle0[kRight]),
                                   options_.initial_right_ticks)};
-    base::Pose2 truth = Interpolate(pose0, pose1, f);
-    truth.yaw_rad = base::WrapAngle(truth.yaw_rad);
-    events.truth = TruthSample{sample_time, truth};
+    events.truth = TruthSample{sample_time, base::Interpolate(pose0, pose1, f)};
     ++next_encoder_sample_;
   }
 

@@ -45,12 +45,6 @@ struct SimOptions {
   std::int32_t initial_right_ticks = 0;
 };
 
-// A cmd_vel: forward speed and yaw rate in base_link.
-struct Twist {
-  double linear_mps = 0.0;
-  double angular_radps = 0.0;
-};
-
 struct TruthSample {
   double stamp_s = 0.0;
   base::Pose2 pose;  // true base_link pose in the world
@@ -75,7 +69,7 @@ class Simulator {
   Simulator& operator=(const Simulator&) = delete;
 
   // Advances the simulation by options.dt_s with 'command' latched for motor control.
-  StepEvents Step(const Twist& command);
+  StepEvents Step(const base::Twist& command);
 
   double time_s() const { return time_s_; }
   // The true base_link pose now.
@@ -100,7 +94,7 @@ class Simulator {
 
  private:
   // Turns the latched command into wheel goal speeds (the firmware's inverse kinematics).
-  void MotorControl(const Twist& command);
+  void MotorControl(const base::Twist& command);
   std::int32_t Ticks(double angle_rad, std::int32_t initial) const;
   // Fires the LiDAR beams due in (t0, t1], interpolating the pose from p0 to p1.
   void FireBeams(double t0, const base::Pose2& p0, double t1, const base::Pose2& p1,

@@ -37,10 +37,7 @@ base::Pose2 PoseAt(const std::vector<mapper::StampedPose>& path, double stamp_s)
                        [](const mapper::StampedPose& p, double t) { return p.stamp_s < t; });
   const auto before = after - 1;
   const double f = (stamp_s - before->stamp_s) / (after->stamp_s - before->stamp_s);
-  return {before->pose.x_m + f * (after->pose.x_m - before->pose.x_m),
-          before->pose.y_m + f * (after->pose.y_m - before->pose.y_m),
-          base::WrapAngle(before->pose.yaw_rad +
-                          f * base::WrapAngle(after->pose.yaw_rad - before->pose.yaw_rad))};
+  return base::Interpolate(before->pose, after->pose, f);
 }
 
 }  // namespace

@@ -24,7 +24,7 @@ RunResult RunController(sim::Simulator& sim, Controller& controller, mapper::Odo
   result.start_truth = sim.pose();
   const std::int64_t left0 = odometry.left_ticks();
   const std::int64_t right0 = odometry.right_ticks();
-  sim::Twist command = controller.Command({sim.time_s(), odometry.pose(), sim.pose()});
+  base::Twist command = controller.Command({sim.time_s(), odometry.pose(), sim.pose()});
   while (!controller.Done() && sim.time_s() - start_s < max_duration_s) {
     const sim::StepEvents events = sim.Step(command);
     if (events.encoder) {

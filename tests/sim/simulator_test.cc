@@ -43,7 +43,8 @@ struct DriveRun {
   std::vector<Pose2> path;  // truth at the encoder samples
 };
 
-DriveRun Drive(Simulator& sim, double duration_s, const std::function<Twist(double)>& command) {
+DriveRun Drive(Simulator& sim, double duration_s,
+               const std::function<base::Twist(double)>& command) {
   DriveRun run;
   run.start = sim.pose();
   run.ideal = run.start;
@@ -54,7 +55,7 @@ DriveRun Drive(Simulator& sim, double duration_s, const std::function<Twist(doub
   const double total = duration_s + 2.0;
   while (sim.time_s() < total - 1e-9) {
     const double t = sim.time_s();
-    const StepEvents events = sim.Step(t < duration_s ? command(t) : Twist{});
+    const StepEvents events = sim.Step(t < duration_s ? command(t) : base::Twist{});
     const double left = sim.wheel_angle_rad(kLeft);
     const double right = sim.wheel_angle_rad(kRight);
     run.ideal = mapper::IntegrateStep(run.ideal, robot.wheel_radius_left * (left - left0),
@@ -81,7 +82,7 @@ RobotSpec Gentle(RobotSpec robot) {
 
 TEST(SimulatorTest, NoSlipLimitMatchesTheWheelKinematicsWithinAMillimetre) {
   Simulator sim(HallWithMu(2.0), Gentle(WafflePi()), NoLidar(), 1);
-  const DriveRun run = Drive(sim, 5.0, [](double) { return Twist{0.2, 0.0}; });
+  const DriveRun run = Drive(sim, 5.0, [](double) { return base::Twist{0.2, 0.0}; });
   EXPECT_NEAR(Distance(run.start, run.end), 1.0, 0.02);  // about 1 m
   EXPECT_LT(Distance(run.end, run.ideal), 1e-3);
   EXPECT_LT(std::abs(base::WrapAngle(run.end.yaw_rad - run.ideal.yaw_rad)), 1e-4);
@@ -107,7 +108,7 @@ TEST(SimulatorTest, TenMetresStraightGiveTheLabsTickCount) {
   RobotSpec robot = Gentle(WafflePi());
   robot.caster_friction = 0.01;
   Simulator sim(HallWithMu(2.0), robot, NoLidar(), 1);
-  const DriveRun run = Drive(sim, 50.0, [](double) { return Twist{0.2, 0.0}; });
+  const DriveRun run = Drive(sim, 50.0, [](double) { return base::Twist{0.2, 0.0}; });
   const double x_true = Distance(run.start, run.end);
   EXPECT_NEAR(x_true, 10.0, 0.1);
   const double expected = 4096.0 * x_true / (2.0 * M_PI * 0.033);
@@ -123,7 +124,7 @@ TEST(SimulatorTest, CasterDragMakesTheTyresCreepByTheClosedFormAmount) {
   const RobotSpec robot = Gentle(WafflePi());
   const double mu = 2.0;
   Simulator sim(HallWithMu(mu), robot, NoLidar(), 1);
-  const DriveRun run = Drive(sim, 50.0, [](double) { return Twist{0.2, 0.0}; });
+  const DriveRun run = Drive(sim, 50.0, [](double) { return base::Twist{0.2, 0.0}; });
   const double x_true = Distance(run.start, run.end);
   const DriveModel model = MakeDriveModel(robot);
   const double drag_per_wheel = 0.5 * robot.caster_friction * model.caster_normal_n * 2.0;
@@ -147,7 +148,7 @@ TEST(SimulatorTest, TenTurnsInPlaceGiveTheLabsTickCount) {
   double last_yaw = sim.pose().yaw_rad;
   const double duration = 20.0 * M_PI;
   while (sim.time_s() < duration + 3.0) {
-    sim.Step(sim.time_s() < duration ? Twist{0.0, 1.0} : Twist{});
+    sim.Step(sim.time_s() < duration ? base::Twist{0.0, 1.0} : base::Twist{});
     yaw_turned += base::WrapAngle(sim.pose().yaw_rad - last_yaw);
     last_yaw = sim.pose().yaw_rad;
   }
@@ -166,7 +167,7 @@ TEST(SimulatorTest, UnequalWheelsDriveThePredictedArc) {
   robot.wheel_radius_right = 0.0335;
   Simulator sim(HallWithMu(2.0), robot, NoLidar(), 1);
   // Equal commands: the wheels turn equally, the right one covers 0.0335 / 0.0325 as much.
-  const DriveRun run = Drive(sim, 30.0, [](double) { return Twist{0.2, 0.0}; });
+  const DriveRun run = Drive(sim, 30.0, [](double) { return base::Twist{0.2, 0.0}; });
   const double predicted = 0.5 * robot.wheel_separation * (0.0335 + 0.0325) / (0.0335 - 0.0325);
   EXPECT_NEAR(predicted, 9.471, 1e-3);
   // The circle through three points of the path (start, middle, end).
@@ -183,7 +184,7 @@ TEST(SimulatorTest, UnequalWheelsDriveThePredictedArc) {
 
 TEST(SimulatorTest, HardAccelerationOnIceMakesTheEncodersOverCount) {
   Simulator sim(HallWithMu(0.05), WafflePi(), NoLidar(), 1);
-  const DriveRun run = Drive(sim, 3.0, [](double) { return Twist{0.26, 0.0}; });
+  const DriveRun run = Drive(sim, 3.0, [](double) { return base::Twist{0.26, 0.0}; });
   const double encoder_distance =
       0.5 * (run.left_ticks + run.right_ticks) * 2.0 * M_PI * 0.033 / 4096.0;
   const double true_distance = Distance(run.start, run.end);
@@ -195,7 +196,7 @@ TEST(SimulatorTest, InPlaceTurnsWithCasterDragOverCount) {
   double yaw_turned = 0.0;
   double last_yaw = sim.pose().yaw_rad;
   while (sim.time_s() < 4.0 * M_PI + 2.0) {
-    sim.Step(sim.time_s() < 4.0 * M_PI ? Twist{0.0, 1.0} : Twist{});
+    sim.Step(sim.time_s() < 4.0 * M_PI ? base::Twist{0.0, 1.0} : base::Twist{});
     yaw_turned += base::WrapAngle(sim.pose().yaw_rad - last_yaw);
     last_yaw = sim.pose().yaw_rad;
   }
@@ -241,7 +242,8 @@ TEST(SimulatorTest, ResultsConvergeAcrossStepSizes) {
   for (const double dt : {0.001, 0.002, 0.005, 0.01}) {
     Simulator sim(HallWithMu(0.8), WafflePi(), NoLidar(dt), 1);
     const DriveRun run = Drive(sim, 12.0, [](double t) {
-      return t < 5.0 ? Twist{0.2, 0.0} : (t < 8.0 ? Twist{0.0, 0.8} : Twist{0.2, 0.3});
+      return t < 5.0 ? base::Twist{0.2, 0.0}
+                     : (t < 8.0 ? base::Twist{0.0, 0.8} : base::Twist{0.2, 0.3});
     });
     ends.push_back(run.end);
   }

@@ -30,11 +30,10 @@ ReturnError RunSquare(const sim::WorldSpec& world, const sim::RobotSpec& robot,
   const std::unique_ptr<Controller> square = MakeSquarePath(
       {options.side_m, direction, options.speed_mps, options.yaw_rate_radps, StopBy::kOdometry});
   const RunResult run = RunController(sim, *square, odometry, {}, kRunLimitS);
-  const double ex = run.end_truth.x_m - run.end_odometry.x_m;
-  const double ey = run.end_truth.y_m - run.end_odometry.y_m;
-  const double c = std::cos(start.yaw_rad);
-  const double s = std::sin(start.yaw_rad);
-  return {c * ex + s * ey, -s * ex + c * ey};
+  // The return error, true minus odometry, in the frame of the start heading.
+  const base::Pose2 heading{run.end_odometry.x_m, run.end_odometry.y_m, start.yaw_rad};
+  const sim::Vec2 error = heading.ToLocal(run.end_truth.translation());
+  return {error.x(), error.y()};
 }
 
 }  // namespace

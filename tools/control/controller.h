@@ -8,7 +8,6 @@
 #include <cmath>
 
 #include "mapper/base/messages.h"
-#include "sim/simulator.h"
 
 namespace odolab::tools {
 
@@ -25,7 +24,7 @@ class Controller {
  public:
   virtual ~Controller() = default;
   // Returns the twist to command now.
-  virtual sim::Twist Command(const ControlInput& input) = 0;
+  virtual base::Twist Command(const ControlInput& input) = 0;
   // True once the motion is over (the robot commanded to rest and given time to settle).
   virtual bool Done() const = 0;
 };

@@ -7,8 +7,7 @@ namespace {
 
 // Distance from 'start' along its heading to 'now'.
 double Progress(const base::Pose2& start, const base::Pose2& now) {
-  return (now.x_m - start.x_m) * std::cos(start.yaw_rad) +
-         (now.y_m - start.y_m) * std::sin(start.yaw_rad);
+  return start.ToLocal(now.translation()).x();
 }
 
 }  // namespace
@@ -16,7 +15,7 @@ double Progress(const base::Pose2& start, const base::Pose2& now) {
 DriveStraight::DriveStraight(const DriveStraightOptions& options)
     : options_(options), ramp_(options.acceleration_mps2) {}
 
-sim::Twist DriveStraight::Command(const ControlInput& input) {
+base::Twist DriveStraight::Command(const ControlInput& input) {
   if (!started_) {
     started_ = true;
     start_s_ = input.t_s;

@@ -23,7 +23,7 @@ struct DriveStraightOptions {
 class DriveStraight : public Controller {
  public:
   explicit DriveStraight(const DriveStraightOptions& options);
-  sim::Twist Command(const ControlInput& input) override;
+  base::Twist Command(const ControlInput& input) override;
   bool Done() const override { return done_; }
 
  private:

@@ -8,7 +8,7 @@ namespace odolab::tools {
 RotateInPlace::RotateInPlace(const RotateInPlaceOptions& options)
     : options_(options), ramp_(options.angular_acceleration_radps2) {}
 
-sim::Twist RotateInPlace::Command(const ControlInput& input) {
+base::Twist RotateInPlace::Command(const ControlInput& input) {
   const double yaw = (options_.stop_by == StopBy::kOdometry ? input.odometry : input.truth).yaw_rad;
   if (!started_) {
     started_ = true;

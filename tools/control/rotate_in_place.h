@@ -24,7 +24,7 @@ struct RotateInPlaceOptions {
 class RotateInPlace : public Controller {
  public:
   explicit RotateInPlace(const RotateInPlaceOptions& options);
-  sim::Twist Command(const ControlInput& input) override;
+  base::Twist Command(const ControlInput& input) override;
   bool Done() const override { return done_; }
   // The angle turned so far by the pose source, radians (signed).
   double turned_rad() const { return turned_; }

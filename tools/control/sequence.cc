@@ -6,9 +6,9 @@ namespace odolab::tools {
 
 Sequence::Sequence(std::vector<std::unique_ptr<Controller>> steps) : steps_(std::move(steps)) {}
 
-sim::Twist Sequence::Command(const ControlInput& input) {
+base::Twist Sequence::Command(const ControlInput& input) {
   while (current_ < steps_.size()) {
-    const sim::Twist twist = steps_[current_]->Command(input);
+    const base::Twist twist = steps_[current_]->Command(input);
     if (!steps_[current_]->Done()) return twist;
     ++current_;  // the next step starts at this same tick
   }

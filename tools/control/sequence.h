@@ -13,7 +13,7 @@ namespace odolab::tools {
 class Sequence : public Controller {
  public:
   explicit Sequence(std::vector<std::unique_ptr<Controller>> steps);
-  sim::Twist Command(const ControlInput& input) override;
+  base::Twist Command(const ControlInput& input) override;
   bool Done() const override { return current_ >= steps_.size(); }
   std::size_t current_step() const { return current_; }
 

@@ -4,7 +4,7 @@ namespace odolab::tools {
 
 TwistSchedule::TwistSchedule(std::vector<TwistSegment> segments) : segments_(std::move(segments)) {}
 
-sim::Twist TwistSchedule::Command(const ControlInput& input) {
+base::Twist TwistSchedule::Command(const ControlInput& input) {
   if (!started_) {
     started_ = true;
     start_s_ = input.t_s;

@@ -9,14 +9,14 @@
 namespace odolab::tools {
 
 struct TwistSegment {
-  sim::Twist twist;
+  base::Twist twist;
   double duration_s = 0.0;
 };
 
 class TwistSchedule : public Controller {
  public:
   explicit TwistSchedule(std::vector<TwistSegment> segments);
-  sim::Twist Command(const ControlInput& input) override;
+  base::Twist Command(const ControlInput& input) override;
   bool Done() const override { return done_; }
 
  private:

@@ -9,7 +9,7 @@ WaypointFollower::WaypointFollower(const WaypointFollowerOptions& options)
       linear_(options.acceleration_mps2),
       angular_(options.angular_acceleration_radps2) {}
 
-sim::Twist WaypointFollower::Command(const ControlInput& input) {
+base::Twist WaypointFollower::Command(const ControlInput& input) {
   const base::Pose2& pose = Select(input, options_.steer_by);
   // Skip the waypoints already within reach.
   while (next_ < options_.waypoints.size() &&

@@ -28,7 +28,7 @@ class WaypointFollower : public Controller {
   static constexpr double kTurnFirstRad = 0.35;  // 20 degrees
 
   explicit WaypointFollower(const WaypointFollowerOptions& options);
-  sim::Twist Command(const ControlInput& input) override;
+  base::Twist Command(const ControlInput& input) override;
   bool Done() const override { return done_; }
   std::size_t next_waypoint() const { return next_; }
 
