@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <numbers>
 #include <sstream>
 
@@ -60,6 +61,13 @@ base::Pose2 PoseAt(const Tokens& t, std::size_t i, const char* field) {
   return {t.Number(i, field), t.Number(i + 1, field), base::WrapAngle(t.Number(i + 2, field))};
 }
 
+// A CARMEN reading in odolab's convention (base::IsReturn): at or beyond the laser's maximum
+// range it is CARMEN's no-return, so +inf (nothing within range); 0.0 stays "no reading".
+float Range(double reading_m, const base::LaserScan& scan) {
+  return reading_m >= scan.range_max_m ? std::numeric_limits<float>::infinity()
+                                       : static_cast<float>(reading_m);
+}
+
 // FLASER / RLASER n r_1..r_n x y theta odom_x odom_y odom_theta ipc_timestamp host logger_ts
 CarmenScan ReadFlaser(const Tokens& t, int line, const CarmenOptions& options) {
   t.Need(2, "num_readings");
@@ -75,7 +83,7 @@ CarmenScan ReadFlaser(const Tokens& t, int line, const CarmenOptions& options) {
   out.scan.range_min_m = 0.0;
   out.scan.range_max_m = options.flaser_max_range_m;
   out.scan.ranges_m.resize(n);
-  for (int i = 0; i < n; ++i) out.scan.ranges_m[i] = static_cast<float>(t.Number(2 + i, "range"));
+  for (int i = 0; i < n; ++i) out.scan.ranges_m[i] = Range(t.Number(2 + i, "range"), out.scan);
   out.laser_pose = PoseAt(t, 2 + n, "laser pose");
   out.robot_pose = PoseAt(t, 5 + n, "robot pose");
   out.timestamp_s = t.Number(8 + n, "ipc_timestamp");
@@ -105,7 +113,7 @@ CarmenScan ReadRobotLaser(const Tokens& t, int line) {
   out.scan.range_max_m = t.Number(5, "maximum_range");
   if (!(out.scan.range_max_m > 0.0)) t.Fail("maximum_range must be > 0");
   out.scan.ranges_m.resize(n);
-  for (int i = 0; i < n; ++i) out.scan.ranges_m[i] = static_cast<float>(t.Number(9 + i, "range"));
+  for (int i = 0; i < n; ++i) out.scan.ranges_m[i] = Range(t.Number(9 + i, "range"), out.scan);
   out.laser_pose = PoseAt(t, after, "laser pose");
   out.robot_pose = PoseAt(t, after + 3, "robot pose");
   out.timestamp_s = t.Number(after + 11, "ipc_timestamp");

@@ -14,7 +14,7 @@ struct CarmenScan {
   int line = 0;         // 1-based line in the file
   std::string message;  // FLASER, RLASER or ROBOTLASER1
   double timestamp_s = 0.0;
-  base::LaserScan scan;    // readings at or beyond range_max_m are no-returns
+  base::LaserScan scan;    // CARMEN's no-returns (at or beyond the maximum range) read +inf
   base::Pose2 laser_pose;  // the laser in the world (or odometry) frame
   base::Pose2 robot_pose;
 };
@@ -35,7 +35,7 @@ struct CarmenLog {
 
 struct CarmenOptions {
   // FLASER and RLASER carry no geometry: CARMEN's readlog assumes a SICK with this maximum
-  // range (80 m); a reading at or beyond it is a no-return (Intel's are 81.83).
+  // range (80 m); a reading at or beyond it is a no-return (Intel's are 81.83), read as +inf.
   double flaser_max_range_m = 80.0;
 };
 

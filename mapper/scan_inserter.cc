@@ -137,9 +137,8 @@ void ScanInserter::PrepareScan(const base::LaserScan& scan, const base::Pose2& s
   beams_.clear();
   for (int i = 0; i < n; ++i) {
     const float r = scan.ranges_m[i];
-    if (std::isnan(r) || r <= scan.range_min_m) continue;  // no reading (0.0 included)
-    const bool hit = r < scan.range_max_m;
-    if (!hit && !options_.clear_no_return) continue;
+    const bool hit = base::IsReturn(r, scan);
+    if (!hit && !(options_.clear_no_return && base::IsNothingWithinRange(r, scan))) continue;
     const double length = hit ? r : scan.range_max_m;
     double x = sensor.x_m;
     double y = sensor.y_m;

@@ -1,10 +1,11 @@
 // ScanInserter: log-odds updates of an OccupancyGrid from one LaserScan placed at a sensor pose.
 //
-// Per beam, with r its range: NaN, r <= range_min and 0.0 (the real LDS-01 driver's "no
-// reading") are skipped; range_min < r < range_max is a hit: the cells from the sensor to the
-// end point get the miss update, the last 'obstacle_cells' of them the hit update; r >= range_max
-// or +inf is a no-return, which (with clear_no_return) clears the cells up to range_max. The ray
-// starts at the sensor (base_scan), not at base_link.
+// Per beam, with r its range, classed by base::IsReturn: a return (range_min <= r <= range_max)
+// is a hit: the cells from the sensor to the end point get the miss update, the last
+// 'obstacle_cells' of them the hit update; r > range_max or +inf is a no-return, which (with
+// clear_no_return) clears the cells up to range_max; NaN, 0.0 (the real LDS-01 driver's "no
+// reading") and r < range_min are skipped. The ray starts at the sensor (base_scan), not at
+// base_link.
 //
 // Two presets:
 //   Default()  OctoMap's semantics: hit 0.7 (+0.847), miss 0.4 (-0.405), clamped to

@@ -29,6 +29,7 @@ odolab_test(sim_tests
 )
 odolab_test(base_tests
   mapper/base/map_io_test.cc
+  mapper/base/messages_test.cc
   mapper/base/pose2_test.cc
   mapper/base/yaml_reader_test.cc
 )

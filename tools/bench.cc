@@ -169,8 +169,9 @@ int InsertScansWithOctomap() {
       const base::Pose2& s = scans.sensors[i];
       for (std::size_t b = 0; b < scan.ranges_m.size(); ++b) {
         const float r = scan.ranges_m[b];
-        if (!(r > scan.range_min_m)) continue;
-        const double length = std::isfinite(r) ? r : 10.0;
+        const bool hit = base::IsReturn(r, scan);
+        if (!hit && !base::IsNothingWithinRange(r, scan)) continue;
+        const double length = hit ? r : 10.0;
         const double a = s.yaw_rad + scan.angle_min_rad + b * scan.angle_increment_rad;
         (*out)[i].push_back(static_cast<float>(s.x_m + length * std::cos(a)),
                             static_cast<float>(s.y_m + length * std::sin(a)), 0.0f);

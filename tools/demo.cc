@@ -62,7 +62,7 @@ void RunDemo(const DemoOptions& options, std::ostream& log) {
   int hits = 0;
   double nearest = INFINITY;
   for (const float range : scan.ranges_m) {
-    if (std::isfinite(range) && range >= scan.range_min_m) {
+    if (base::IsReturn(range, scan)) {
       ++hits;
       nearest = std::min(nearest, static_cast<double>(range));
     }

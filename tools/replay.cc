@@ -32,7 +32,7 @@ template <typename Visit>
 void ForEachHit(const base::LaserScan& scan, const base::Pose2& laser, const Visit& visit) {
   for (std::size_t i = 0; i < scan.ranges_m.size(); ++i) {
     const float r = scan.ranges_m[i];
-    if (std::isnan(r) || r <= scan.range_min_m || r >= scan.range_max_m) continue;
+    if (!base::IsReturn(r, scan)) continue;
     const double angle = laser.yaw_rad + scan.angle_min_rad + i * scan.angle_increment_rad;
     visit(EndPoint{laser.x_m + r * std::cos(angle), laser.y_m + r * std::sin(angle)});
   }
@@ -81,10 +81,10 @@ nlohmann::json RunReplay(const ReplayOptions& options, std::ostream& log) {
   for (mapper::CarmenScan& s : carmen.scans) {
     const float usable = static_cast<float>(std::min(s.scan.range_max_m, options.usable_range_m));
     for (float& r : s.scan.ranges_m) {
-      if (r >= s.scan.range_max_m) {
-        r = options.clear_no_returns ? usable : std::numeric_limits<float>::quiet_NaN();
+      if (!std::isfinite(r)) {
+        r = options.clear_no_returns ? r : std::numeric_limits<float>::quiet_NaN();
       } else if (r >= usable) {
-        r = usable;
+        r = std::numeric_limits<float>::infinity();
       }
     }
     s.scan.range_max_m = usable;

@@ -42,6 +42,28 @@ TEST(ScanInserterTest, DefaultPresetFreesTheRayAndMarksTheEndCell) {
   EXPECT_EQ(grid.ToValues().at(5, 5), 40);
 }
 
+TEST(ScanInserterTest, AReadingAtTheMaximumRangeIsAHitAndBeyondItANoReturn) {
+  // The LiDAR clamps noisy readings to range_max: such a reading saw a target, as the pictures
+  // draw it (base::IsReturn is the one test).
+  const ScanInserterOptions options = ScanInserterOptions::Default();
+  base::LaserScan at_max = OneBeam(3.5f);
+  at_max.range_max_m = 1.0;
+  OccupancyGrid grid = Grid(options);
+  ScanInserter inserter(options);
+  inserter.Insert(OneBeam(1.0f), kSensor, grid);
+  OccupancyGrid clamped = Grid(options);
+  at_max.ranges_m = {1.0f};
+  inserter.Insert(at_max, kSensor, clamped);
+  EXPECT_FLOAT_EQ(clamped.log_odds(clamped.Index(12, 5)), LogOdds(0.7));
+  EXPECT_EQ(clamped.ToValues().data, grid.ToValues().data);
+  // Just beyond it: nothing within range, so the default preset clears up to range_max.
+  OccupancyGrid beyond = Grid(options);
+  at_max.ranges_m = {std::nextafter(1.0f, 2.0f)};
+  inserter.Insert(at_max, kSensor, beyond);
+  EXPECT_FLOAT_EQ(beyond.log_odds(beyond.Index(11, 5)), LogOdds(0.4));
+  EXPECT_LT(beyond.log_odds(beyond.Index(12, 5)), 0.0f);
+}
+
 TEST(ScanInserterTest, RepeatedHitsClampAtTheMaximum) {
   const ScanInserterOptions options = ScanInserterOptions::Default();
   OccupancyGrid grid = Grid(options);

@@ -103,7 +103,7 @@ int RunScan(const ScanFlags& flags) {
     return 0;
   }
   int hits = 0;
-  for (const float r : scan.ranges_m) hits += std::isfinite(r) && r >= scan.range_min_m;
+  for (const float r : scan.ranges_m) hits += odolab::base::IsReturn(r, scan);
   std::printf("scan of %zu beams from LiDAR pose (%.4f, %.4f, %.4f): %d returns\n",
               scan.ranges_m.size(), sensor.x_m, sensor.y_m, sensor.yaw_rad, hits);
   for (std::size_t i = 0; i < scan.ranges_m.size(); i += 30) {

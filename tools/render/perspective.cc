@@ -235,7 +235,7 @@ cv::Mat RenderPerspective(const sim::WorldGeometry& geometry, const Camera& came
     glBegin(GL_LINES);
     for (std::size_t i = 0; i < scan->ranges_m.size(); ++i) {
       const double r = scan->ranges_m[i];
-      if (!std::isfinite(r) || r <= scan->range_min_m || r >= scan->range_max_m) continue;
+      if (!base::IsReturn(scan->ranges_m[i], *scan)) continue;
       const double a = scan_origin.yaw_rad + scan->angle_min_rad + i * scan->angle_increment_rad;
       glVertex3d(scan_origin.x_m, scan_origin.y_m, z);
       glVertex3d(scan_origin.x_m + r * std::cos(a), scan_origin.y_m + r * std::sin(a), z);

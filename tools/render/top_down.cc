@@ -139,14 +139,14 @@ cv::Mat RenderTopDown(const sim::WorldSpec& world, const sim::WorldGeometry& geo
           scan_origin.yaw_rad + scan->angle_min_rad + i * scan->angle_increment_rad;
       const sim::Vec2 dir(std::cos(angle), std::sin(angle));
       const float range = scan->ranges_m[i];
-      const bool valid = std::isfinite(range) && range >= scan->range_min_m;
+      const bool valid = base::IsReturn(range, *scan);
       const double drawn = valid ? range : scan->range_max_m;
       cv::line(image, frame.ToFixed(origin), frame.ToFixed(origin + drawn * dir),
                valid ? kBeam : kNoReturn, 1, cv::LINE_AA, PixelFrame::kShift);
     }
     for (std::size_t i = 0; i < scan->ranges_m.size(); ++i) {
       const float range = scan->ranges_m[i];
-      if (!(std::isfinite(range) && range >= scan->range_min_m)) continue;
+      if (!base::IsReturn(range, *scan)) continue;
       const double angle =
           scan_origin.yaw_rad + scan->angle_min_rad + i * scan->angle_increment_rad;
       const sim::Vec2 hit = origin + range * sim::Vec2(std::cos(angle), std::sin(angle));
