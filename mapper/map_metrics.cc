@@ -9,11 +9,8 @@
 namespace odolab::mapper {
 namespace {
 
-constexpr std::int8_t kOccupiedAt = 65;  // map_server occupied_thresh
-constexpr std::int8_t kFreeAt = 20;      // rint(100 free_thresh)
-
-bool Occupied(std::int8_t v) { return v >= kOccupiedAt && v <= 100; }
-bool Free(std::int8_t v) { return v >= 0 && v <= kFreeAt; }
+bool Occupied(std::int8_t v) { return base::IsOccupied(v); }
+bool Free(std::int8_t v) { return base::IsFree(v); }
 
 OccupiedScores Scores(double precision, double recall) {
   OccupiedScores s;

@@ -5,6 +5,26 @@
 
 namespace odolab::mapper {
 
+std::optional<Integration> ParseIntegration(std::string_view name) {
+  for (const Integration i :
+       {Integration::kEuler, Integration::kMidpoint, Integration::kExactArc}) {
+    if (name == IntegrationName(i)) return i;
+  }
+  return std::nullopt;
+}
+
+const char* IntegrationName(Integration integration) {
+  switch (integration) {
+    case Integration::kEuler:
+      return "euler";
+    case Integration::kMidpoint:
+      return "midpoint";
+    case Integration::kExactArc:
+      return "exact_arc";
+  }
+  return "";
+}
+
 base::Pose2 IntegrateStep(const base::Pose2& pose, double ds_left_m, double ds_right_m,
                           double separation_m, Integration integration) {
   const double ds = 0.5 * (ds_right_m + ds_left_m);

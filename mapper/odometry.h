@@ -12,12 +12,19 @@
 #define ODOLAB_MAPPER_ODOMETRY_H_
 
 #include <cstdint>
+#include <optional>
+#include <string_view>
 
 #include "mapper/base/messages.h"
 
 namespace odolab::mapper {
 
 enum class Integration { kEuler, kMidpoint, kExactArc };
+
+// Returns the integration named 'name' ("euler", "midpoint" or "exact_arc"), or nullopt.
+std::optional<Integration> ParseIntegration(std::string_view name);
+// Returns the name of 'integration' as ParseIntegration reads it.
+const char* IntegrationName(Integration integration);
 
 struct OdometryOptions {
   double wheel_radius_left_m = 0.033;  // nominal (TurtleBot3 WHEEL_RADIUS)

@@ -15,11 +15,8 @@ FrictionField::FrictionField(const WorldSpec& world, std::uint64_t seed) : world
 
 double FrictionField::LatticeValue(std::int64_t i, std::int64_t j) const {
   // A stateless hash of (seed, i, j) (splitmix64 finaliser) to a uniform value of variance 1.
-  std::uint64_t z = lattice_seed_ ^ (static_cast<std::uint64_t>(i) * 0x9e3779b97f4a7c15ULL) ^
-                    (static_cast<std::uint64_t>(j) * 0xc2b2ae3d27d4eb4fULL);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  z ^= z >> 31;
+  const std::uint64_t z = Mix64(lattice_seed_ ^ (static_cast<std::uint64_t>(i) * kGoldenGamma) ^
+                                (static_cast<std::uint64_t>(j) * 0xc2b2ae3d27d4eb4fULL));
   const double uniform = static_cast<double>(z >> 11) * 0x1.0p-53;  // [0, 1)
   return std::sqrt(12.0) * (uniform - 0.5);
 }

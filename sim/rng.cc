@@ -5,12 +5,7 @@
 namespace odolab::sim {
 namespace {
 
-std::uint64_t SplitMix64(std::uint64_t& state) {
-  std::uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
+std::uint64_t SplitMix64(std::uint64_t& state) { return Mix64(state += kGoldenGamma); }
 
 // 64-bit FNV-1a of the stream name, so that each name selects its own stream.
 std::uint64_t HashName(std::string_view name) {

@@ -15,6 +15,17 @@
 
 namespace odolab::sim {
 
+// Returns the splitmix64 finaliser of 'z' (Steele, Lea & Flood 2014): a bijective mix of all 64
+// bits, the one mixer behind every seed odolab derives (streams, trials, lattices).
+constexpr std::uint64_t Mix64(std::uint64_t z) {
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+// splitmix64's increment, the golden ratio in 64 bits.
+inline constexpr std::uint64_t kGoldenGamma = 0x9e3779b97f4a7c15ULL;
+
 class Rng {
  public:
   // A stream for the component 'stream_name' of the run seeded with 'seed'.

@@ -18,6 +18,7 @@ add_library(odolab_tools
   interrupt.cc
   map_command.cc
   mapping_run.cc
+  metrics_json.cc
   scene.cc
   render/perspective.cc
   render/raster_image.cc

@@ -243,7 +243,8 @@ BenchResult RunBench(const BenchOptions& options, std::ostream& progress) {
     const double simulated_s = 300.0 * options.scale;
     result.sim_real_time_factor = MedianRate(reps, [&] {
       sim::Simulator sim(world, robot, {}, 1);
-      mapper::Odometry odometry(NominalOdometry(robot, mapper::Integration::kMidpoint), sim.pose());
+      mapper::Odometry odometry(NominalOdometry(robot, mapper::OdometryOptions().integration),
+                                sim.pose());
       const std::unique_ptr<Controller> loop = LanesLoop(20);
       return RunController(sim, *loop, odometry, {}, simulated_s).duration_s;
     });

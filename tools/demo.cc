@@ -11,6 +11,7 @@
 #include "tools/atomic_file.h"
 #include "tools/calibrate.h"
 #include "tools/mapping_run.h"
+#include "tools/metrics_json.h"
 #include "tools/render/top_down.h"
 #include "tools/resolve.h"
 #include "tools/scan_json.h"
@@ -105,36 +106,16 @@ void RunDemo(const DemoOptions& options, std::ostream& log) {
   WriteMapPicture(out / "map_truth_poses.png", tile.map_truth);
   WriteMapPicture(out / "map_odometry.png", tile.map_odometry);
   WriteMapPicture(out / "map_odometry_slippery.png", slippery.map_odometry);
-  const auto metrics = [](const mapper::MapMetrics& m) {
-    return nlohmann::json{{"coverage", m.coverage},
-                          {"occupied",
-                           {{"precision", m.occupied.precision},
-                            {"recall", m.occupied.recall},
-                            {"f1", m.occupied.f1},
-                            {"iou", m.occupied.iou}}},
-                          {"occupied_tol1",
-                           {{"precision", m.occupied_tol1.precision},
-                            {"recall", m.occupied_tol1.recall},
-                            {"f1", m.occupied_tol1.f1},
-                            {"iou", m.occupied_tol1.iou}}},
-                          {"free_accuracy", m.free_accuracy},
-                          {"chamfer_m", m.chamfer_m}};
-  };
-  WriteFileAtomically(
-      (out / "maps.json").string(),
-      nlohmann::json{{"tile",
-                      {{"truth_poses", metrics(tile.metrics_truth)},
-                       {"odometry_poses", metrics(tile.metrics_odometry)},
-                       {"trajectory",
-                        {{"ate_rmse_m", tile.trajectory.ate_rmse_m},
-                         {"final_position_error_m", tile.trajectory.final_position_error_m}}}}},
-                     {"slippery_mu_0.1",
-                      {{"odometry_poses", metrics(slippery.metrics_odometry)},
-                       {"trajectory",
-                        {{"ate_rmse_m", slippery.trajectory.ate_rmse_m},
-                         {"final_position_error_m", slippery.trajectory.final_position_error_m}}}}}}
-              .dump(2) +
-          "\n");
+  WriteFileAtomically((out / "maps.json").string(),
+                      nlohmann::json{{"tile",
+                                      {{"truth_poses", MetricsJson(tile.metrics_truth)},
+                                       {"odometry_poses", MetricsJson(tile.metrics_odometry)},
+                                       {"trajectory", TrajectoryJson(tile.trajectory)}}},
+                                     {"slippery_mu_0.1",
+                                      {{"odometry_poses", MetricsJson(slippery.metrics_odometry)},
+                                       {"trajectory", TrajectoryJson(slippery.trajectory)}}}}
+                              .dump(2) +
+                          "\n");
   log << "wrote the maps and " << (out / "maps.json").string() << "\n";
 
   const auto r = [&](const nlohmann::json& j, const char* key) { return j[key].get<double>(); };

@@ -34,8 +34,7 @@ void RunDrive(const DriveOptions& options, std::ostream& log) {
   sim::SimOptions sim_options;
   sim_options.dt_s = options.dt_s;
   sim::Simulator sim(setup.world, setup.robot, sim_options, setup.seed);
-  mapper::Odometry odometry(NominalOdometry(setup.robot, mapper::Integration::kMidpoint),
-                            sim.pose());
+  mapper::Odometry odometry(NominalOdometry(setup.robot, options.integration), sim.pose());
 
   std::filesystem::create_directories(options.out_dir);
   const std::filesystem::path out(options.out_dir);

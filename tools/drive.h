@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "mapper/odometry.h"
 #include "tools/run_setup.h"
 
 namespace odolab::tools {
@@ -20,6 +21,7 @@ struct DriveOptions {
   std::uint64_t seed = 1;
   std::vector<Override> overrides;
   double dt_s = 0.005;
+  mapper::Integration integration = mapper::Integration::kMidpoint;  // odometry.csv's
   double max_duration_s = 3600.0;
 };
 

@@ -10,6 +10,7 @@
 #include "mapper/base/input_error.h"
 #include "mapper/base/map_io.h"
 #include "tools/atomic_file.h"
+#include "tools/metrics_json.h"
 #include "tools/scenario.h"
 
 namespace odolab::tools {
@@ -57,8 +58,8 @@ cv::Mat Compare(const base::OccupancyValues& estimate, const base::OccupancyValu
       unknown(200, 200, 200), outside(150, 150, 150);
   const int s = Scale(truth);
   cv::Mat image(truth.height * s + 40, truth.width * s, CV_8UC3, cv::Scalar(255, 255, 255));
-  const auto occupied = [](std::int8_t v) { return v >= 65 && v <= 100; };
-  const auto is_free = [](std::int8_t v) { return v >= 0 && v <= 20; };
+  const auto occupied = base::IsOccupied;
+  const auto is_free = base::IsFree;
   for (int iy = 0; iy < truth.height; ++iy) {
     for (int ix = 0; ix < truth.width; ++ix) {
       const std::int8_t t = truth.at(ix, iy), e = estimate.at(ix, iy);
@@ -113,18 +114,6 @@ cv::Mat Trajectory(const base::OccupancyValues& truth, const MappingRunResult& r
   return image;
 }
 
-nlohmann::json MetricsJson(const mapper::MapMetrics& m) {
-  const auto scores = [](const mapper::OccupiedScores& s) {
-    return nlohmann::json{
-        {"precision", s.precision}, {"recall", s.recall}, {"f1", s.f1}, {"iou", s.iou}};
-  };
-  return {{"occupied", scores(m.occupied)},
-          {"occupied_tol1", scores(m.occupied_tol1)},
-          {"coverage", m.coverage},
-          {"free_accuracy", m.free_accuracy},
-          {"chamfer_m", m.chamfer_m}};
-}
-
 void WriteMap(const std::filesystem::path& out, const std::string& stem,
               const base::OccupancyValues& map) {
   WriteFileAtomically((out / (stem + ".pgm")).string(), base::EncodeMapServerPgm(map));
@@ -138,6 +127,7 @@ nlohmann::json RunMapCommand(const MapCommandOptions& options, std::ostream& log
   Scenario scenario = LoadScenario(options.scenario);
   for (const Override& o : options.overrides) scenario.run.overrides.push_back(o);
   if (options.seed) scenario.run.seed = *options.seed;
+  if (options.integration) scenario.run.integration = *options.integration;
   const std::string source =
       options.pose_source.empty() ? scenario.pose_source : options.pose_source;
   if (source != "odometry" && source != "truth" && source != "both") {
@@ -174,8 +164,7 @@ nlohmann::json RunMapCommand(const MapCommandOptions& options, std::ostream& log
   WriteImageAtomically((out / "trajectory.png").string(), Trajectory(run.truth, run));
   nlohmann::json metrics = MetricsJson(truth_only ? run.metrics_truth : run.metrics_odometry);
   metrics["pose_source"] = truth_only ? "truth" : "odometry";
-  metrics["trajectory"] = {{"ate_rmse_m", run.trajectory.ate_rmse_m},
-                           {"final_position_error_m", run.trajectory.final_position_error_m}};
+  metrics["trajectory"] = TrajectoryJson(run.trajectory);
   metrics["scans"] = run.scans;
   metrics["duration_s"] = run.duration_s;
   metrics["scenario"] = scenario.source;

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "mapper/odometry.h"
 #include "tools/run_setup.h"
 
 namespace odolab::tools {
@@ -22,6 +23,7 @@ struct MapCommandOptions {
   bool video = false;       // DIR/map.mp4: the odometry map growing
   bool render_3d = false;   // DIR/view.png: a 3D view (OSMesa) with the robot and its last scan
   bool progress = false;    // a status line (simulated time, scans) on 'log', redrawn in place
+  std::optional<mapper::Integration> integration;  // the robot's odometry; empty: the scenario's
 };
 
 // Writes DIR/map.pgm + map.yaml + map.png (the map at the chosen poses; with "both" also

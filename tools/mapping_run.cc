@@ -63,8 +63,7 @@ MappingRunResult RunMapping(const MappingRunOptions& options) {
     controller = std::make_unique<WaypointFollower>(follow);
   }
   sim::Simulator sim(setup.world, setup.robot, {}, setup.seed);
-  mapper::Odometry odometry(NominalOdometry(setup.robot, mapper::Integration::kMidpoint),
-                            sim.pose());
+  mapper::Odometry odometry(NominalOdometry(setup.robot, options.integration), sim.pose());
 
   // The truth raster fixes the grid that the maps share.
   if (const double cells = sim::RasterCellCount(sim.geometry(), options.resolution_m);

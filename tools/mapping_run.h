@@ -12,6 +12,7 @@
 
 #include "mapper/base/occupancy_values.h"
 #include "mapper/map_metrics.h"
+#include "mapper/odometry.h"
 #include "mapper/scan_inserter.h"
 #include "sim/geometry.h"
 #include "tools/control/controller.h"
@@ -31,6 +32,7 @@ struct MappingRunOptions {
   mapper::ObstacleSide obstacle_side = mapper::ObstacleSide::kBeforeHit;
   double resolution_m = 0.05;
   bool deskew = true;  // place each beam at its own (interpolated) pose
+  mapper::Integration integration = mapper::Integration::kMidpoint;  // the robot's odometry
   std::uint64_t seed = 1;
   std::vector<Override> overrides;
   // With a path (.mp4): an MP4 of the odometry map growing, one frame per scan (OpenCV

@@ -20,8 +20,6 @@ namespace {
 
 // The margin of unknown cells around everything the log saw.
 constexpr double kMarginM = 1.0;
-// A map cell counts as occupied above map_server's occupied_thresh.
-constexpr int kOccupiedValue = 65;
 
 struct EndPoint {
   double x, y;
@@ -45,7 +43,7 @@ nlohmann::json OccupiedExtent(const mapper::OccupancyGrid& grid,
   std::vector<int> xs, ys;
   for (int iy = 0; iy < grid.height(); ++iy) {
     for (int ix = 0; ix < grid.width(); ++ix) {
-      if (values.at(ix, iy) < kOccupiedValue) continue;
+      if (!base::IsOccupied(values.at(ix, iy))) continue;
       xs.push_back(ix);
       ys.push_back(iy);
     }
@@ -134,7 +132,7 @@ nlohmann::json RunReplay(const ReplayOptions& options, std::ostream& log) {
       for (int dy = -1; dy <= 1; ++dy) {
         for (int dx = -1; dx <= 1; ++dx) {
           if (!grid.Contains(ix + dx, iy + dy)) continue;
-          const bool occupied = values.at(ix + dx, iy + dy) >= kOccupiedValue;
+          const bool occupied = base::IsOccupied(values.at(ix + dx, iy + dy));
           near = near || occupied;
           if (dx == 0 && dy == 0) on = occupied;
         }

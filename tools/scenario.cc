@@ -71,7 +71,13 @@ Scenario LoadScenario(const std::string& name_or_path) {
   }
   if (root.Has("mapper")) {
     const base::YamlValue m = root["mapper"];
-    m.RequireMap({"preset", "pose_source", "resolution", "obstacle_side"});
+    m.RequireMap({"preset", "pose_source", "resolution", "obstacle_side", "integration"});
+    if (m.Has("integration")) {
+      const std::optional<mapper::Integration> integration =
+          mapper::ParseIntegration(m["integration"].String());
+      if (!integration) m["integration"].Fail("must be euler, midpoint or exact_arc");
+      run.integration = *integration;
+    }
     if (m.Has("preset")) {
       run.preset = m["preset"].String();
       if (run.preset != "default" && run.preset != "lab")

@@ -220,12 +220,11 @@ OccupancyValues ReadMapServer(const std::string& yaml_path) {
 
 namespace {
 
-// The map_server trinary classes of a value, as nav2's tryWriteMapToFile writes them:
-// <= rint(100 free_thresh) = 20 free, >= rint(100 occupied_thresh) = 65 occupied.
+// The map_server trinary pixel of a value (IsFree / IsOccupied), as nav2's tryWriteMapToFile
+// writes them.
 std::uint8_t TrinaryPixel(std::int8_t value) {
-  if (value < 0 || value > 100) return 205;
-  if (value <= 20) return 254;
-  if (value >= 65) return 0;
+  if (IsFree(value)) return 254;
+  if (IsOccupied(value)) return 0;
   return 205;
 }
 
@@ -250,9 +249,9 @@ std::string MapServerYaml(const OccupancyValues& map, const std::string& image_f
   char text[512];
   std::snprintf(text, sizeof text,
                 "image: %s\nmode: trinary\nresolution: %.9g\norigin: [%.9g, %.9g, %.9g]\n"
-                "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n",
+                "negate: 0\noccupied_thresh: %g\nfree_thresh: %g\n",
                 image_file.c_str(), map.resolution_m, map.origin.x_m, map.origin.y_m,
-                map.origin.yaw_rad);
+                map.origin.yaw_rad, kOccupiedThresh, kFreeThresh);
   return text;
 }
 

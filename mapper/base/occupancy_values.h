@@ -14,6 +14,20 @@
 
 namespace odolab::base {
 
+// map_server's trinary classes (occupied_thresh 0.65, free_thresh 0.196) on the 0..100 scale,
+// as nav2's map saver applies them: a value >= rint(100 occupied_thresh) = 65 is occupied, one
+// <= rint(100 free_thresh) = 20 is free, anything else (-1 included) unknown. Map files, the
+// metrics, the pictures and the replay summary all classify cells with these.
+inline constexpr double kOccupiedThresh = 0.65;
+inline constexpr double kFreeThresh = 0.196;
+inline constexpr std::int8_t kOccupiedAtLeast = 65;
+inline constexpr std::int8_t kFreeAtMost = 20;
+
+// Returns true if the 0..100 value 'v' is occupied (false for -1, unknown).
+constexpr bool IsOccupied(std::int8_t v) { return v >= kOccupiedAtLeast && v <= 100; }
+// Returns true if the 0..100 value 'v' is free (false for -1, unknown).
+constexpr bool IsFree(std::int8_t v) { return v >= 0 && v <= kFreeAtMost; }
+
 struct OccupancyValues {
   static constexpr std::int8_t kUnknown = -1;
   static constexpr std::int8_t kFree = 0;

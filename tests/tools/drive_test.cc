@@ -127,3 +127,30 @@ TEST(DriveTest, BadScriptsNameTheLineAndKey) {
 
 }  // namespace
 }  // namespace odolab::tools
+
+namespace odolab::tools {
+namespace {
+
+// The integration is a run option: the same ticks (a script that does not steer by odometry
+// moves the robot identically), another odometry.csv: on an arc Euler's heading lags.
+TEST(DriveTest, TheIntegrationIsARunOption) {
+  const auto dir = odolab::testing::FreshDir();
+  std::ostringstream log;
+  const std::string arc_script = odolab::testing::WriteFile(
+      dir / "arc.yaml", "steps:\n  - {twist: [0.2, 0.8], duration_s: 2}\n  - {wait_s: 0.5}\n");
+  DriveOptions euler = Options(dir, "euler");
+  euler.script = arc_script;
+  euler.integration = mapper::Integration::kEuler;
+  RunDrive(euler, log);
+  DriveOptions arc = euler;
+  arc.out_dir = (dir / "arc").string();
+  arc.integration = mapper::Integration::kExactArc;
+  RunDrive(arc, log);
+  EXPECT_EQ(ReadAll(dir / "euler" / "encoders.csv"), ReadAll(dir / "arc" / "encoders.csv"));
+  EXPECT_NE(ReadAll(dir / "euler" / "odometry.csv"), ReadAll(dir / "arc" / "odometry.csv"));
+  EXPECT_EQ(mapper::ParseIntegration("exact_arc"), mapper::Integration::kExactArc);
+  EXPECT_EQ(mapper::ParseIntegration("rk4"), std::nullopt);
+}
+
+}  // namespace
+}  // namespace odolab::tools

@@ -48,7 +48,7 @@ RadiusTrial RunRadiusTrial(const sim::WorldSpec& world, const sim::RobotSpec& ro
   sim::Rng rng(trial.seed, "trial");
   const base::Pose2 start = StartPose(world, options.variation, rng);
   sim::Simulator sim(world, robot, CalibrationSim(options.dt_s), trial.seed, start);
-  mapper::Odometry odometry(NominalOdometry(robot, mapper::Integration::kMidpoint), start);
+  mapper::Odometry odometry(NominalOdometry(robot, options.integration), start);
   DriveStraight drive(
       {options.distance_m, options.speed_mps, options.acceleration_mps2, options.stop_by});
   const RunResult run = RunController(sim, drive, odometry, {}, kTrialLimitS);
@@ -92,7 +92,7 @@ SeparationTrial RunSeparationTrial(const sim::WorldSpec& world, const sim::Robot
   sim::Rng rng(trial.seed, "trial");
   const base::Pose2 start = StartPose(world, options.variation, rng);
   sim::Simulator sim(world, robot, CalibrationSim(options.dt_s), trial.seed, start);
-  mapper::Odometry odometry(NominalOdometry(robot, mapper::Integration::kMidpoint), start);
+  mapper::Odometry odometry(NominalOdometry(robot, options.integration), start);
   RotateInPlace rotate({static_cast<double>(options.turns), options.yaw_rate_radps,
                         options.angular_acceleration_radps2, options.stop_by,
                         options.tolerance_rad});

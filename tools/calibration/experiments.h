@@ -14,6 +14,7 @@
 #include <optional>
 #include <vector>
 
+#include "mapper/odometry.h"
 #include "sim/robot_spec.h"
 #include "sim/world_spec.h"
 #include "tools/calibration/statistics.h"
@@ -35,6 +36,7 @@ struct RadiusExperimentOptions {
   double tape_noise_m = 0.002;         // standard deviation of the tape measurement (a 10 m tape)
   TrialVariation variation;
   double dt_s = 0.005;
+  mapper::Integration integration = mapper::Integration::kMidpoint;  // the robot's odometry
 };
 
 struct RadiusTrial {
@@ -76,6 +78,7 @@ struct SeparationExperimentOptions {
   std::optional<double> radius_m;  // the r in the formula; the nominal radius if absent
   TrialVariation variation;
   double dt_s = 0.005;
+  mapper::Integration integration = mapper::Integration::kMidpoint;  // the robot's odometry
 };
 
 struct SeparationTrial {

@@ -14,16 +14,14 @@
 #include <thread>
 #include <vector>
 
+#include "sim/rng.h"
 #include "tools/interrupt.h"
 
 namespace odolab::tools {
 
 // Returns the seed of trial 'index' of a run seeded 'seed' (splitmix64 of both).
 inline std::uint64_t TrialSeed(std::uint64_t seed, int index) {
-  std::uint64_t z = seed * 0x9e3779b97f4a7c15ULL + static_cast<std::uint64_t>(index) + 1;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
+  return sim::Mix64(seed * sim::kGoldenGamma + static_cast<std::uint64_t>(index) + 1);
 }
 
 // Runs run(i) for i in [0, count) on 'jobs' threads (0: all cores); returns the results in

@@ -26,7 +26,7 @@ ReturnError RunSquare(const sim::WorldSpec& world, const sim::RobotSpec& robot,
   sim_options.lidar_enabled = false;
   sim::Simulator sim(world, robot, sim_options, seed);
   const base::Pose2 start = sim.pose();
-  mapper::Odometry odometry(NominalOdometry(robot, mapper::Integration::kExactArc), start);
+  mapper::Odometry odometry(NominalOdometry(robot, options.integration), start);
   const std::unique_ptr<Controller> square = MakeSquarePath(
       {options.side_m, direction, options.speed_mps, options.yaw_rate_radps, StopBy::kOdometry});
   const RunResult run = RunController(sim, *square, odometry, {}, kRunLimitS);

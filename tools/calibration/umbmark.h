@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "mapper/odometry.h"
 #include "sim/robot_spec.h"
 #include "sim/world_spec.h"
 
@@ -22,6 +23,9 @@ struct UmbmarkOptions {
   double yaw_rate_radps = 0.5;
   int iterations = 2;  // correct, re-run, re-estimate (the formulas are first order)
   double dt_s = 0.005;
+  // The odometry the squares are driven by: the exact arc, so that the return errors are the
+  // robot's systematic errors and not the integration's.
+  mapper::Integration integration = mapper::Integration::kExactArc;
 };
 
 struct UmbmarkRound {

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "tools/control/speed_profile.h"
+
 namespace odolab::tools {
 namespace {
 
@@ -31,12 +33,9 @@ base::Twist DriveStraight::Command(const ControlInput& input) {
     double left = 0.0;
     switch (options_.stop_by) {
       case StopBy::kTime: {
-        // Trapezoid (or triangle) covering 'goal': accelerate, cruise, decelerate.
-        const double peak = std::min(v_max, std::sqrt(goal * a));
-        const double duration = goal / peak + peak / a;
-        const double t = input.t_s - start_s_;
-        target = std::max(0.0, std::min({peak, a * t, a * (duration - t)}));
-        left = duration - t;
+        const ProfilePoint profile = TimedTrapezoid(goal, v_max, a, input.t_s - start_s_);
+        target = profile.speed;
+        left = profile.left_s;
         break;
       }
       case StopBy::kOdometry:
@@ -45,7 +44,7 @@ base::Twist DriveStraight::Command(const ControlInput& input) {
             options_.stop_by == StopBy::kTruth ? start_truth_ : start_odometry_;
         const base::Pose2& now = options_.stop_by == StopBy::kTruth ? input.truth : input.odometry;
         left = goal - direction * Progress(start, now);
-        target = std::min(v_max, std::sqrt(2.0 * a * std::max(0.0, left)));
+        target = StoppingSpeed(left, v_max, a);
         break;
       }
     }

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "tools/control/speed_profile.h"
+
 namespace odolab::tools {
 
 RotateInPlace::RotateInPlace(const RotateInPlaceOptions& options)
@@ -26,14 +28,12 @@ base::Twist RotateInPlace::Command(const ControlInput& input) {
   if (stopped_at_s_ < 0.0) {
     double left = 0.0;
     if (options_.stop_by == StopBy::kTime) {
-      const double peak = std::min(w_max, std::sqrt(goal * alpha));
-      const double duration = goal / peak + peak / alpha;
-      const double t = input.t_s - start_s_;
-      target = std::max(0.0, std::min({peak, alpha * t, alpha * (duration - t)}));
-      left = duration - t;
+      const ProfilePoint profile = TimedTrapezoid(goal, w_max, alpha, input.t_s - start_s_);
+      target = profile.speed;
+      left = profile.left_s;
     } else {
       left = goal - direction * turned_;
-      target = std::min(w_max, std::sqrt(2.0 * alpha * std::max(0.0, left)));
+      target = StoppingSpeed(left, w_max, alpha);
       if (left <= options_.tolerance_rad) left = 0.0;
     }
     if (left <= 0.0) stopped_at_s_ = input.t_s;

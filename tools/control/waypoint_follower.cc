@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "tools/control/speed_profile.h"
+
 namespace odolab::tools {
 
 WaypointFollower::WaypointFollower(const WaypointFollowerOptions& options)
@@ -29,9 +31,8 @@ base::Twist WaypointFollower::Command(const ControlInput& input) {
                    options_.yaw_rate_radps);
     if (std::abs(error) < kTurnFirstRad) {
       const bool last = next_ + 1 == options_.waypoints.size();
-      v = last
-              ? std::min(options_.speed_mps, std::sqrt(2.0 * options_.acceleration_mps2 * distance))
-              : options_.speed_mps;
+      v = last ? StoppingSpeed(distance, options_.speed_mps, options_.acceleration_mps2)
+               : options_.speed_mps;
       v *= std::cos(error);  // less forward speed while still turning
     }
   } else if (finished_at_s_ < 0.0) {

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "mapper/base/input_error.h"
+#include "mapper/odometry.h"
 #include "sim/ground_truth_raster.h"
 #include "sim/lidar.h"
 #include "sim/rng.h"
@@ -50,6 +51,9 @@ const CLI::Validator kSeedValidator(
                             : "a seed is a whole number from 0 to " + max + ", got '" + text + "'";
     },
     "UINT64");
+
+// The odometry integrations (mapper/odometry.h), as --integration takes them.
+const std::vector<std::string> kIntegrationNames{"euler", "midpoint", "exact_arc"};
 
 constexpr int kExitFailure = 1;
 constexpr int kExitBadInput = 2;
@@ -217,6 +221,10 @@ int main(int argc, char** argv) {
   drive_cmd->add_option("--max-duration", drive.max_duration_s, "stop after this many simulated s")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  std::string drive_integration = "midpoint";
+  drive_cmd->add_option("--integration", drive_integration, "odometry.csv's integration")
+      ->check(CLI::IsMember(kIntegrationNames))
+      ->capture_default_str();
 
   odolab::tools::CalibrateOptions calibrate;
   std::vector<std::string> calibrate_set;
@@ -276,6 +284,11 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   calibrate_cmd->add_flag("--radius-from-estimate", calibrate.radius_from_estimate,
                           "separation: use r from a radius experiment run first");
+  std::string calibrate_integration;
+  calibrate_cmd
+      ->add_option("--integration", calibrate_integration,
+                   "the robot's odometry (default: midpoint; umbmark: exact_arc)")
+      ->check(CLI::IsMember(kIntegrationNames));
 
   odolab::tools::SweepOptions sweep;
   std::vector<std::string> sweep_vary, sweep_set;
@@ -321,6 +334,11 @@ int main(int argc, char** argv) {
                     "also DIR/view.png: a 3D view (OSMesa) with the robot and its last scan");
   bool map_quiet = false;
   map_cmd->add_flag("--quiet", map_quiet, "no progress or summary on stderr (errors only)");
+  std::string map_integration;
+  map_cmd
+      ->add_option("--integration", map_integration,
+                   "the robot's odometry (default: the scenario's, else midpoint)")
+      ->check(CLI::IsMember(kIntegrationNames));
 
   odolab::tools::ReplayOptions replay;
   CLI::App* replay_cmd = app.add_subcommand("replay", "map a real laser log (CARMEN)");
@@ -412,6 +430,7 @@ int main(int argc, char** argv) {
     if (*scan_cmd) return RunScan(scan);
     if (*drive_cmd) {
       drive.overrides = ParseOverrides(drive_set);
+      drive.integration = *odolab::mapper::ParseIntegration(drive_integration);
       odolab::tools::RunDrive(drive, std::cerr);
       return 0;
     }
@@ -428,6 +447,12 @@ int main(int argc, char** argv) {
                                  : stop_by == "time" ? odolab::tools::StopBy::kTime
                                                      : odolab::tools::StopBy::kOdometry;
       calibrate.separation.variation = calibrate.radius.variation;
+      if (!calibrate_integration.empty()) {
+        const auto integration = *odolab::mapper::ParseIntegration(calibrate_integration);
+        calibrate.radius.integration = integration;
+        calibrate.separation.integration = integration;
+        calibrate.umbmark.integration = integration;
+      }
       odolab::tools::RunCalibrate(calibrate, std::cout, std::cerr);
       return 0;
     }
@@ -435,6 +460,9 @@ int main(int argc, char** argv) {
       map_options.overrides = ParseOverrides(map_set);
       if (map_seed_option->count() > 0) map_options.seed = map_seed;
       map_options.progress = !map_quiet && ::isatty(2) != 0;
+      if (!map_integration.empty()) {
+        map_options.integration = *odolab::mapper::ParseIntegration(map_integration);
+      }
       std::ostringstream discarded;
       odolab::tools::RunMapCommand(map_options, map_quiet ? discarded : std::cerr);
       return 0;
