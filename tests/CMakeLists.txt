@@ -3,10 +3,11 @@ include(GoogleTest)
 # Where tests find the shipped data and the optional shared data set (../shared beside the repo).
 set(ODOLAB_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "the shared/ folder beside the repo")
 
-function(odolab_test name)
+# odolab_test(NAME LAYER_TARGET SOURCES...): a test program that links only the layer it tests
+# (and what that layer builds on).
+function(odolab_test name layer)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE odolab_tools opencv::imgproc opencv::imgcodecs opencv::videoio
-    GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE ${layer} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     ODOLAB_TEST_WORLDS_DIR="${ODOLAB_WORLDS_DIR}"
     ODOLAB_TEST_SHARED_DIR="${ODOLAB_SHARED_DIR}"
@@ -14,7 +15,7 @@ function(odolab_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-odolab_test(sim_tests
+odolab_test(sim_tests odolab_sim
   sim/friction_field_test.cc
   sim/geometry_test.cc
   sim/ground_truth_raster_test.cc
@@ -27,38 +28,44 @@ odolab_test(sim_tests
   sim/robot_spec_test.cc
   sim/world_spec_test.cc
 )
-odolab_test(base_tests
+odolab_test(base_tests odolab_base
   mapper/base/map_io_test.cc
   mapper/base/messages_test.cc
   mapper/base/pose2_test.cc
   mapper/base/yaml_reader_test.cc
 )
-odolab_test(mapper_tests
+odolab_test(mapper_tests odolab_mapper
   mapper/map_metrics_test.cc
   mapper/carmen_log_test.cc
   mapper/odometry_test.cc
   mapper/ray_trace_test.cc
   mapper/scan_inserter_test.cc
 )
-odolab_test(tools_tests
-  tools/calibration_test.cc
-  tools/bad_input_table_test.cc
-  tools/cli_test.cc
-  tools/controllers_test.cc
-  tools/drive_test.cc
-  tools/map_command_test.cc
-  tools/mapping_run_test.cc
-  tools/perspective_test.cc
-  tools/replay_test.cc
-  tools/run_setup_test.cc
-  tools/shipped_worlds_test.cc
-  tools/sweep_test.cc
+odolab_test(lab_tests odolab_lab
+  tools/lab/calibration_test.cc
+  tools/lab/controllers_test.cc
+  tools/lab/mapping_run_test.cc
+  tools/lab/run_setup_test.cc
+  tools/lab/shipped_worlds_test.cc
 )
-add_dependencies(tools_tests odolab)
+odolab_test(render_tests odolab_render
+  tools/render/perspective_test.cc
+)
+# The commands, through their functions and through the odolab binary itself.
+odolab_test(cli_tests odolab_cli
+  tools/cli/bad_input_table_test.cc
+  tools/cli/cli_test.cc
+  tools/cli/drive_test.cc
+  tools/cli/map_command_test.cc
+  tools/cli/replay_test.cc
+  tools/cli/sweep_test.cc
+)
+target_link_libraries(cli_tests PRIVATE opencv::imgcodecs opencv::videoio)
+add_dependencies(cli_tests odolab)
 
 # Long runs (an hour of mapping, 10,000 trials): label "soak", which the sanitizer stage skips.
-add_executable(soak_tests tools/soak_test.cc)
-target_link_libraries(soak_tests PRIVATE odolab_tools GTest::gtest GTest::gtest_main)
+add_executable(soak_tests tools/cli/soak_test.cc)
+target_link_libraries(soak_tests PRIVATE odolab_cli GTest::gtest GTest::gtest_main)
 target_compile_definitions(soak_tests PRIVATE ODOLAB_TEST_WORLDS_DIR="${ODOLAB_WORLDS_DIR}")
 gtest_discover_tests(soak_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS soak TIMEOUT 1200)
 
@@ -76,7 +83,7 @@ set(shipped_scenario ${ODOLAB_WORLDS_DIR}/scenarios)
 set(shipped_drive_script ${ODOLAB_WORLDS_DIR}/scripts)
 foreach(target world robot scenario drive_script carmen map_server set)
   add_executable(${target}_fuzz_replay fuzz/${target}_fuzzer.cc fuzz/replay_main.cc)
-  target_link_libraries(${target}_fuzz_replay PRIVATE odolab_tools)
+  target_link_libraries(${target}_fuzz_replay PRIVATE odolab_lab)
   add_test(NAME fuzz_inputs.${target}
     COMMAND ${target}_fuzz_replay ${shipped_${target}}
             ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${target}

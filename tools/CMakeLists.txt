@@ -1,51 +1,70 @@
-# tools: composes sim and mapper — rendering, the calibration harness, the scenario runner, and
-# the odolab CLI (whose main only parses flags and calls library code).
-add_library(odolab_tools
-  atomic_file.cc
-  bench.cc
-  calibrate.cc
-  calibration/experiments.cc
-  calibration/statistics.cc
-  calibration/umbmark.cc
-  control/drive_straight.cc
-  control/rotate_in_place.cc
-  control/sequence.cc
-  control/twist_schedule.cc
-  control/waypoint_follower.cc
-  demo.cc
-  drive.cc
-  drive_script.cc
-  interrupt.cc
-  map_command.cc
-  mapping_run.cc
-  metrics_json.cc
-  scene.cc
+# tools: what composes sim/ and mapper/, in four layers (each its own target):
+#   lab/     runs and experiments: controllers, the run loop, scenarios, calibration (no OpenCV,
+#            no OSMesa, no JSON): what a script, a notebook or a test drives
+#   render/  pictures: OpenCV (top-down, rasters) and OSMesa (3D)
+#   bench/   the speed measurements behind `odolab bench` and the benchmark programs
+#   cli/     the odolab commands: flags, files, JSON (the only layer that writes them)
+find_package(Threads REQUIRED)
+
+add_library(odolab_lab
+  lab/calibration/experiments.cc
+  lab/calibration/statistics.cc
+  lab/calibration/umbmark.cc
+  lab/control/drive_straight.cc
+  lab/control/rotate_in_place.cc
+  lab/control/sequence.cc
+  lab/control/twist_schedule.cc
+  lab/control/waypoint_follower.cc
+  lab/drive_script.cc
+  lab/mapping_run.cc
+  lab/resolve.cc
+  lab/run_loop.cc
+  lab/run_setup.cc
+  lab/scenario.cc
+  lab/scene.cc
+)
+target_compile_definitions(odolab_lab PRIVATE ODOLAB_WORLDS_DIR="${ODOLAB_WORLDS_DIR}")
+target_link_libraries(odolab_lab PUBLIC odolab_sim odolab_mapper Threads::Threads)
+
+add_library(odolab_render
   render/perspective.cc
   render/raster_image.cc
+  render/map_video.cc
   render/top_down.cc
-  replay.cc
-  resolve.cc
-  run_loop.cc
-  run_setup.cc
-  scan_json.cc
-  scenario.cc
-  sweep.cc
 )
-target_compile_definitions(odolab_tools PRIVATE ODOLAB_WORLDS_DIR="${ODOLAB_WORLDS_DIR}")
-find_package(Threads REQUIRED)
-target_link_libraries(odolab_tools
-  PUBLIC odolab_sim odolab_mapper opencv::core nlohmann_json::nlohmann_json Threads::Threads
-  PRIVATE opencv::imgproc opencv::imgcodecs opencv::videoio osmesa::osmesa)
+target_link_libraries(odolab_render
+  PUBLIC odolab_sim opencv::core
+  PRIVATE opencv::imgproc opencv::videoio osmesa::osmesa)
 
+add_library(odolab_bench
+  bench/bench.cc
+)
+target_link_libraries(odolab_bench PUBLIC odolab_lab nlohmann_json::nlohmann_json)
 # OctoMap is optional: with liboctomap-dev installed (`bash tools/setup.sh bench`), odolab bench
 # measures its insertPointCloud on the mapper's scans as the baseline.
 find_package(octomap QUIET)
 if(octomap_FOUND)
-  target_compile_definitions(odolab_tools PRIVATE ODOLAB_HAVE_OCTOMAP)
-  target_include_directories(odolab_tools PRIVATE ${OCTOMAP_INCLUDE_DIRS})
-  target_link_libraries(odolab_tools PRIVATE ${OCTOMAP_LIBRARIES})
+  target_compile_definitions(odolab_bench PRIVATE ODOLAB_HAVE_OCTOMAP)
+  target_include_directories(odolab_bench PRIVATE ${OCTOMAP_INCLUDE_DIRS})
+  target_link_libraries(odolab_bench PRIVATE ${OCTOMAP_LIBRARIES})
 endif()
 
-add_executable(odolab odolab/main.cc)
-target_link_libraries(odolab PRIVATE odolab_tools CLI11::CLI11)
+add_library(odolab_cli
+  cli/atomic_file.cc
+  cli/calibrate.cc
+  cli/demo.cc
+  cli/drive.cc
+  cli/interrupt.cc
+  cli/map_command.cc
+  cli/metrics_json.cc
+  cli/replay.cc
+  cli/scan_json.cc
+  cli/sweep.cc
+)
+target_link_libraries(odolab_cli
+  PUBLIC odolab_lab odolab_render odolab_bench opencv::core nlohmann_json::nlohmann_json
+  PRIVATE opencv::imgproc opencv::imgcodecs opencv::videoio)
+
+add_executable(odolab cli/main.cc)
+target_link_libraries(odolab PRIVATE odolab_cli CLI11::CLI11)
 set_target_properties(odolab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

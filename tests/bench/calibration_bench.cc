@@ -5,8 +5,8 @@
 
 #include <thread>
 
-#include "tools/calibration/experiments.h"
-#include "tools/resolve.h"
+#include "tools/lab/calibration/experiments.h"
+#include "tools/lab/resolve.h"
 
 namespace {
 

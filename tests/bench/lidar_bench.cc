@@ -12,8 +12,8 @@
 #include "sim/robot_spec.h"
 #include "sim/world_geometry.h"
 #include "sim/world_spec.h"
-#include "tools/bench.h"
-#include "tools/resolve.h"
+#include "tools/bench/bench.h"
+#include "tools/lab/resolve.h"
 
 namespace {
 

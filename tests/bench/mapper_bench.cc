@@ -9,8 +9,8 @@
 
 #include "mapper/occupancy_grid.h"
 #include "mapper/scan_inserter.h"
-#include "tools/bench.h"
-#include "tools/mapping_run.h"
+#include "tools/bench/bench.h"
+#include "tools/lab/mapping_run.h"
 
 namespace {
 
@@ -59,8 +59,8 @@ void BM_MappingMemoryOverAnHour(benchmark::State& state) {
   options.steer_by = tools::PoseSource::kTruth;
   double at_10_min = 0.0, at_60_min = 0.0;
   for (auto _ : state) {
-    options.on_scan = [&](int, double stamp_s) {
-      if (at_10_min == 0.0 && stamp_s >= 600.0) at_10_min = tools::ResidentKb();
+    options.on_scan = [&](const tools::MappingProgress& progress) {
+      if (at_10_min == 0.0 && progress.stamp_s >= 600.0) at_10_min = tools::ResidentKb();
     };
     const tools::MappingRunResult run = tools::RunMapping(options);
     at_60_min = tools::ResidentKb();

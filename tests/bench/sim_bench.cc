@@ -10,9 +10,9 @@
 
 #include "mapper/odometry.h"
 #include "sim/simulator.h"
-#include "tools/bench.h"
-#include "tools/resolve.h"
-#include "tools/run_loop.h"
+#include "tools/bench/bench.h"
+#include "tools/lab/resolve.h"
+#include "tools/lab/run_loop.h"
 
 namespace {
 

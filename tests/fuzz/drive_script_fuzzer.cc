@@ -1,6 +1,6 @@
 // libFuzzer target: drive scripts (worlds/scripts/*.yaml).
 #include "tests/fuzz/fuzz_input.h"
-#include "tools/drive_script.h"
+#include "tools/lab/drive_script.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string path =

@@ -1,7 +1,7 @@
 // libFuzzer target: scenario files (worlds/scenarios/*.yaml), which also load the world, the
 // robot and every `set` override they name.
 #include "tests/fuzz/fuzz_input.h"
-#include "tools/scenario.h"
+#include "tools/lab/scenario.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string path =

@@ -1,6 +1,6 @@
 // libFuzzer target: --set KEY=VALUE overrides, parsed and applied to the shipped world and robot.
 #include "tests/fuzz/fuzz_input.h"
-#include "tools/run_setup.h"
+#include "tools/lab/run_setup.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(odolab::fuzz::AsText(data, size));

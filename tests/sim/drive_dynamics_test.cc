@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "sim/robot_spec.h"
-#include "tools/resolve.h"
+#include "tests/shipped_files.h"
 
 namespace odolab::sim {
 namespace {
@@ -14,7 +14,8 @@ namespace {
 class DriveDynamicsTest : public ::testing::Test {
  protected:
   DriveDynamicsTest()
-      : robot_(LoadRobotSpec(tools::ResolveRobot("waffle_pi"))), model_(MakeDriveModel(robot_)) {
+      : robot_(LoadRobotSpec(odolab::testing::ShippedRobot("waffle_pi"))),
+        model_(MakeDriveModel(robot_)) {
     inputs_.wheel_mu = {0.8, 0.8};
     inputs_.caster_mu.assign(robot_.casters.size(), 0.8);
   }

@@ -7,7 +7,7 @@
 
 #include "sim/ray_caster.h"
 #include "sim/world_spec.h"
-#include "tools/resolve.h"
+#include "tests/shipped_files.h"
 
 namespace odolab::sim {
 namespace {
@@ -88,7 +88,7 @@ Polygon ClipConvex(Polygon subject, const Polygon& clip) {
 // occupied cell has a solid within half a cell diagonal of its centre, and the free area equals the
 // arena hexagon's closed-form area minus what the solids take out of it, up to the boundary cells.
 TEST(GroundTruthRasterTest, Turtlebot3WorldAgreesWithItsGeometry) {
-  const WorldSpec world = LoadWorldSpec(tools::ResolveWorld("turtlebot3_world"));
+  const WorldSpec world = LoadWorldSpec(odolab::testing::ShippedWorld("turtlebot3_world"));
   const WorldGeometry geometry = BuildWorldGeometry(world);
   const RayCaster caster(geometry);
   const GroundTruthRaster raster =

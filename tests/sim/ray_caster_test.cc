@@ -8,7 +8,7 @@
 #include "sim/box2d_world.h"
 #include "sim/rng.h"
 #include "sim/world_spec.h"
-#include "tools/resolve.h"
+#include "tests/shipped_files.h"
 
 namespace odolab::sim {
 namespace {
@@ -97,14 +97,14 @@ TEST(RayCasterTest, MatchesBruteForceInTheShippedWorlds) {
   for (const char* name :
        {"turtlebot3_world", "turtlebot3_house", "office_corridors", "calibration_hall"}) {
     SCOPED_TRACE(name);
-    ExpectMatchesBruteForce(BuildWorldGeometry(LoadWorldSpec(tools::ResolveWorld(name))), 11,
-                            20000);
+    ExpectMatchesBruteForce(BuildWorldGeometry(LoadWorldSpec(odolab::testing::ShippedWorld(name))),
+                            11, 20000);
   }
 }
 
 TEST(RayCasterTest, MatchesBruteForceForEveryCellSize) {
   const WorldGeometry geometry =
-      BuildWorldGeometry(LoadWorldSpec(tools::ResolveWorld("turtlebot3_world")));
+      BuildWorldGeometry(LoadWorldSpec(odolab::testing::ShippedWorld("turtlebot3_world")));
   for (const double cell : {0.05, 0.13, 0.25, 1.0, 20.0}) {
     const RayCaster caster(geometry, cell);
     Rng rng(5, "cells");
@@ -136,7 +136,8 @@ TEST(RayCasterTest, AxisAlignedRaysAlongCellBoundaries) {
 TEST(RayCasterTest, CastFanMatchesCastPerRay) {
   for (const char* name : {"turtlebot3_world", "turtlebot3_house", "office_corridors"}) {
     SCOPED_TRACE(name);
-    const WorldGeometry geometry = BuildWorldGeometry(LoadWorldSpec(tools::ResolveWorld(name)));
+    const WorldGeometry geometry =
+        BuildWorldGeometry(LoadWorldSpec(odolab::testing::ShippedWorld(name)));
     const RayCaster caster(geometry);
     RayCaster::FanScratch scratch;
     Rng rng(21, "fan");
@@ -181,7 +182,8 @@ TEST(RayCasterTest, CastFanFromOnASurfaceOrInsideACircle) {
 TEST(RayCasterTest, AgreesWithBox2dRayCast) {
   for (const char* name : {"turtlebot3_world", "turtlebot3_house"}) {
     SCOPED_TRACE(name);
-    const WorldGeometry geometry = BuildWorldGeometry(LoadWorldSpec(tools::ResolveWorld(name)));
+    const WorldGeometry geometry =
+        BuildWorldGeometry(LoadWorldSpec(odolab::testing::ShippedWorld(name)));
     const RayCaster caster(geometry);
     const Box2dWorld box2d(geometry);
     Rng rng(9, "box2d");

@@ -4,13 +4,13 @@
 #include <gtest/gtest.h>
 
 #include "mapper/base/input_error.h"
-#include "tools/resolve.h"
+#include "tests/shipped_files.h"
 
 namespace odolab::sim {
 namespace {
 
 TEST(RobotSpecTest, WafflePiPresetHasTheReferenceParameters) {
-  const RobotSpec robot = LoadRobotSpec(tools::ResolveRobot("waffle_pi"));
+  const RobotSpec robot = LoadRobotSpec(odolab::testing::ShippedRobot("waffle_pi"));
   EXPECT_EQ(robot.name, "waffle_pi");
   EXPECT_DOUBLE_EQ(robot.wheel_radius_left, 0.033);
   EXPECT_DOUBLE_EQ(robot.wheel_radius_right, 0.033);
@@ -30,7 +30,7 @@ TEST(RobotSpecTest, WafflePiPresetHasTheReferenceParameters) {
 }
 
 TEST(RobotSpecTest, BurgerPresetHasTheReferenceParameters) {
-  const RobotSpec robot = LoadRobotSpec(tools::ResolveRobot("burger"));
+  const RobotSpec robot = LoadRobotSpec(odolab::testing::ShippedRobot("burger"));
   EXPECT_DOUBLE_EQ(robot.wheel_separation, 0.160);
   EXPECT_DOUBLE_EQ(robot.lidar.mount.x_m, -0.032);
   EXPECT_EQ(robot.casters.size(), 1u);

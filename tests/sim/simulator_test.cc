@@ -7,23 +7,43 @@
 #include <cmath>
 #include <functional>
 
-#include "mapper/odometry.h"
 #include "sim/world_spec.h"
-#include "tools/resolve.h"
+#include "tests/shipped_files.h"
 
 namespace odolab::sim {
 namespace {
 
+// The closed-form kinematics, written here apart from mapper/odometry.h: the pose after the
+// wheels roll ds_left and ds_right along an arc (a straight line when they are equal).
+base::Pose2 ArcStep(const base::Pose2& pose, double ds_left, double ds_right, double separation) {
+  const double ds = 0.5 * (ds_left + ds_right);
+  const double dtheta = (ds_right - ds_left) / separation;
+  if (std::abs(dtheta) < 1e-12) {
+    return {pose.x_m + ds * std::cos(pose.yaw_rad), pose.y_m + ds * std::sin(pose.yaw_rad),
+            pose.yaw_rad};
+  }
+  const double radius = ds / dtheta;
+  return {pose.x_m + radius * (std::sin(pose.yaw_rad + dtheta) - std::sin(pose.yaw_rad)),
+          pose.y_m - radius * (std::cos(pose.yaw_rad + dtheta) - std::cos(pose.yaw_rad)),
+          base::WrapAngle(pose.yaw_rad + dtheta)};
+}
+
+// Ticks from 'from' to 'to' of an int32 counter that may have wrapped around once.
+std::int64_t TickDelta(std::int32_t from, std::int32_t to) {
+  return static_cast<std::int32_t>(static_cast<std::uint32_t>(to) -
+                                   static_cast<std::uint32_t>(from));
+}
+
 using base::Pose2;
 
 WorldSpec HallWithMu(double mu) {
-  WorldSpec world = LoadWorldSpec(tools::ResolveWorld("calibration_hall"));
+  WorldSpec world = LoadWorldSpec(odolab::testing::ShippedWorld("calibration_hall"));
   world.floor_mu = mu;
   world.surfaces.clear();
   return world;
 }
 
-RobotSpec WafflePi() { return LoadRobotSpec(tools::ResolveRobot("waffle_pi")); }
+RobotSpec WafflePi() { return LoadRobotSpec(odolab::testing::ShippedRobot("waffle_pi")); }
 
 SimOptions NoLidar(double dt = 0.005) {
   SimOptions options;
@@ -58,17 +78,16 @@ DriveRun Drive(Simulator& sim, double duration_s,
     const StepEvents events = sim.Step(t < duration_s ? command(t) : base::Twist{});
     const double left = sim.wheel_angle_rad(kLeft);
     const double right = sim.wheel_angle_rad(kRight);
-    run.ideal = mapper::IntegrateStep(run.ideal, robot.wheel_radius_left * (left - left0),
-                                      robot.wheel_radius_right * (right - right0),
-                                      robot.wheel_separation, mapper::Integration::kExactArc);
+    run.ideal = ArcStep(run.ideal, robot.wheel_radius_left * (left - left0),
+                        robot.wheel_radius_right * (right - right0), robot.wheel_separation);
     left0 = left;
     right0 = right;
     if (events.truth) run.path.push_back(events.truth->pose);
   }
   run.end = sim.pose();
   const base::EncoderSample last = sim.encoders();
-  run.left_ticks = mapper::TickDelta(first.left_ticks, last.left_ticks);
-  run.right_ticks = mapper::TickDelta(first.right_ticks, last.right_ticks);
+  run.left_ticks = TickDelta(first.left_ticks, last.left_ticks);
+  run.right_ticks = TickDelta(first.right_ticks, last.right_ticks);
   return run;
 }
 
@@ -208,7 +227,8 @@ TEST(SimulatorTest, InPlaceTurnsWithCasterDragOverCount) {
 }
 
 TEST(SimulatorTest, AtRestForAMinuteItDoesNotDrift) {
-  Simulator sim(LoadWorldSpec(tools::ResolveWorld("turtlebot3_world")), WafflePi(), NoLidar(), 1);
+  Simulator sim(LoadWorldSpec(odolab::testing::ShippedWorld("turtlebot3_world")), WafflePi(),
+                NoLidar(), 1);
   const Pose2 start = sim.pose();
   while (sim.time_s() < 60.0) sim.Step({});
   EXPECT_LT(Distance(start, sim.pose()), 1e-6);
@@ -218,8 +238,8 @@ TEST(SimulatorTest, AtRestForAMinuteItDoesNotDrift) {
 
 TEST(SimulatorTest, DrivingIntoAWallNeitherTunnelsNorBreaks) {
   // turtlebot3_world's flat wall face at y = 2.54; drive at it at full speed from y = 1.6.
-  Simulator sim(LoadWorldSpec(tools::ResolveWorld("turtlebot3_world")), WafflePi(), NoLidar(), 1,
-                Pose2{0.55, 1.6, M_PI / 2});
+  Simulator sim(LoadWorldSpec(odolab::testing::ShippedWorld("turtlebot3_world")), WafflePi(),
+                NoLidar(), 1, Pose2{0.55, 1.6, M_PI / 2});
   double max_y = -1e9;
   while (sim.time_s() < 10.0) {
     sim.Step({0.26, 0.0});
@@ -264,13 +284,13 @@ TEST(SimulatorTest, EncoderCountersWrapAroundLikeInt32) {
   while (sim.time_s() < 3.0) {
     const StepEvents events = sim.Step({0.2, -0.5});
     if (events.encoder) {
-      left += mapper::TickDelta(first.left_ticks, events.encoder->left_ticks);
-      right += mapper::TickDelta(first.right_ticks, events.encoder->right_ticks);
+      left += TickDelta(first.left_ticks, events.encoder->left_ticks);
+      right += TickDelta(first.right_ticks, events.encoder->right_ticks);
       first = *events.encoder;
     }
   }
-  left += mapper::TickDelta(first.left_ticks, sim.encoders().left_ticks);
-  right += mapper::TickDelta(first.right_ticks, sim.encoders().right_ticks);
+  left += TickDelta(first.left_ticks, sim.encoders().left_ticks);
+  right += TickDelta(first.right_ticks, sim.encoders().right_ticks);
   EXPECT_LT(sim.encoders().left_ticks, 0) << "the left counter wrapped past INT32_MAX";
   const double turned = 4096.0 / (2.0 * M_PI);
   EXPECT_NEAR(left, sim.wheel_angle_rad(kLeft) * turned, 1.5);
@@ -294,7 +314,7 @@ TEST(SimulatorTest, EncodersAndTruthAreSampledAt30Hz) {
 
 // The chassis is a Box2D body, but the LiDAR never sees it: in an empty world nothing returns.
 TEST(SimulatorTest, TheLidarIgnoresTheRobotsOwnBody) {
-  Simulator sim(LoadWorldSpec(tools::ResolveWorld("empty")), WafflePi(), SimOptions{}, 1);
+  Simulator sim(LoadWorldSpec(odolab::testing::ShippedWorld("empty")), WafflePi(), SimOptions{}, 1);
   int scans = 0;
   while (scans < 3) {
     const StepEvents events = sim.Step({0.1, 0.5});

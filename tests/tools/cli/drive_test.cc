@@ -1,0 +1,156 @@
+// Tests for tools/cli/drive.h and tools/lab/drive_script.h: `odolab drive` end to end, determinism.
+#include "tools/cli/drive.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "mapper/base/input_error.h"
+#include "tests/temp_files.h"
+#include "tools/lab/drive_script.h"
+
+namespace odolab::tools {
+namespace {
+
+using odolab::testing::ReadAll;
+
+// 64-bit FNV-1a of the bytes.
+std::uint64_t Hash(const std::string& bytes, std::uint64_t hash = 0xcbf29ce484222325ULL) {
+  for (const char c : bytes) hash = (hash ^ static_cast<unsigned char>(c)) * 0x100000001b3ULL;
+  return hash;
+}
+
+// From the Lab III spawn in turtlebot3_world: every kind of step, among the pillars.
+constexpr char kScript[] = R"(steps:
+  - {twist: [0.0, 0.5], duration_s: 1}
+  - {rotate_turns: 0.17, yaw_rate_rps: 1.0}
+  - {straight_m: 0.2, speed_mps: 0.2, stop_by: truth}
+  - {waypoints: [[0.55, 0.55], [-0.55, 0.55]], speed_mps: 0.2, steer_by: odometry}
+  - {wait_s: 0.5}
+)";
+
+DriveOptions Options(const std::filesystem::path& dir, const std::string& out) {
+  DriveOptions options;
+  options.world = "turtlebot3_world";
+  options.script = odolab::testing::WriteFile(dir / "script.yaml", kScript);
+  options.out_dir = (dir / out).string();
+  options.seed = 3;
+  return options;
+}
+
+TEST(DriveTest, WritesTheDocumentedFiles) {
+  const auto dir = odolab::testing::FreshDir();
+  std::ostringstream log;
+  RunDrive(Options(dir, "out"), log);
+  const auto out = dir / "out";
+  const std::string encoders = ReadAll(out / "encoders.csv");
+  const std::string truth = ReadAll(out / "truth.csv");
+  EXPECT_EQ(encoders.rfind("t,left_ticks,right_ticks\n", 0), 0u);
+  EXPECT_EQ(truth.rfind("t,x,y,yaw\n", 0), 0u);
+  EXPECT_EQ(ReadAll(out / "odometry.csv").rfind("t,x,y,yaw\n", 0), 0u);
+  // One row per 30 Hz sample in both.
+  EXPECT_EQ(std::count(encoders.begin(), encoders.end(), '\n'),
+            std::count(truth.begin(), truth.end(), '\n'));
+  const nlohmann::json summary = nlohmann::json::parse(ReadAll(out / "summary.json"));
+  EXPECT_TRUE(summary["completed"].get<bool>());
+  std::ifstream scans(out / "scans.jsonl");
+  std::string line;
+  int count = 0;
+  while (std::getline(scans, line)) {
+    const nlohmann::json scan = nlohmann::json::parse(line);
+    EXPECT_EQ(scan["ranges"].size(), 360u);
+    EXPECT_EQ(scan["true_base_pose"].size(), 3u);
+    ++count;
+  }
+  EXPECT_EQ(count, summary["scans"].get<int>());
+  // 5 Hz: one scan per 0.2 s of the run.
+  EXPECT_NEAR(count, summary["duration_s"].get<double>() * 5.0, 1.0);
+  for (const auto& entry : std::filesystem::directory_iterator(out)) {
+    EXPECT_EQ(entry.path().string().find(".tmp"), std::string::npos);
+  }
+}
+
+// Same seed, same build: identical bytes. The hash is pinned so that any change to the physics,
+// the sensors or the output format shows up here and is made on purpose.
+TEST(DriveTest, RunsAreDeterministicAndThePinnedHashHolds) {
+  const auto dir = odolab::testing::FreshDir();
+  std::ostringstream log;
+  RunDrive(Options(dir, "a"), log);
+  RunDrive(Options(dir, "b"), log);
+  std::uint64_t hash_a = 0xcbf29ce484222325ULL;
+  std::uint64_t hash_b = 0xcbf29ce484222325ULL;
+  for (const char* name : {"encoders.csv", "truth.csv", "odometry.csv", "scans.jsonl"}) {
+    const std::string a = ReadAll(dir / "a" / name);
+    EXPECT_TRUE(a == ReadAll(dir / "b" / name)) << name;
+    hash_a = Hash(a, hash_a);
+    hash_b = Hash(ReadAll(dir / "b" / name), hash_b);
+  }
+  EXPECT_EQ(hash_a, hash_b);
+  constexpr std::uint64_t kPinned = 0x5d69542f85e946b6ULL;
+  EXPECT_EQ(hash_a, kPinned) << "actual 0x" << std::hex << hash_a;
+  // Another seed changes the LiDAR noise.
+  DriveOptions other = Options(dir, "c");
+  other.seed = 4;
+  RunDrive(other, log);
+  EXPECT_TRUE(ReadAll(dir / "a" / "scans.jsonl") != ReadAll(dir / "c" / "scans.jsonl"));
+}
+
+TEST(DriveTest, BadScriptsNameTheLineAndKey) {
+  const auto dir = odolab::testing::FreshDir();
+  const struct {
+    std::string text;
+    int line;
+    std::string key;
+  } cases[] = {
+      {"steps:\n  - {straight_m: 1.0, sped_mps: 0.2}\n", 2, "steps[0].sped_mps"},
+      {"steps:\n  - {twist: [0.2], duration_s: 1}\n", 2, "steps[0].twist"},
+      {"steps:\n  - {twist: [0.2, 0], duration_s: -1}\n", 2, "steps[0].duration_s"},
+      {"steps:\n  - {rotate_turns: 1, stop_by: magic}\n", 2, "steps[0].stop_by"},
+      {"steps:\n  - {straight_m: 1, rotate_turns: 1}\n", 2, "steps[0]"},
+      {"steps:\n  - {fly: 3}\n", 2, "steps[0]"},
+      {"steps: []\n", 1, "steps"},
+      {"stpes: []\n", 1, "stpes"},
+  };
+  for (const auto& c : cases) {
+    const std::string path = odolab::testing::WriteFile(dir / "bad.yaml", c.text);
+    try {
+      LoadDriveScript(path);
+      ADD_FAILURE() << c.text;
+    } catch (const base::InputError& e) {
+      EXPECT_EQ(e.line(), c.line) << e.what();
+      EXPECT_EQ(e.key(), c.key) << e.what();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace odolab::tools
+
+namespace odolab::tools {
+namespace {
+
+// The integration is a run option: the same ticks (a script that does not steer by odometry
+// moves the robot identically), another odometry.csv: on an arc Euler's heading lags.
+TEST(DriveTest, TheIntegrationIsARunOption) {
+  const auto dir = odolab::testing::FreshDir();
+  std::ostringstream log;
+  const std::string arc_script = odolab::testing::WriteFile(
+      dir / "arc.yaml", "steps:\n  - {twist: [0.2, 0.8], duration_s: 2}\n  - {wait_s: 0.5}\n");
+  DriveOptions euler = Options(dir, "euler");
+  euler.script = arc_script;
+  euler.integration = mapper::Integration::kEuler;
+  RunDrive(euler, log);
+  DriveOptions arc = euler;
+  arc.out_dir = (dir / "arc").string();
+  arc.integration = mapper::Integration::kExactArc;
+  RunDrive(arc, log);
+  EXPECT_EQ(ReadAll(dir / "euler" / "encoders.csv"), ReadAll(dir / "arc" / "encoders.csv"));
+  EXPECT_NE(ReadAll(dir / "euler" / "odometry.csv"), ReadAll(dir / "arc" / "odometry.csv"));
+  EXPECT_EQ(mapper::ParseIntegration("exact_arc"), mapper::Integration::kExactArc);
+  EXPECT_EQ(mapper::ParseIntegration("rk4"), std::nullopt);
+}
+
+}  // namespace
+}  // namespace odolab::tools

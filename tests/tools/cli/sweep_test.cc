@@ -1,0 +1,98 @@
+// Tests for tools/cli/sweep.h: grids, predictions, and sharding that changes nothing.
+#include "tools/cli/sweep.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "mapper/base/input_error.h"
+#include "tests/temp_files.h"
+
+namespace odolab::tools {
+namespace {
+
+using odolab::testing::ReadAll;
+
+SweepOptions Options(const std::filesystem::path& out) {
+  SweepOptions options;
+  options.experiment = "radius";
+  options.axes = {ParseSweepAxis("robot.wheel_radius_left=0.0325,0.033"),
+                  ParseSweepAxis("floor.mu=0.8,0.3")};
+  options.trials = 3;
+  options.seed = 5;
+  options.jobs = 2;
+  options.out_dir = out.string();
+  return options;
+}
+
+TEST(SweepTest, ShardsMergeIntoExactlyTheUnshardedResult) {
+  const auto dir = odolab::testing::FreshDir();
+  std::ostringstream log;
+  RunSweep(Options(dir / "whole"), log);
+  std::vector<std::string> parts;
+  for (int k = 0; k < 3; ++k) {
+    SweepOptions shard = Options(dir / ("part" + std::to_string(k)));
+    shard.shard = k;
+    shard.shards = 3;
+    shard.jobs = 1;
+    RunSweep(shard, log);
+    EXPECT_FALSE(std::filesystem::exists(dir / ("part" + std::to_string(k)) / "sweep.csv"));
+    parts.push_back(shard.out_dir);
+  }
+  MergeSweep({parts[2], parts[0], parts[1]}, (dir / "merged").string(), log);
+  for (const char* name : {"trials.csv", "sweep.csv", "sweep.md"}) {
+    EXPECT_TRUE(ReadAll(dir / "whole" / name) == ReadAll(dir / "merged" / name)) << name;
+  }
+  EXPECT_TRUE(std::filesystem::exists(dir / "merged" / "sweep.png"));
+  // A missing shard is an error, not a smaller result.
+  EXPECT_THROW(MergeSweep({parts[0], parts[1]}, (dir / "bad").string(), log), base::InputError);
+}
+
+TEST(SweepTest, SummaryHasTheBiasAndThePrediction) {
+  const auto dir = odolab::testing::FreshDir();
+  std::ostringstream log;
+  RunSweep(Options(dir), log);
+  std::ifstream csv(dir / "sweep.csv");
+  std::string header, line;
+  std::getline(csv, header);
+  EXPECT_EQ(header,
+            "point,robot.wheel_radius_left,floor.mu,trials,mean,std,ci95_lo,ci95_hi,truth,bias,"
+            "relative_bias,predicted_bias,quantization_bound");
+  int rows = 0;
+  while (std::getline(csv, line)) {
+    std::vector<std::string> f;
+    std::stringstream split(line);
+    for (std::string field; std::getline(split, field, ',');) f.push_back(field);
+    ASSERT_EQ(f.size(), 13u);
+    const double bias = std::stod(f[9]);
+    const double predicted = std::stod(f[11]);
+    if (f[1] == "0.0325") {
+      EXPECT_LT(predicted, -1e-4);  // unequal wheels: the arc's chord makes r low
+      if (f[2] == "0.8") {
+        EXPECT_NEAR(bias, predicted, 0.2 * std::abs(predicted));
+      }
+    } else {
+      EXPECT_EQ(predicted, 0.0);  // equal wheels, no slip: no bias predicted
+    }
+    EXPECT_LT(bias, 0.0);  // and every bias here is low: slip and arcs both shorten x per phi
+    EXPECT_GT(std::stod(f[12]), 0.0);
+    ++rows;
+  }
+  EXPECT_EQ(rows, 4);
+}
+
+TEST(SweepTest, BadAxesAreRejected) {
+  EXPECT_THROW(ParseSweepAxis("floor.mu"), base::InputError);
+  EXPECT_THROW(ParseSweepAxis("floor.mu=0.1,,0.2"), base::InputError);
+  EXPECT_THROW(ParseSweepAxis("gravity=1,2"), base::InputError);
+  const auto dir = odolab::testing::FreshDir();
+  SweepOptions options = Options(dir);
+  options.axes = {ParseSweepAxis("floor.mu=0.8,-1")};
+  std::ostringstream log;
+  EXPECT_THROW(RunSweep(options, log), base::InputError);  // checked before any trial runs
+  EXPECT_FALSE(std::filesystem::exists(dir / "trials.csv"));
+}
+
+}  // namespace
+}  // namespace odolab::tools

@@ -1,0 +1,175 @@
+#include "tools/cli/demo.h"
+
+#include <cmath>
+#include <filesystem>
+#include <opencv2/core.hpp>
+#include <sstream>
+
+#include "mapper/base/map_io.h"
+#include "sim/lidar.h"
+#include "sim/rng.h"
+#include "tools/cli/atomic_file.h"
+#include "tools/cli/calibrate.h"
+#include "tools/cli/metrics_json.h"
+#include "tools/cli/scan_json.h"
+#include "tools/lab/mapping_run.h"
+#include "tools/lab/resolve.h"
+#include "tools/lab/scene.h"
+#include "tools/render/top_down.h"
+
+namespace odolab::tools {
+namespace {
+
+void WriteMapPicture(const std::filesystem::path& path, const base::OccupancyValues& map) {
+  std::vector<std::uint8_t> pixels = base::MapPicture(map);
+  WriteImageAtomically(path.string(), cv::Mat(map.height, map.width, CV_8UC1, pixels.data()));
+}
+
+std::string Percent(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%+.3f %%", 100 * v);
+  return text;
+}
+
+std::string Fixed(double v, int digits) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.*f", digits, v);
+  return text;
+}
+
+}  // namespace
+
+void RunDemo(const DemoOptions& options, std::ostream& log) {
+  const Scene scene = LoadScene(options.world, options.robot);
+  std::filesystem::create_directories(options.out_dir);
+  const std::filesystem::path out(options.out_dir);
+
+  // The world with the robot at its spawn.
+  const RobotOverlay robot{scene.world.spawn, &scene.robot};
+  WriteImageAtomically((out / "world.png").string(),
+                       RenderTopDown(scene.world, scene.geometry, robot, nullptr, {}));
+  log << "wrote " << (out / "world.png").string() << "\n";
+
+  // One LiDAR scan from the spawn.
+  const sim::Lidar lidar(scene.robot.lidar, *scene.caster);
+  sim::Rng rng(options.seed, "lidar");
+  const base::LaserScan scan = lidar.Scan(scene.world.spawn, 0.0, rng);
+  const base::Pose2 sensor = lidar.SensorPose(scene.world.spawn);
+  WriteImageAtomically((out / "scan.png").string(),
+                       RenderTopDown(scene.world, scene.geometry, robot, &scan, sensor));
+  WriteFileAtomically((out / "scan.json").string(), ScanToJson(scan, sensor).dump(1) + "\n");
+  log << "wrote " << (out / "scan.png").string() << " and scan.json\n";
+
+  int hits = 0;
+  double nearest = INFINITY;
+  for (const float range : scan.ranges_m) {
+    if (base::IsReturn(range, scan)) {
+      ++hits;
+      nearest = std::min(nearest, static_cast<double>(range));
+    }
+  }
+
+  // The calibration experiments, a few trials each, on the calibration hall.
+  std::ostringstream ignore;
+  CalibrateOptions radius;
+  radius.experiment = "radius";
+  radius.trials = 5;
+  radius.seed = options.seed;
+  radius.json = true;
+  radius.cancel = options.cancel;
+  const nlohmann::json radius_json = RunCalibrate(radius, ignore, log);
+  CalibrateOptions separation = radius;
+  separation.experiment = "separation";
+  const nlohmann::json separation_json = RunCalibrate(separation, ignore, log);
+  CalibrateOptions ice = radius;
+  ice.overrides = {ParseOverride("floor.mu=0.05")};
+  ice.radius.acceleration_mps2 = 1.0;
+  const nlohmann::json ice_json = RunCalibrate(ice, ignore, log);
+  WriteFileAtomically(
+      (out / "calibration.json").string(),
+      nlohmann::json{
+          {"radius", radius_json}, {"separation", separation_json}, {"radius_on_ice", ice_json}}
+              .dump(2) +
+          "\n");
+  log << "wrote " << (out / "calibration.json").string() << "\n";
+
+  // Mapping: the lanes of turtlebot3_world, scans at the odometry and at the true poses.
+  MappingRunOptions mapping;
+  mapping.world = options.world;
+  mapping.robot = options.robot;
+  mapping.script = (std::filesystem::path(WorldsDir()) / "scripts" / "lab_loop.yaml").string();
+  mapping.seed = options.seed;
+  mapping.cancel = options.cancel;
+  const MappingRunResult tile = RunMapping(mapping);
+  MappingRunOptions slippery_options = mapping;
+  slippery_options.overrides = {ParseOverride("floor.mu=0.1")};
+  const MappingRunResult slippery = RunMapping(slippery_options);
+  WriteMapPicture(out / "truth.png", tile.truth);
+  WriteMapPicture(out / "map_truth_poses.png", tile.map_truth);
+  WriteMapPicture(out / "map_odometry.png", tile.map_odometry);
+  WriteMapPicture(out / "map_odometry_slippery.png", slippery.map_odometry);
+  WriteFileAtomically((out / "maps.json").string(),
+                      nlohmann::json{{"tile",
+                                      {{"truth_poses", MetricsJson(tile.metrics_truth)},
+                                       {"odometry_poses", MetricsJson(tile.metrics_odometry)},
+                                       {"trajectory", TrajectoryJson(tile.trajectory)}}},
+                                     {"slippery_mu_0.1",
+                                      {{"odometry_poses", MetricsJson(slippery.metrics_odometry)},
+                                       {"trajectory", TrajectoryJson(slippery.trajectory)}}}}
+                              .dump(2) +
+                          "\n");
+  log << "wrote the maps and " << (out / "maps.json").string() << "\n";
+
+  const auto r = [&](const nlohmann::json& j, const char* key) { return j[key].get<double>(); };
+  std::ostringstream summary;
+  summary
+      << "# odolab demo\n\n"
+      << "The ROB521 Lab III on the simulated Waffle Pi (seed " << options.seed << ").\n\n"
+      << "## 1. Calibration (calibration_hall, 5 trials each)\n\n"
+      << "| experiment | estimate | truth | bias | error source it shows |\n|---|---|---|---|---|\n"
+      << "| radius, 10 m on tile | "
+      << Fixed(1000 * radius_json["estimate"]["mean_m"].get<double>(), 4) << " mm | 33 mm | "
+      << Percent(r(radius_json, "relative_bias"))
+      << " | tyre creep against caster drag: encoders over-count, r low |\n"
+      << "| radius, 10 m on ice (mu 0.05), 1 m/s^2 | "
+      << Fixed(1000 * ice_json["estimate"]["mean_m"].get<double>(), 4) << " mm | 33 mm | "
+      << Percent(r(ice_json, "relative_bias")) << " | wheel slip: r low |\n"
+      << "| separation, 10 turns, laser pointer | "
+      << Fixed(1000 * separation_json["estimate"]["mean_m"].get<double>(), 3) << " mm (half-track "
+      << Fixed(1000 * separation_json["half_track_estimate_m"].get<double>(), 3)
+      << " mm) | 287 mm | " << Percent(r(separation_json, "relative_bias"))
+      << " | caster scrub in turns: the wheels turn more than the chassis, b high |\n\n"
+      << "Expected ticks per wheel: " << Fixed(r(radius_json, "expected_ticks_per_wheel"), 0)
+      << " for the 10 m run, " << Fixed(r(separation_json, "expected_ticks_per_wheel"), 0)
+      << " for the 10 turns.\n\n"
+      << "## 2. Mapping (turtlebot3_world lanes, " << tile.scans
+      << " scans, default preset, 5 cm)\n\n"
+      << "| scans placed at | floor | occupied F1 (1 cell) | chamfer | odometry ATE | final error "
+         "|\n"
+      << "|---|---|---|---|---|---|\n"
+      << "| true poses | tile, mu 0.8 | " << Fixed(tile.metrics_truth.occupied_tol1.f1, 3) << " | "
+      << Fixed(100 * tile.metrics_truth.chamfer_m, 1) << " cm | - | - |\n"
+      << "| odometry poses | tile, mu 0.8 | " << Fixed(tile.metrics_odometry.occupied_tol1.f1, 3)
+      << " | " << Fixed(100 * tile.metrics_odometry.chamfer_m, 1) << " cm | "
+      << Fixed(100 * tile.trajectory.ate_rmse_m, 1) << " cm | "
+      << Fixed(100 * tile.trajectory.final_position_error_m, 1) << " cm |\n"
+      << "| odometry poses | slippery, mu 0.1 | "
+      << Fixed(slippery.metrics_odometry.occupied_tol1.f1, 3) << " | "
+      << Fixed(100 * slippery.metrics_odometry.chamfer_m, 1) << " cm | "
+      << Fixed(100 * slippery.trajectory.ate_rmse_m, 1) << " cm | "
+      << Fixed(100 * slippery.trajectory.final_position_error_m, 1) << " cm |\n\n"
+      << "Odometry drift (wheel slip, caster scrub) moves the walls of the odometry map; on the "
+         "slippery floor the drift and the damage grow.\n\n"
+      << "| truth | true poses | odometry | odometry, mu 0.1 |\n|---|---|---|---|\n"
+      << "| ![](truth.png) | ![](map_truth_poses.png) | ![](map_odometry.png) | "
+         "![](map_odometry_slippery.png) |\n\n"
+      << "## 3. The world and one scan\n\n"
+      << "World `" << scene.world.name << "`, robot `" << scene.robot.name << "` at spawn ("
+      << scene.world.spawn.x_m << ", " << scene.world.spawn.y_m << ", " << scene.world.spawn.yaw_rad
+      << "): " << hits << " of " << scan.ranges_m.size() << " beams returned, the nearest at "
+      << nearest << " m.\n\n![world](world.png) ![scan](scan.png)\n";
+  WriteFileAtomically((out / "summary.md").string(), summary.str());
+  log << "wrote " << (out / "summary.md").string() << "\n";
+}
+
+}  // namespace odolab::tools

@@ -1,0 +1,105 @@
+#include "tools/cli/drive.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "mapper/odometry.h"
+#include "sim/simulator.h"
+#include "tools/cli/atomic_file.h"
+#include "tools/cli/scan_json.h"
+#include "tools/lab/drive_script.h"
+#include "tools/lab/resolve.h"
+#include "tools/lab/run_loop.h"
+
+namespace odolab::tools {
+namespace {
+
+void WritePoseRow(std::ostream& out, double t, const base::Pose2& pose) {
+  char row[128];
+  std::snprintf(row, sizeof row, "%.6f,%.9f,%.9f,%.9f\n", t, pose.x_m, pose.y_m, pose.yaw_rad);
+  out << row;
+}
+
+nlohmann::json PoseJson(const base::Pose2& pose) { return {pose.x_m, pose.y_m, pose.yaw_rad}; }
+
+}  // namespace
+
+void RunDrive(const DriveOptions& options, std::ostream& log) {
+  const RunSetup setup =
+      LoadRunSetup(options.world, options.robot, options.overrides, options.seed);
+  if (options.script.empty()) throw base::InputError("--script", 0, "", "a script is required");
+  std::unique_ptr<Controller> controller = LoadDriveScript(options.script);
+
+  sim::SimOptions sim_options;
+  sim_options.dt_s = options.dt_s;
+  sim::Simulator sim(setup.world, setup.robot, sim_options, setup.seed);
+  mapper::Odometry odometry(NominalOdometry(setup.robot, options.integration), sim.pose());
+
+  std::filesystem::create_directories(options.out_dir);
+  const std::filesystem::path out(options.out_dir);
+  AtomicFile encoders((out / "encoders.csv").string());
+  AtomicFile truth((out / "truth.csv").string());
+  AtomicFile odometry_file((out / "odometry.csv").string());
+  AtomicFile scans((out / "scans.jsonl").string());
+  encoders.stream() << "t,left_ticks,right_ticks\n";
+  truth.stream() << "t,x,y,yaw\n";
+  odometry_file.stream() << "t,x,y,yaw\n";
+  std::int64_t scan_count = 0;
+
+  RunSinks sinks;
+  sinks.encoder = [&](const base::EncoderSample& sample) {
+    char row[96];
+    std::snprintf(row, sizeof row, "%.6f,%d,%d\n", sample.stamp_s, sample.left_ticks,
+                  sample.right_ticks);
+    encoders.stream() << row;
+  };
+  sinks.truth = [&](const sim::TruthSample& sample) {
+    WritePoseRow(truth.stream(), sample.stamp_s, sample.pose);
+  };
+  sinks.odometry = [&](double t, const base::Pose2& pose) {
+    WritePoseRow(odometry_file.stream(), t, pose);
+  };
+  const sim::Lidar& lidar_model = sim.lidar();
+  sinks.scan = [&](const base::LaserScan& scan, const base::Pose2& start) {
+    nlohmann::json line = ScanToJson(scan, lidar_model.SensorPose(start));
+    line["true_base_pose"] = PoseJson(start);
+    scans.stream() << line.dump() << "\n";
+    ++scan_count;
+  };
+  const RunResult result =
+      RunController(sim, *controller, odometry, sinks, options.max_duration_s, options.cancel);
+
+  nlohmann::json summary = {
+      {"world", setup.world.name},
+      {"robot", setup.robot.name},
+      {"seed", setup.seed},
+      {"dt_s", options.dt_s},
+      {"completed", result.completed},
+      {"duration_s", result.duration_s},
+      {"start_truth", PoseJson(result.start_truth)},
+      {"end_truth", PoseJson(result.end_truth)},
+      {"end_odometry", PoseJson(result.end_odometry)},
+      {"left_ticks", result.left_ticks},
+      {"right_ticks", result.right_ticks},
+      {"scans", scan_count},
+      {"contact_steps", sim.contact_steps()},
+  };
+  encoders.Commit();
+  truth.Commit();
+  odometry_file.Commit();
+  scans.Commit();
+  WriteFileAtomically((out / "summary.json").string(), summary.dump(2) + "\n");
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "drove %.1f s%s: true end (%.3f, %.3f, %.3f), odometry end (%.3f, %.3f, %.3f), "
+                "%lld scans\n",
+                result.duration_s, result.completed ? "" : " (time limit reached)",
+                result.end_truth.x_m, result.end_truth.y_m, result.end_truth.yaw_rad,
+                result.end_odometry.x_m, result.end_odometry.y_m, result.end_odometry.yaw_rad,
+                static_cast<long long>(scan_count));
+  log << line << "wrote " << out.string()
+      << "/{encoders.csv,truth.csv,odometry.csv,scans.jsonl,summary.json}\n";
+}
+
+}  // namespace odolab::tools

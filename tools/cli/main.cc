@@ -1,0 +1,514 @@
+// odolab: the command line. Flags in, library call, files out — no logic here.
+// Exit status: 0 success, 1 failure, 2 bad input (a file, a flag), 130 interrupted (SIGINT).
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <cstdio>
+#include <iostream>
+#include <opencv2/core/utils/logger.hpp>
+#include <optional>
+#include <sstream>
+#include <string>
+
+#include "mapper/base/input_error.h"
+#include "mapper/odometry.h"
+#include "sim/ground_truth_raster.h"
+#include "sim/lidar.h"
+#include "sim/rng.h"
+#include "tools/bench/bench.h"
+#include "tools/cli/atomic_file.h"
+#include "tools/cli/calibrate.h"
+#include "tools/cli/demo.h"
+#include "tools/cli/drive.h"
+#include "tools/cli/interrupt.h"
+#include "tools/cli/map_command.h"
+#include "tools/cli/replay.h"
+#include "tools/cli/scan_json.h"
+#include "tools/cli/sweep.h"
+#include "tools/lab/run_setup.h"
+#include "tools/lab/scene.h"
+#include "tools/render/perspective.h"
+#include "tools/render/raster_image.h"
+#include "tools/render/top_down.h"
+
+namespace {
+
+using odolab::base::InputError;
+using odolab::base::Pose2;
+
+// A seed is a whole number from 0 to 2^64 - 1, never a negative one wrapped round.
+const CLI::Validator kSeedValidator(
+    [](std::string& text) -> std::string {
+      const bool digits =
+          !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
+      const std::string max = "18446744073709551615";
+      const std::string trimmed =
+          text.substr(std::min(text.find_first_not_of('0'), text.size() - 1));
+      const bool fits =
+          trimmed.size() < max.size() || (trimmed.size() == max.size() && trimmed <= max);
+      return digits && fits ? std::string()
+                            : "a seed is a whole number from 0 to " + max + ", got '" + text + "'";
+    },
+    "UINT64");
+
+// The odometry integrations (mapper/odometry.h), as --integration takes them.
+const std::vector<std::string> kIntegrationNames{"euler", "midpoint", "exact_arc"};
+
+constexpr int kExitFailure = 1;
+constexpr int kExitBadInput = 2;
+constexpr int kExitInterrupted = 130;  // 128 + SIGINT, as a shell reports a Ctrl-C
+
+// Parses "X,Y,YAW" (metres, metres, radians) given to 'flag'.
+Pose2 ParsePose(const std::string& text, const std::string& flag) {
+  std::istringstream in(text);
+  double values[3];
+  char comma1 = 0, comma2 = 0;
+  in >> values[0] >> comma1 >> values[1] >> comma2 >> values[2];
+  if (!in || comma1 != ',' || comma2 != ',' || !(in >> std::ws).eof()) {
+    throw InputError(flag, 0, "", "expected X,Y,YAW (metres, metres, radians), got '" + text + "'");
+  }
+  for (const double v : values) {
+    if (!std::isfinite(v))
+      throw InputError(flag, 0, "", "values must be finite, got '" + text + "'");
+  }
+  return {values[0], values[1], odolab::base::WrapAngle(values[2])};
+}
+
+std::vector<odolab::tools::Override> ParseOverrides(const std::vector<std::string>& texts) {
+  std::vector<odolab::tools::Override> overrides;
+  for (const std::string& text : texts) overrides.push_back(odolab::tools::ParseOverride(text));
+  return overrides;
+}
+
+struct ScanFlags {
+  std::string world;
+  std::vector<std::string> set;
+  std::string robot = "waffle_pi";
+  std::string pose;
+  std::uint64_t seed = 1;
+  bool no_noise = false;
+  std::string no_return;
+  bool json = false;
+};
+
+int RunScan(const ScanFlags& flags) {
+  odolab::tools::Scene scene =
+      odolab::tools::LoadScene(flags.world, flags.robot, ParseOverrides(flags.set));
+  const Pose2 pose = ParsePose(flags.pose, "--pose");
+  if (flags.no_noise) scene.robot.lidar.noise = odolab::sim::RangeNoise::kNone;
+  if (flags.no_return == "zero") scene.robot.lidar.no_return = odolab::sim::NoReturn::kZero;
+  const odolab::sim::Lidar lidar(scene.robot.lidar, *scene.caster);
+  odolab::sim::Rng rng(flags.seed, "lidar");
+  const odolab::base::LaserScan scan = lidar.Scan(pose, 0.0, rng);
+  const Pose2 sensor = lidar.SensorPose(pose);
+  if (flags.json) {
+    std::cout << odolab::tools::ScanToJson(scan, sensor).dump() << "\n";
+    return 0;
+  }
+  int hits = 0;
+  for (const float r : scan.ranges_m) hits += odolab::base::IsReturn(r, scan);
+  std::printf("scan of %zu beams from LiDAR pose (%.4f, %.4f, %.4f): %d returns\n",
+              scan.ranges_m.size(), sensor.x_m, sensor.y_m, sensor.yaw_rad, hits);
+  for (std::size_t i = 0; i < scan.ranges_m.size(); i += 30) {
+    std::printf(
+        "  beam %3zu  %7.2f deg  %s\n", i, i * scan.angle_increment_rad * 180.0 / M_PI,
+        std::isfinite(scan.ranges_m[i]) ? std::to_string(scan.ranges_m[i]).c_str() : "no return");
+  }
+  return 0;
+}
+
+struct RenderFlags {
+  std::string world;
+  std::string robot = "waffle_pi";
+  std::string out;
+  std::string pose;
+  bool scan = false;
+  std::uint64_t seed = 1;
+  double pixels_per_m = 100.0;
+  double truth_resolution = 0.0;
+  bool three_d = false;
+};
+
+int RunRender(const RenderFlags& flags) {
+  const odolab::tools::Scene scene = odolab::tools::LoadScene(flags.world, flags.robot);
+  if (flags.truth_resolution > 0.0) {
+    const Pose2& spawn = scene.world.spawn;
+    const double cells = odolab::sim::RasterCellCount(scene.geometry, flags.truth_resolution);
+    if (cells > odolab::sim::kMaxRasterCells) {
+      throw InputError("--truth", 0, "",
+                       std::to_string(static_cast<long long>(cells)) +
+                           " cells over this world; at most 25 M (use coarser cells)");
+    }
+    const odolab::sim::GroundTruthRaster raster =
+        odolab::sim::RasterizeWorld(scene.geometry, flags.truth_resolution, {spawn.x_m, spawn.y_m});
+    odolab::tools::WriteImageAtomically(flags.out, odolab::tools::RasterImage(raster));
+    std::cerr << "wrote " << flags.out << " (" << raster.width << " x " << raster.height
+              << " cells of " << flags.truth_resolution << " m)\n";
+    return 0;
+  }
+  const Pose2 pose = flags.pose.empty() ? scene.world.spawn : ParsePose(flags.pose, "--pose");
+  odolab::tools::TopDownOptions options;
+  options.pixels_per_m = flags.pixels_per_m;
+  std::optional<odolab::base::LaserScan> scan;
+  const odolab::sim::Lidar lidar(scene.robot.lidar, *scene.caster);
+  if (flags.scan) {
+    odolab::sim::Rng rng(flags.seed, "lidar");
+    scan = lidar.Scan(pose, 0.0, rng);
+  }
+  if (flags.three_d) {
+    const cv::Mat image = odolab::tools::RenderOverview(
+        scene.geometry, odolab::tools::RobotOverlay{pose, &scene.robot}, scan ? &*scan : nullptr,
+        lidar.SensorPose(pose));
+    odolab::tools::WriteImageAtomically(flags.out, image);
+    std::cerr << "wrote " << flags.out << " (" << image.cols << " x " << image.rows
+              << " px, OSMesa)\n";
+    return 0;
+  }
+  const cv::Mat image = odolab::tools::RenderTopDown(
+      scene.world, scene.geometry, odolab::tools::RobotOverlay{pose, &scene.robot},
+      scan ? &*scan : nullptr, lidar.SensorPose(pose), options);
+  odolab::tools::WriteImageAtomically(flags.out, image);
+  std::cerr << "wrote " << flags.out << " (" << image.cols << " x " << image.rows << " px)\n";
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  odolab::tools::InstallInterruptHandler();
+  // One message per bad input: ours (naming the file, line and key), not OpenCV's own as well.
+  cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
+  CLI::App app{"odolab: a TurtleBot3 simulator with a LiDAR mapper and a calibration harness"};
+  app.require_subcommand(1);
+
+  odolab::tools::DemoOptions demo;
+  CLI::App* demo_cmd = app.add_subcommand("demo", "the lab end to end on the shipped defaults");
+  demo_cmd->add_option("--out", demo.out_dir, "output folder")->capture_default_str();
+  demo_cmd->add_option("--seed", demo.seed, "run seed")
+      ->check(kSeedValidator)
+      ->capture_default_str();
+
+  ScanFlags scan;
+  CLI::App* scan_cmd = app.add_subcommand("scan", "one LiDAR scan from a base_link pose");
+  scan_cmd->add_option("--world", scan.world, "world name or .yaml path")->required();
+  scan_cmd->add_option("--pose", scan.pose, "base_link pose X,Y,YAW (m, m, rad)")->required();
+  scan_cmd->add_option("--robot", scan.robot, "robot preset name or path")->capture_default_str();
+  scan_cmd->add_option("--seed", scan.seed, "noise seed")
+      ->check(kSeedValidator)
+      ->capture_default_str();
+  scan_cmd->add_flag("--no-noise", scan.no_noise, "exact ranges");
+  scan_cmd->add_option("--no-return", scan.no_return, "no-return value: inf (default) or zero")
+      ->check(CLI::IsMember({"inf", "zero"}));
+  scan_cmd->add_flag("--json", scan.json, "print the scan as one JSON object");
+  scan_cmd->add_option("--set", scan.set, "override KEY=VALUE (e.g. lidar.noise=datasheet)");
+
+  odolab::tools::DriveOptions drive;
+  std::vector<std::string> drive_set;
+  CLI::App* drive_cmd =
+      app.add_subcommand("drive", "run a drive script; record encoders, truth, scans");
+  drive_cmd->add_option("--world", drive.world, "world name or .yaml path")->required();
+  drive_cmd->add_option("--robot", drive.robot, "robot preset name or path")->capture_default_str();
+  drive_cmd->add_option("--script", drive.script, "drive script (.yaml)")->required();
+  drive_cmd->add_option("--out", drive.out_dir, "output folder")->required();
+  drive_cmd->add_option("--seed", drive.seed, "run seed")
+      ->check(kSeedValidator)
+      ->capture_default_str();
+  drive_cmd->add_option("--set", drive_set, "override KEY=VALUE (e.g. floor.mu=0.1)");
+  drive_cmd->add_option("--dt", drive.dt_s, "physics step, s")
+      ->check(CLI::Range(1e-5, 0.02))
+      ->capture_default_str();
+  drive_cmd->add_option("--max-duration", drive.max_duration_s, "stop after this many simulated s")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  std::string drive_integration = "midpoint";
+  drive_cmd->add_option("--integration", drive_integration, "odometry.csv's integration")
+      ->check(CLI::IsMember(kIntegrationNames))
+      ->capture_default_str();
+
+  odolab::tools::CalibrateOptions calibrate;
+  std::vector<std::string> calibrate_set;
+  std::string stop_by = "odometry";
+  CLI::App* calibrate_cmd = app.add_subcommand("calibrate", "the lab's calibration experiments");
+  calibrate_cmd->add_option("experiment", calibrate.experiment, "radius, separation or umbmark")
+      ->required()
+      ->check(CLI::IsMember({"radius", "separation", "umbmark"}));
+  calibrate_cmd->add_option("--world", calibrate.world, "world name or path")
+      ->capture_default_str();
+  calibrate_cmd->add_option("--robot", calibrate.robot, "robot preset name or path")
+      ->capture_default_str();
+  calibrate_cmd->add_option("--trials", calibrate.trials, "number of trials")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+  calibrate_cmd->add_option("--seed", calibrate.seed, "run seed")
+      ->check(kSeedValidator)
+      ->capture_default_str();
+  calibrate_cmd->add_option("--set", calibrate_set, "override KEY=VALUE (e.g. floor.mu=0.05)");
+  calibrate_cmd->add_option("--jobs", calibrate.jobs, "threads (0: all cores)")
+      ->check(CLI::Range(0, 1024))
+      ->capture_default_str();
+  calibrate_cmd->add_flag("--json", calibrate.json, "print one JSON object");
+  calibrate_cmd->add_option("--distance", calibrate.radius.distance_m, "radius: straight run, m")
+      ->check(CLI::Range(0.1, 100.0))
+      ->capture_default_str();
+  calibrate_cmd->add_option("--speed", calibrate.radius.speed_mps, "radius: cruise speed, m/s")
+      ->check(CLI::Range(0.01, 0.3))
+      ->capture_default_str();
+  calibrate_cmd->add_option("--stop-by", stop_by, "radius: stop the run by odometry, truth or time")
+      ->check(CLI::IsMember({"odometry", "truth", "time"}))
+      ->capture_default_str();
+  calibrate_cmd
+      ->add_option("--tape-noise", calibrate.radius.tape_noise_m,
+                   "radius: tape measure standard deviation, m")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  calibrate_cmd->add_option("--turns", calibrate.separation.turns, "separation: in-place turns")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
+  calibrate_cmd
+      ->add_option("--yaw-rate", calibrate.separation.yaw_rate_radps,
+                   "separation: turn rate, rad/s")
+      ->check(CLI::Range(0.05, 2.0))
+      ->capture_default_str();
+  calibrate_cmd
+      ->add_option("--start-jitter", calibrate.radius.variation.start_jitter_m,
+                   "start position jitter per trial, m")
+      ->check(CLI::Range(0.0, 1.0));
+  calibrate_cmd->add_option("--side", calibrate.umbmark.side_m, "umbmark: square side, m")
+      ->check(CLI::Range(0.5, 10.0))
+      ->capture_default_str();
+  calibrate_cmd
+      ->add_option("--iterations", calibrate.umbmark.iterations,
+                   "umbmark: correct-and-rerun rounds")
+      ->check(CLI::Range(0, 5))
+      ->capture_default_str();
+  calibrate_cmd->add_flag("--radius-from-estimate", calibrate.radius_from_estimate,
+                          "separation: use r from a radius experiment run first");
+  std::string calibrate_integration;
+  calibrate_cmd
+      ->add_option("--integration", calibrate_integration,
+                   "the robot's odometry (default: midpoint; umbmark: exact_arc)")
+      ->check(CLI::IsMember(kIntegrationNames));
+
+  odolab::tools::SweepOptions sweep;
+  std::vector<std::string> sweep_vary, sweep_set;
+  std::string shard = "0/1";
+  CLI::App* sweep_cmd = app.add_subcommand("sweep", "an experiment's bias across a parameter grid");
+  sweep_cmd->add_option("--experiment", sweep.experiment, "radius, separation or umbmark")
+      ->check(CLI::IsMember({"radius", "separation", "umbmark"}));
+  sweep_cmd->add_option("--vary", sweep_vary, "KEY=V1,V2,... (repeatable: a grid)");
+  sweep_cmd->add_option("--trials", sweep.trials, "trials per grid point")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+  sweep_cmd->add_option("--out", sweep.out_dir, "output folder");
+  sweep_cmd->add_option("--world", sweep.world, "world name or path")->capture_default_str();
+  sweep_cmd->add_option("--robot", sweep.robot, "robot preset name or path")->capture_default_str();
+  sweep_cmd->add_option("--seed", sweep.seed, "run seed")
+      ->check(kSeedValidator)
+      ->capture_default_str();
+  sweep_cmd->add_option("--set", sweep_set, "override KEY=VALUE for every grid point");
+  sweep_cmd->add_option("--jobs", sweep.jobs, "threads (0: all cores)")->check(CLI::Range(0, 1024));
+  sweep_cmd->add_option("--shard", shard, "run slice K of N (K/N, 0-based)")->capture_default_str();
+  std::string merge_out;
+  std::vector<std::string> merge_parts;
+  CLI::App* merge_cmd = sweep_cmd->add_subcommand("merge", "join the shards of one sweep");
+  merge_cmd->add_option("--out", merge_out, "output folder")->required();
+  merge_cmd->add_option("parts", merge_parts, "the shards' output folders")->required();
+
+  odolab::tools::MapCommandOptions map_options;
+  std::vector<std::string> map_set;
+  std::uint64_t map_seed = 0;
+  CLI::App* map_cmd =
+      app.add_subcommand("map", "a scenario's mapping run: maps, pictures, metrics");
+  map_cmd->add_option("--scenario", map_options.scenario, "scenario name or .yaml path")
+      ->required();
+  map_cmd->add_option("--out", map_options.out_dir, "output folder")->required();
+  map_cmd->add_option("--set", map_set, "override KEY=VALUE (after the scenario's own)");
+  CLI::Option* map_seed_option =
+      map_cmd->add_option("--seed", map_seed, "run seed (default: the scenario's)")
+          ->check(kSeedValidator);
+  map_cmd->add_option("--pose-source", map_options.pose_source, "odometry, truth or both")
+      ->check(CLI::IsMember({"odometry", "truth", "both"}));
+  map_cmd->add_flag("--video", map_options.video, "also DIR/map.mp4: the odometry map growing");
+  map_cmd->add_flag("--render-3d", map_options.render_3d,
+                    "also DIR/view.png: a 3D view (OSMesa) with the robot and its last scan");
+  bool map_quiet = false;
+  map_cmd->add_flag("--quiet", map_quiet, "no progress or summary on stderr (errors only)");
+  std::string map_integration;
+  map_cmd
+      ->add_option("--integration", map_integration,
+                   "the robot's odometry (default: the scenario's, else midpoint)")
+      ->check(CLI::IsMember(kIntegrationNames));
+
+  odolab::tools::ReplayOptions replay;
+  CLI::App* replay_cmd = app.add_subcommand("replay", "map a real laser log (CARMEN)");
+  replay_cmd->add_option("--log", replay.log, "CARMEN log (FLASER, RLASER, ROBOTLASER1, ODOM)")
+      ->required();
+  replay_cmd->add_option("--out", replay.out_dir, "output folder")->required();
+  replay_cmd->add_option("--resolution", replay.resolution_m, "cell size, m")
+      ->check(CLI::Range(0.005, 1.0))
+      ->capture_default_str();
+  replay_cmd->add_option("--preset", replay.preset, "mapper preset")
+      ->check(CLI::IsMember({"default", "lab"}))
+      ->capture_default_str();
+  replay_cmd
+      ->add_option("--usable-range", replay.usable_range_m,
+                   "readings beyond this count as no-returns, m")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  replay_cmd->add_flag("--clear-no-returns", replay.clear_no_returns,
+                       "let max-range readings clear free space up to the usable range");
+
+  RenderFlags render;
+  CLI::App* render_cmd =
+      app.add_subcommand("render", "a top-down (or --3d perspective) picture of a world");
+  render_cmd->add_option("--world", render.world, "world name or .yaml path")->required();
+  render_cmd->add_option("--out", render.out, "output image (.png)")->required();
+  render_cmd->add_option("--robot", render.robot, "robot preset name or path")
+      ->capture_default_str();
+  render_cmd->add_option("--pose", render.pose, "robot base_link pose X,Y,YAW (default: spawn)");
+  render_cmd->add_flag("--scan", render.scan, "draw one LiDAR scan from the robot");
+  render_cmd->add_flag("--3d", render.three_d,
+                       "a perspective view of the extruded world (OSMesa, off-screen)");
+  render_cmd->add_option("--seed", render.seed, "noise seed for --scan")
+      ->check(kSeedValidator)
+      ->capture_default_str();
+  render_cmd->add_option("--pixels-per-m", render.pixels_per_m, "scale")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  render_cmd
+      ->add_option("--truth", render.truth_resolution,
+                   "write the ground-truth raster at this cell size (m) instead")
+      ->check(CLI::PositiveNumber);
+
+  odolab::tools::BenchOptions bench;
+  bool bench_json = false;
+  bool bench_markdown = false;
+  CLI::App* bench_cmd =
+      app.add_subcommand("bench", "measure the speed claims on this machine (about 30 s)");
+  bench_cmd->add_flag("--json", bench_json, "print the figures as JSON on stdout");
+  bench_cmd->add_flag("--markdown", bench_markdown, "print the README's table on stdout");
+  bench_cmd->add_option("--repetitions", bench.repetitions, "timed runs per figure (median)")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
+  bench_cmd->add_option("--scale", bench.scale, "scale every workload (1: full)")
+      ->check(CLI::Range(0.001, 100.0))
+      ->capture_default_str();
+
+  // An unknown command gets a message naming it (CLI11 would only say one is required).
+  if (argc > 1 && argv[1][0] != '-') {
+    bool known = false;
+    std::string names;
+    for (const CLI::App* command : app.get_subcommands({})) {
+      known = known || command->get_name() == argv[1];
+      names += (names.empty() ? "" : ", ") + command->get_name();
+    }
+    if (!known) {
+      std::cerr << "odolab: error: unknown command '" << argv[1] << "' (commands: " << names
+                << ")\n";
+      return kExitBadInput;
+    }
+  }
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "odolab: error: " << e.what() << "\n";
+    std::cerr << "Run with --help for usage.\n";
+    return kExitBadInput;
+  }
+
+  try {
+    if (*demo_cmd) {
+      demo.cancel = odolab::tools::ProcessCancelToken();
+      odolab::tools::RunDemo(demo, std::cerr);
+      return 0;
+    }
+    if (*scan_cmd) return RunScan(scan);
+    if (*drive_cmd) {
+      drive.overrides = ParseOverrides(drive_set);
+      drive.integration = *odolab::mapper::ParseIntegration(drive_integration);
+      drive.cancel = odolab::tools::ProcessCancelToken();
+      odolab::tools::RunDrive(drive, std::cerr);
+      return 0;
+    }
+    if (*render_cmd) return RunRender(render);
+    if (*bench_cmd) {
+      const odolab::tools::BenchResult result = odolab::tools::RunBench(bench, std::cerr);
+      if (bench_json) std::cout << odolab::tools::BenchToJson(result).dump(2) << "\n";
+      if (bench_markdown || !bench_json) std::cout << odolab::tools::BenchToMarkdown(result);
+      return 0;
+    }
+    if (*calibrate_cmd) {
+      calibrate.overrides = ParseOverrides(calibrate_set);
+      calibrate.radius.stop_by = stop_by == "truth"  ? odolab::tools::StopBy::kTruth
+                                 : stop_by == "time" ? odolab::tools::StopBy::kTime
+                                                     : odolab::tools::StopBy::kOdometry;
+      calibrate.separation.variation = calibrate.radius.variation;
+      if (!calibrate_integration.empty()) {
+        const auto integration = *odolab::mapper::ParseIntegration(calibrate_integration);
+        calibrate.radius.integration = integration;
+        calibrate.separation.integration = integration;
+        calibrate.umbmark.integration = integration;
+      }
+      calibrate.cancel = odolab::tools::ProcessCancelToken();
+      odolab::tools::RunCalibrate(calibrate, std::cout, std::cerr);
+      return 0;
+    }
+    if (*map_cmd) {
+      map_options.overrides = ParseOverrides(map_set);
+      if (map_seed_option->count() > 0) map_options.seed = map_seed;
+      map_options.progress = !map_quiet && ::isatty(2) != 0;
+      if (!map_integration.empty()) {
+        map_options.integration = *odolab::mapper::ParseIntegration(map_integration);
+      }
+      std::ostringstream discarded;
+      map_options.cancel = odolab::tools::ProcessCancelToken();
+      odolab::tools::RunMapCommand(map_options, map_quiet ? discarded : std::cerr);
+      return 0;
+    }
+    if (*merge_cmd) {
+      odolab::tools::MergeSweep(merge_parts, merge_out, std::cerr);
+      return 0;
+    }
+    if (*sweep_cmd) {
+      if (sweep.experiment.empty()) throw InputError("--experiment", 0, "", "is required");
+      if (sweep.out_dir.empty()) throw InputError("--out", 0, "", "is required");
+      for (const std::string& v : sweep_vary)
+        sweep.axes.push_back(odolab::tools::ParseSweepAxis(v));
+      sweep.overrides = ParseOverrides(sweep_set);
+      int k = -1, n = -1;
+      char slash = 0;
+      std::istringstream in(shard);
+      in >> k >> slash >> n;
+      if (!in || slash != '/' || !(in >> std::ws).eof() || n < 1 || k < 0 || k >= n) {
+        throw InputError("--shard", 0, "", "expected K/N with 0 <= K < N, got '" + shard + "'");
+      }
+      sweep.shard = k;
+      sweep.shards = n;
+      sweep.progress = ::isatty(2) != 0;
+      sweep.cancel = odolab::tools::ProcessCancelToken();
+      odolab::tools::RunSweep(sweep, std::cerr);
+      return 0;
+    }
+    if (*replay_cmd) {
+      replay.cancel = odolab::tools::ProcessCancelToken();
+      odolab::tools::RunReplay(replay, std::cerr);
+      return 0;
+    }
+  } catch (const InputError& e) {
+    std::cerr << "odolab: error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const odolab::tools::Cancelled& e) {
+    std::cerr << "odolab: interrupted " << e.what() << "; no partial file is left\n";
+    return kExitInterrupted;
+  } catch (const std::exception& e) {
+    std::cerr << "odolab: failed: " << e.what() << "\n";
+    return kExitFailure;
+  }
+  return kExitFailure;
+}

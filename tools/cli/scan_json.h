@@ -1,0 +1,18 @@
+// A LaserScan as JSON (the output of `odolab scan --json`): see README "odolab scan".
+#ifndef ODOLAB_TOOLS_CLI_SCAN_JSON_H_
+#define ODOLAB_TOOLS_CLI_SCAN_JSON_H_
+
+#include <nlohmann/json.hpp>
+
+#include "mapper/base/messages.h"
+
+namespace odolab::tools {
+
+// Returns {"origin": [x, y, yaw] (the LiDAR's world pose), "stamp", "angle_min",
+// "angle_increment", "range_min", "range_max", "time_increment", "scan_time", "ranges"}, with
+// +inf (no return) as null and ranges rounded to the micrometre.
+nlohmann::json ScanToJson(const base::LaserScan& scan, const base::Pose2& sensor_pose);
+
+}  // namespace odolab::tools
+
+#endif  // ODOLAB_TOOLS_CLI_SCAN_JSON_H_

@@ -1,0 +1,57 @@
+// `odolab sweep`: an experiment's bias across a grid of parameters, with the analytic prediction
+// where one exists; shardable across machines (`--shard K/N`, then `odolab sweep merge`).
+//
+// The unit of work is one trial of one grid point; work item w = point * trials + trial. Shard K
+// of N runs the items with w % N == K; every item draws from its own seed, so the union of the
+// shards' trials.csv is exactly an unsharded run's, and merge computes the same summary.
+#ifndef ODOLAB_TOOLS_CLI_SWEEP_H_
+#define ODOLAB_TOOLS_CLI_SWEEP_H_
+
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "tools/lab/cancel.h"
+#include "tools/lab/run_setup.h"
+
+namespace odolab::tools {
+
+struct SweepAxis {
+  std::string key;                  // an override key, e.g. robot.wheel_radius_left
+  std::vector<std::string> values;  // as written
+};
+
+// Parses "KEY=V1,V2,..." given to --vary. Throws base::InputError naming --vary.
+SweepAxis ParseSweepAxis(const std::string& text);
+
+struct SweepOptions {
+  std::string experiment;  // radius | separation | umbmark
+  std::string world = "calibration_hall";
+  std::string robot = "waffle_pi";
+  std::vector<SweepAxis> axes;
+  std::vector<Override> overrides;  // applied before each grid point's values
+  int trials = 5;
+  std::uint64_t seed = 1;
+  int jobs = 0;
+  int shard = 0;  // K of --shard K/N
+  int shards = 1;
+  std::string out_dir;
+  bool progress = false;  // a progress bar on 'log'
+  const CancelToken* cancel = nullptr;
+};
+
+// Runs this shard's work items; writes DIR/trials.csv and DIR/sweep.json, and, for a whole run
+// (one shard), the summary: DIR/sweep.csv, DIR/sweep.md, DIR/sweep.png. Returns sweep.json.
+nlohmann::json RunSweep(const SweepOptions& options, std::ostream& log);
+
+// Joins the parts written by the shards of one sweep into 'out_dir' (trials.csv, sweep.json and
+// the summary files), as if one run had written them. Throws base::InputError if the parts do
+// not belong together or leave trials out.
+nlohmann::json MergeSweep(const std::vector<std::string>& part_dirs, const std::string& out_dir,
+                          std::ostream& log);
+
+}  // namespace odolab::tools
+
+#endif  // ODOLAB_TOOLS_CLI_SWEEP_H_

@@ -1,0 +1,100 @@
+#include "tools/lab/calibration/umbmark.h"
+
+#include <cmath>
+#include <numbers>
+
+#include "mapper/odometry.h"
+#include "sim/simulator.h"
+#include "tools/lab/calibration/trials.h"
+#include "tools/lab/control/sequence.h"
+#include "tools/lab/run_loop.h"
+
+namespace odolab::tools {
+namespace {
+
+constexpr double kRunLimitS = 1200.0;
+
+struct ReturnError {
+  double x = 0.0, y = 0.0;
+};
+
+// One square: the return error, true minus odometry, in the frame of the start heading.
+ReturnError RunSquare(const sim::WorldSpec& world, const sim::RobotSpec& robot,
+                      const UmbmarkOptions& options, Direction direction, std::uint64_t seed,
+                      const CancelToken* cancel) {
+  sim::SimOptions sim_options;
+  sim_options.dt_s = options.dt_s;
+  sim_options.lidar_enabled = false;
+  sim::Simulator sim(world, robot, sim_options, seed);
+  const base::Pose2 start = sim.pose();
+  mapper::Odometry odometry(NominalOdometry(robot, options.integration), start);
+  const std::unique_ptr<Controller> square = MakeSquarePath(
+      {options.side_m, direction, options.speed_mps, options.yaw_rate_radps, StopBy::kOdometry});
+  const RunResult run = RunController(sim, *square, odometry, {}, kRunLimitS, cancel);
+  // The return error, true minus odometry, in the frame of the start heading.
+  const base::Pose2 heading{run.end_odometry.x_m, run.end_odometry.y_m, start.yaw_rad};
+  const sim::Vec2 error = heading.ToLocal(run.end_truth.translation());
+  return {error.x(), error.y()};
+}
+
+}  // namespace
+
+UmbmarkResult RunUmbmark(const sim::WorldSpec& world, const sim::RobotSpec& robot,
+                         const UmbmarkOptions& options, std::uint64_t seed, int jobs,
+                         const CancelToken* cancel) {
+  UmbmarkResult result;
+  sim::RobotSpec current = robot;
+  const double L = options.side_m;
+  const int n = options.runs_per_direction;
+  for (int round = 0; round <= options.iterations; ++round) {
+    // 2n runs: the first n clockwise, the rest counter-clockwise.
+    const std::vector<ReturnError> errors = RunTrials<ReturnError>(
+        2 * n, jobs,
+        [&](int i) {
+          return RunSquare(world, current, options,
+                           i < n ? Direction::kClockwise : Direction::kCounterClockwise,
+                           TrialSeed(seed, round * 1000 + i), cancel);
+        },
+        cancel);
+    UmbmarkRound r;
+    r.used = current.nominal;
+    for (int i = 0; i < n; ++i) {
+      r.x_cw += errors[i].x / n;
+      r.y_cw += errors[i].y / n;
+      r.x_ccw += errors[n + i].x / n;
+      r.y_ccw += errors[n + i].y / n;
+    }
+    r.e_max_syst_m = std::max(std::hypot(r.x_cw, r.y_cw), std::hypot(r.x_ccw, r.y_ccw));
+    // The closed forms (calibration.md 1.3), the x- and y-based estimates averaged.
+    const double alpha_x = (r.x_cw + r.x_ccw) / (-4.0 * L);
+    const double beta_x = (r.x_cw - r.x_ccw) / (-4.0 * L);
+    const double alpha_y = (r.y_cw - r.y_ccw) / (-4.0 * L);
+    const double beta_y = (r.y_cw + r.y_ccw) / (-4.0 * L);
+    r.alpha_rad = 0.5 * (alpha_x + alpha_y);
+    r.beta_rad = 0.5 * (beta_x + beta_y);
+    const double b = current.nominal.wheel_separation;
+    if (r.beta_rad != 0.0) {
+      const double radius = (L / 2.0) / std::sin(r.beta_rad / 2.0);
+      r.e_d = (radius + b / 2.0) / (radius - b / 2.0);
+    }
+    r.e_b = (std::numbers::pi / 2.0) / (std::numbers::pi / 2.0 - r.alpha_rad);
+    result.rounds.push_back(r);
+    if (round == options.iterations) break;
+    // Correct: the wheelbase by E_b; the diameters by c_L = 2 / (E_d + 1), c_R = 2 / (1/E_d + 1),
+    // which keep their mean.
+    current.nominal.wheel_separation *= r.e_b;
+    current.nominal.wheel_radius_left *= 2.0 / (r.e_d + 1.0);
+    current.nominal.wheel_radius_right *= 2.0 / (1.0 / r.e_d + 1.0);
+    result.e_d *= r.e_d;
+    result.e_b *= r.e_b;
+  }
+  result.corrected = current.nominal;
+  result.e_max_syst_before_m = result.rounds.front().e_max_syst_m;
+  result.e_max_syst_after_m = result.rounds.back().e_max_syst_m;
+  result.improvement_factor = result.e_max_syst_after_m > 0.0
+                                  ? result.e_max_syst_before_m / result.e_max_syst_after_m
+                                  : INFINITY;
+  return result;
+}
+
+}  // namespace odolab::tools

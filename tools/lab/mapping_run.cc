@@ -1,0 +1,149 @@
+#include "tools/lab/mapping_run.h"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <stdexcept>
+
+#include "mapper/base/input_error.h"
+#include "mapper/base/map_io.h"
+#include "mapper/occupancy_grid.h"
+#include "mapper/odometry.h"
+#include "mapper/scan_inserter.h"
+#include "sim/ground_truth_raster.h"
+#include "sim/rng.h"
+#include "sim/simulator.h"
+#include "tools/lab/control/waypoint_follower.h"
+#include "tools/lab/drive_script.h"
+#include "tools/lab/run_loop.h"
+
+namespace odolab::tools {
+namespace {
+
+// The pose of 'path' at 'stamp_s', interpolated (the ends held).
+base::Pose2 PoseAt(const std::vector<mapper::StampedPose>& path, double stamp_s) {
+  if (path.empty()) return {};
+  if (stamp_s <= path.front().stamp_s) return path.front().pose;
+  if (stamp_s >= path.back().stamp_s) return path.back().pose;
+  const auto after =
+      std::lower_bound(path.begin(), path.end(), stamp_s,
+                       [](const mapper::StampedPose& p, double t) { return p.stamp_s < t; });
+  const auto before = after - 1;
+  const double f = (stamp_s - before->stamp_s) / (after->stamp_s - before->stamp_s);
+  return base::Interpolate(before->pose, after->pose, f);
+}
+
+}  // namespace
+
+MappingRunResult RunMapping(const MappingRunOptions& options) {
+  const RunSetup setup =
+      LoadRunSetup(options.world, options.robot, options.overrides, options.seed);
+  mapper::ScanInserterOptions inserter_options;
+  try {
+    inserter_options = mapper::ScanInserterOptions::Preset(options.preset);
+  } catch (const std::invalid_argument& e) {
+    throw base::InputError("preset", 0, "", e.what());
+  }
+  inserter_options.obstacle_side = options.obstacle_side;
+  std::unique_ptr<Controller> controller;
+  if (!options.script.empty()) {
+    controller = LoadDriveScript(options.script);
+  } else {
+    WaypointFollowerOptions follow;
+    follow.waypoints = options.path;
+    follow.speed_mps = options.speed_mps;
+    follow.steer_by = options.steer_by;
+    controller = std::make_unique<WaypointFollower>(follow);
+  }
+  sim::Simulator sim(setup.world, setup.robot, {}, setup.seed);
+  mapper::Odometry odometry(NominalOdometry(setup.robot, options.integration), sim.pose());
+
+  // The truth raster fixes the grid that the maps share.
+  if (const double cells = sim::RasterCellCount(sim.geometry(), options.resolution_m);
+      cells > sim::kMaxRasterCells) {
+    throw base::InputError("resolution", 0, "",
+                           std::to_string(options.resolution_m) + " m cells make " +
+                               std::to_string(static_cast<long long>(cells)) +
+                               " cells over this world; at most 25 M (use coarser cells)");
+  }
+  MappingRunResult result;
+  const sim::GroundTruthRaster raster = sim::RasterizeWorld(
+      sim.geometry(), options.resolution_m, {setup.world.spawn.x_m, setup.world.spawn.y_m});
+  result.truth.width = raster.width;
+  result.truth.height = raster.height;
+  result.truth.resolution_m = raster.resolution_m;
+  result.truth.origin = {raster.origin.x(), raster.origin.y(), 0.0};
+  result.truth.data.resize(raster.cells.size());
+  for (std::size_t i = 0; i < raster.cells.size(); ++i) {
+    result.truth.data[i] = raster.cells[i] == sim::TruthCell::kOccupied ? 100
+                           : raster.cells[i] == sim::TruthCell::kFree   ? 0
+                                                                        : -1;
+  }
+  mapper::OccupancyGrid by_odometry(raster.width, raster.height, raster.resolution_m,
+                                    result.truth.origin, inserter_options.min_log_odds,
+                                    inserter_options.max_log_odds);
+  mapper::OccupancyGrid by_truth = by_odometry;
+  mapper::ScanInserter odometry_inserter(inserter_options), truth_inserter(inserter_options);
+  // The observable area: exact (noise-free) scans from the true poses, no-returns clearing.
+  mapper::OccupancyGrid seen = by_odometry;
+  mapper::ScanInserter seen_inserter(mapper::ScanInserterOptions::Default());
+  sim::LidarSpec exact_spec = setup.robot.lidar;
+  exact_spec.noise = sim::RangeNoise::kNone;
+  exact_spec.no_return = sim::NoReturn::kInfinity;
+  const sim::Lidar exact(exact_spec, sim.caster());
+  sim::Rng unused(0, "unused");
+
+  // Scans are inserted when they complete, with the poses at their first and last beams.
+  const sim::Lidar& lidar = sim.lidar();
+  // The trajectories are the run's one record that grows; reserved for the longest run at once,
+  // so that memory grows only by the samples written (no reallocation peaks over an hour).
+  constexpr double kMaxDurationS = 3600.0;
+  const std::size_t samples =
+      static_cast<std::size_t>(std::ceil(kMaxDurationS * setup.robot.encoder.rate_hz)) + 2;
+  result.truth_path.reserve(samples);
+  result.odometry_path.reserve(samples);
+  RunSinks sinks;
+  sinks.truth = [&](const sim::TruthSample& s) {
+    result.truth_path.push_back({s.stamp_s, s.pose});
+  };
+  sinks.odometry = [&](double t, const base::Pose2& p) { result.odometry_path.push_back({t, p}); };
+  sinks.scan = [&](const base::LaserScan& scan, const base::Pose2&) {
+    const double start = scan.stamp_s;
+    const double end = scan.stamp_s + scan.time_increment_s * (scan.ranges_m.size() - 1);
+    for (auto [path, grid, inserter] :
+         {std::tuple{&result.odometry_path, &by_odometry, &odometry_inserter},
+          std::tuple{&result.truth_path, &by_truth, &truth_inserter}}) {
+      const base::Pose2 first = lidar.SensorPose(PoseAt(*path, start));
+      const base::Pose2 last = lidar.SensorPose(PoseAt(*path, end));
+      inserter->Insert(scan, first, *grid, options.deskew ? &last : nullptr);
+    }
+    const base::Pose2 true_start = PoseAt(result.truth_path, start);
+    seen_inserter.Insert(exact.Scan(true_start, start, unused), exact.SensorPose(true_start), seen);
+    result.last_scan = scan;
+    ++result.scans;
+    if (options.on_scan) options.on_scan({result.scans, scan.stamp_s, &by_odometry});
+  };
+  const RunResult run = [&] {
+    try {
+      return RunController(sim, *controller, odometry, sinks, kMaxDurationS, options.cancel);
+    } catch (const Cancelled& e) {
+      throw Cancelled(std::string(e.what()) + ", after " + std::to_string(result.scans) + " scans");
+    }
+  }();
+  result.duration_s = run.duration_s;
+  result.last_scan_pose =
+      result.last_scan ? PoseAt(result.truth_path, result.last_scan->stamp_s) : sim.pose();
+  result.map_odometry = by_odometry.ToValues();
+  result.map_truth = by_truth.ToValues();
+  result.observable.resize(result.truth.data.size());
+  for (std::size_t i = 0; i < result.observable.size(); ++i) {
+    result.observable[i] = seen.observed(static_cast<int>(i));
+  }
+  result.metrics_odometry =
+      mapper::CompareMaps(result.map_odometry, result.truth, &result.observable);
+  result.metrics_truth = mapper::CompareMaps(result.map_truth, result.truth, &result.observable);
+  result.trajectory = mapper::CompareTrajectories(result.odometry_path, result.truth_path);
+  return result;
+}
+
+}  // namespace odolab::tools

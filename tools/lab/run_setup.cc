@@ -1,0 +1,142 @@
+#include "tools/lab/run_setup.h"
+
+#include <filesystem>
+#include <sstream>
+
+#include "mapper/base/input_error.h"
+#include "mapper/base/yaml_reader.h"
+#include "tools/lab/resolve.h"
+
+namespace odolab::tools {
+namespace {
+
+using base::InputError;
+using base::YamlValue;
+
+constexpr char kFlag[] = "--set";
+
+std::vector<std::string> Split(const std::string& dotted) {
+  std::vector<std::string> parts;
+  std::stringstream in(dotted);
+  for (std::string part; std::getline(in, part, '.');) parts.push_back(part);
+  return parts;
+}
+
+// Sets tree[parts...] = value, creating mappings on the way.
+void SetPath(YAML::Node node, const std::vector<std::string>& parts, std::size_t i,
+             const YAML::Node& value, const std::string& key) {
+  if (!node.IsMap() && !node.IsNull() && node.IsDefined()) {
+    throw InputError(kFlag, 0, key, "'" + parts[i - 1] + "' is not a section");
+  }
+  if (i + 1 == parts.size()) {
+    node[parts[i]] = value;
+    return;
+  }
+  YAML::Node child = node[parts[i]];
+  SetPath(child, parts, i + 1, value, key);
+}
+
+// Which tree an override goes to, and the path inside it.
+struct Target {
+  bool robot = false;
+  std::vector<std::string> path;
+};
+
+Target TargetOf(const Override& o) {
+  const std::vector<std::string> parts = Split(o.key);
+  const auto empty_part = std::find(parts.begin(), parts.end(), std::string());
+  if (parts.size() < 2 || empty_part != parts.end()) {
+    throw InputError(kFlag, 0, o.key,
+                     "unknown key (known: seed, robot.KEY, encoder.KEY, lidar.KEY, motor.KEY, "
+                     "floor.KEY)");
+  }
+  const std::string& head = parts.front();
+  if (head == "robot") return {true, {parts.begin() + 1, parts.end()}};
+  if (head == "encoder" || head == "lidar" || head == "motor") return {true, parts};
+  if (head == "floor") return {false, parts};
+  throw InputError(kFlag, 0, o.key,
+                   "unknown key (known: seed, robot.KEY, encoder.KEY, lidar.KEY, motor.KEY, "
+                   "floor.KEY)");
+}
+
+std::string Join(const std::vector<std::string>& parts) {
+  std::string out;
+  for (const std::string& p : parts) out += (out.empty() ? "" : ".") + p;
+  return out;
+}
+
+// Re-raises a loader's error about an overridden key as an error of the override.
+template <typename Load>
+auto LoadWithOverrides(const std::vector<Override>& overrides, bool robot, const Load& load) {
+  try {
+    return load();
+  } catch (const InputError& e) {
+    for (auto it = overrides.rbegin(); it != overrides.rend(); ++it) {
+      if (it->key == "seed") continue;
+      const Target target = TargetOf(*it);
+      if (target.robot != robot) continue;
+      const std::string path = Join(target.path);
+      if (e.key() == path || e.key().rfind(path + ".", 0) == 0 ||
+          e.key().rfind(path + "[", 0) == 0) {
+        throw InputError(kFlag, 0, it->key, e.message());
+      }
+    }
+    throw;
+  }
+}
+
+}  // namespace
+
+Override ParseOverride(const std::string& text) {
+  const std::size_t equals = text.find('=');
+  if (equals == std::string::npos || equals == 0) {
+    throw InputError(kFlag, 0, "", "expected KEY=VALUE, got '" + text + "'");
+  }
+  Override o{text.substr(0, equals), text.substr(equals + 1)};
+  if (o.value.empty()) throw InputError(kFlag, 0, o.key, "missing value after '='");
+  if (o.key != "seed") TargetOf(o);  // reject unknown keys now
+  return o;
+}
+
+RunSetup LoadRunSetup(const std::string& world, const std::string& robot,
+                      const std::vector<Override>& overrides, std::uint64_t seed) {
+  const std::string world_path = ResolveWorld(world);
+  const std::string robot_path = ResolveRobot(robot);
+  const YamlValue world_root = YamlValue::LoadFile(world_path);
+  const YamlValue robot_root = YamlValue::LoadFile(robot_path);
+
+  RunSetup setup;
+  setup.seed = seed;
+  for (const Override& o : overrides) {
+    if (o.key == "seed") {
+      try {
+        const YamlValue value = YamlValue::LoadString(o.value, kFlag);
+        const std::int64_t parsed = value.Int();
+        if (parsed < 0) throw InputError(kFlag, 0, o.key, "must be >= 0");
+        setup.seed = static_cast<std::uint64_t>(parsed);
+      } catch (const InputError& e) {
+        throw InputError(kFlag, 0, o.key, e.message());
+      }
+      continue;
+    }
+    const Target target = TargetOf(o);
+    YAML::Node value;
+    try {
+      value = YAML::Load(o.value);
+    } catch (const YAML::Exception& e) {
+      throw InputError(kFlag, 0, o.key, "invalid value: " + e.msg);
+    }
+    YAML::Node root = target.robot ? robot_root.node() : world_root.node();
+    if (!root.IsMap()) continue;  // the loader reports the file itself
+    SetPath(root, target.path, 0, value, o.key);
+  }
+  setup.world = LoadWithOverrides(overrides, false, [&] {
+    return sim::WorldSpecFromYaml(world_root,
+                                  std::filesystem::path(world_path).parent_path().string());
+  });
+  setup.robot =
+      LoadWithOverrides(overrides, true, [&] { return sim::RobotSpecFromYaml(robot_root); });
+  return setup;
+}
+
+}  // namespace odolab::tools

@@ -1,0 +1,141 @@
+#include "tools/lab/scenario.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <map>
+#include <vector>
+
+#include "mapper/base/input_error.h"
+#include "mapper/base/yaml_reader.h"
+#include "tools/lab/drive_script.h"
+#include "tools/lab/resolve.h"
+
+namespace odolab::tools {
+
+Scenario LoadScenario(const std::string& name_or_path) {
+  std::string path = name_or_path;
+  const bool is_path = path.find('/') != std::string::npos ||
+                       (path.size() > 5 && path.substr(path.size() - 5) == ".yaml");
+  if (!is_path) path = WorldsDir() + "/scenarios/" + name_or_path + ".yaml";
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    std::vector<std::string> names;
+    for (const auto& entry : std::filesystem::directory_iterator(WorldsDir() + "/scenarios", ec)) {
+      if (entry.path().extension() == ".yaml") names.push_back(entry.path().stem().string());
+    }
+    std::sort(names.begin(), names.end());
+    std::string shipped;
+    for (const std::string& name : names) shipped += (shipped.empty() ? "" : ", ") + name;
+    throw base::InputError("--scenario", 0, "",
+                           is_path ? "no scenario file '" + path + "'"
+                                   : "no scenario named '" + name_or_path + "' (shipped: " +
+                                         shipped + "; or give a path to a .yaml file)");
+  }
+  const base::YamlValue root = base::YamlValue::LoadFile(path);
+  root.RequireMap({"world", "robot", "seed", "path", "script", "controller", "mapper", "set"});
+  Scenario scenario;
+  scenario.source = path;
+  MappingRunOptions& run = scenario.run;
+  run.world = root["world"].String();
+  if (root.Has("robot")) run.robot = root["robot"].String();
+  if (root.Has("seed")) {
+    const std::int64_t seed = root["seed"].Int();
+    if (seed < 0) root["seed"].Fail("must be >= 0");
+    run.seed = static_cast<std::uint64_t>(seed);
+  }
+  if (root.Has("path") == root.Has("script")) {
+    root.Fail("give exactly one of 'path' (waypoints) and 'script' (a drive script)");
+  }
+  if (root.Has("path")) {
+    for (const base::YamlValue& p : root["path"].Elements()) run.path.push_back(p.Point2());
+    if (run.path.empty()) root["path"].Fail("needs at least one waypoint");
+  } else {
+    std::filesystem::path script = root["script"].String();
+    if (script.is_relative()) script = std::filesystem::path(path).parent_path() / script;
+    run.script = script.string();
+    // Parsed now, so that a missing or bad script is reported before the run starts.
+    if (!std::filesystem::exists(script)) {
+      root["script"].Fail("no such drive script '" + run.script + "'");
+    }
+    LoadDriveScript(run.script);
+  }
+  if (root.Has("controller")) {
+    const base::YamlValue c = root["controller"];
+    c.RequireMap({"speed_mps", "steer_by"});
+    if (c.Has("speed_mps")) run.speed_mps = c["speed_mps"].Positive();
+    if (c.Has("steer_by")) {
+      const std::string by = c["steer_by"].String();
+      if (by != "odometry" && by != "truth") c["steer_by"].Fail("must be odometry or truth");
+      run.steer_by = by == "truth" ? PoseSource::kTruth : PoseSource::kOdometry;
+    }
+  }
+  if (root.Has("mapper")) {
+    const base::YamlValue m = root["mapper"];
+    m.RequireMap({"preset", "pose_source", "resolution", "obstacle_side", "integration"});
+    if (m.Has("integration")) {
+      const std::optional<mapper::Integration> integration =
+          mapper::ParseIntegration(m["integration"].String());
+      if (!integration) m["integration"].Fail("must be euler, midpoint or exact_arc");
+      run.integration = *integration;
+    }
+    if (m.Has("preset")) {
+      run.preset = m["preset"].String();
+      if (run.preset != "default" && run.preset != "lab")
+        m["preset"].Fail("must be default or lab");
+    }
+    if (m.Has("obstacle_side")) {
+      const std::string side = m["obstacle_side"].String();
+      if (side != "before_hit" && side != "past_hit") {
+        m["obstacle_side"].Fail("must be before_hit or past_hit");
+      }
+      run.obstacle_side =
+          side == "past_hit" ? mapper::ObstacleSide::kPastHit : mapper::ObstacleSide::kBeforeHit;
+    }
+    if (m.Has("pose_source")) {
+      scenario.pose_source = m["pose_source"].String();
+      if (scenario.pose_source != "odometry" && scenario.pose_source != "truth") {
+        m["pose_source"].Fail("must be odometry or truth");
+      }
+    }
+    run.resolution_m = run.preset == "lab" ? 0.01 : 0.05;  // the lab's CELL_SIZE; OctoMap-like 5 cm
+    if (m.Has("resolution")) run.resolution_m = m["resolution"].Positive();
+  }
+  std::map<std::string, int> set_lines;
+  if (root.Has("set")) {
+    const base::YamlValue set = root["set"];
+    if (!set.IsMap()) set.Fail("expected a mapping of override keys to values");
+    for (const auto& item : set.node()) {
+      // Found by the scenario fuzzer: a key or value that is a list or a mapping.
+      if (!item.first.IsScalar() || !item.second.IsScalar()) {
+        throw base::InputError(path,
+                               (item.first.IsScalar() ? item.second : item.first).Mark().line + 1,
+                               "set", "expected KEY: VALUE pairs of plain values");
+      }
+      const std::string key = item.first.as<std::string>();
+      const std::string value = item.second.as<std::string>();
+      set_lines[key] = item.first.Mark().line + 1;
+      try {
+        run.overrides.push_back(ParseOverride(key + "=" + value));
+      } catch (const base::InputError& e) {
+        throw base::InputError(path, set_lines[key], "set." + key, e.message());
+      }
+    }
+  }
+  // Load the world and robot once now, so that a bad name or value in 'set' is reported here,
+  // against this file's line.
+  try {
+    LoadRunSetup(run.world, run.robot, run.overrides, run.seed);
+  } catch (const base::InputError& e) {
+    if (e.file() == "--set" && set_lines.contains(e.key())) {
+      throw base::InputError(path, set_lines[e.key()], "set." + e.key(), e.message());
+    }
+    if (e.file() == "--world" || e.file() == "--robot") {
+      const char* key = e.file() == "--world" ? "world" : "robot";
+      throw base::InputError(path, root[key].line(), key, e.message());
+    }
+    throw;
+  }
+  return scenario;
+}
+
+}  // namespace odolab::tools

@@ -1,0 +1,24 @@
+// Scenario files (worlds/scenarios/*.yaml): a mapping run described in one file. See README
+// "Scenario files".
+#ifndef ODOLAB_TOOLS_LAB_SCENARIO_H_
+#define ODOLAB_TOOLS_LAB_SCENARIO_H_
+
+#include <string>
+
+#include "tools/lab/mapping_run.h"
+
+namespace odolab::tools {
+
+struct Scenario {
+  MappingRunOptions run;
+  std::string pose_source = "odometry";  // odometry | truth: which map is "the" map
+  std::string source;
+};
+
+// Parses the scenario 'name_or_path' (a shipped name or a .yaml path). Throws base::InputError
+// naming the file, line and key.
+Scenario LoadScenario(const std::string& name_or_path);
+
+}  // namespace odolab::tools
+
+#endif  // ODOLAB_TOOLS_LAB_SCENARIO_H_
