@@ -6,6 +6,7 @@ add_library(odolab_sim
   geometry.cc
   ground_truth_raster.cc
   lidar.cc
+  model.cc
   map_image.cc
   ray_caster.cc
   rng.cc

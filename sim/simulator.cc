@@ -16,15 +16,16 @@ constexpr double kContactMarginM = 0.05;
 
 Simulator::Simulator(const WorldSpec& world, const RobotSpec& robot, const SimOptions& options,
                      std::uint64_t seed, const std::optional<base::Pose2>& start)
-    : world_(world),
-      robot_(robot),
+    : Simulator(CompileModel(world, robot), options, seed, start) {}
+
+Simulator::Simulator(std::shared_ptr<const Model> model, const SimOptions& options,
+                     std::uint64_t seed, const std::optional<base::Pose2>& start)
+    : model_(std::move(model)),
+      robot_(model_->robot),
+      drive_model_(model_->drive),
       options_(options),
-      geometry_(BuildWorldGeometry(world_)),
-      caster_(std::make_unique<RayCaster>(geometry_)),
-      box2d_(std::make_unique<Box2dWorld>(geometry_)),
-      model_(MakeDriveModel(robot_, options.gravity_mps2)),
-      friction_(world_, seed),
-      lidar_(robot_.lidar, *caster_),
+      friction_(model_->world, seed),
+      lidar_(robot_.lidar, *model_->ray_caster),
       lidar_rng_(seed, "lidar") {
   if (!(options_.dt_s > 0.0) || options_.dt_s > 1.0 / robot_.encoder.rate_hz ||
       options_.dt_s > 1.0 / options_.control_rate_hz ||
@@ -32,23 +33,24 @@ Simulator::Simulator(const WorldSpec& world, const RobotSpec& robot, const SimOp
     throw std::invalid_argument(
         "dt must be positive and no longer than one encoder, control and LiDAR period");
   }
-  if (robot_.footprint.size() > 8) {
-    throw std::invalid_argument("the footprint may have at most 8 points (Box2D polygons)");
-  }
-  box2d_->CreateRobot(robot_.footprint, robot_.mass, robot_.yaw_inertia, robot_.center_of_mass);
-  for (const Vec2& p : robot_.footprint)
-    footprint_radius_m_ = std::max(footprint_radius_m_, p.norm());
-
-  const base::Pose2 base = start.value_or(world_.spawn);
+  const base::Pose2 base = start.value_or(model_->world.spawn);
   yaw_rad_ = base.yaw_rad;
   com_position_ = base.Apply(robot_.center_of_mass);
-  inputs_.caster_mu.assign(robot_.casters.size(), world_.floor_mu);
+  inputs_.caster_mu.assign(robot_.casters.size(), model_->world.floor_mu);
   filling_ = lidar_.EmptyScan(0.0);
   filling_.ranges_m.assign(robot_.lidar.beams, 0.0f);
   completed_ = filling_;
 }
 
 Simulator::~Simulator() = default;
+
+Box2dWorld& Simulator::box2d() {
+  if (!box2d_) {
+    box2d_ = std::make_unique<Box2dWorld>(model_->geometry);
+    box2d_->CreateRobot(robot_.footprint, robot_.mass, robot_.yaw_inertia, robot_.center_of_mass);
+  }
+  return *box2d_;
+}
 
 base::Pose2 Simulator::pose() const {
   const Vec2 base = com_position_ - base::Pose2{0.0, 0.0, yaw_rad_}.Rotate(robot_.center_of_mass);
@@ -134,7 +136,7 @@ StepEvents Simulator::Step(const base::Twist& command) {
   const base::Pose2 chassis{pose0.x_m, pose0.y_m, yaw_rad_};
   const auto world_point = [&](const Vec2& body) { return chassis.Apply(body); };
   for (int w = 0; w < 2; ++w)
-    inputs_.wheel_mu[w] = friction_.MuAt(world_point(model_.wheel_contact_body[w]));
+    inputs_.wheel_mu[w] = friction_.MuAt(world_point(drive_model_.wheel_contact_body[w]));
   for (std::size_t k = 0; k < robot_.casters.size(); ++k) {
     inputs_.caster_mu[k] = friction_.MuAt(world_point(robot_.casters[k]));
   }
@@ -144,23 +146,24 @@ StepEvents Simulator::Step(const base::Twist& command) {
   for (int w = 0; w < 2; ++w) {
     inputs_.servo_integral_nm[w] = std::clamp(
         inputs_.servo_integral_nm[w] +
-            model_.servo_integral_gain * (wheel_setpoint_[w] - drive_.wheel_speed[w]) * dt,
-        -model_.max_torque_nm, model_.max_torque_nm);
+            drive_model_.servo_integral_gain * (wheel_setpoint_[w] - drive_.wheel_speed[w]) * dt,
+        -drive_model_.max_torque_nm, drive_model_.max_torque_nm);
   }
 
   // Wheels and chassis velocities, implicitly; then positions with the new velocities.
   const std::array<double, 2> angle0 = wheel_angle_;
-  drive_ = StepDrive(model_, drive_, inputs_, dt, &newton_cache_);
+  drive_ = StepDrive(drive_model_, drive_, inputs_, dt, &newton_cache_);
   for (int w = 0; w < 2; ++w) wheel_angle_[w] += drive_.wheel_speed[w] * dt;
   // Our own double-precision integration; near a solid Box2D steps too, and where the chassis
   // touched something its (single-precision) result, with the contact resolved, is taken.
   const double yaw_before = yaw_rad_;
   com_position_ += drive_.com_velocity * dt;
   yaw_rad_ += drive_.yaw_rate * dt;
-  const double reach = footprint_radius_m_ + drive_.com_velocity.norm() * dt + kContactMarginM;
-  if (caster_->AnySolidNear({pose0.x_m, pose0.y_m}, reach)) {
+  const double reach =
+      model_->footprint_radius_m + drive_.com_velocity.norm() * dt + kContactMarginM;
+  if (model_->ray_caster->AnySolidNear({pose0.x_m, pose0.y_m}, reach)) {
     const Box2dWorld::RobotBodyState after =
-        box2d_->StepRobot({pose0, drive_.com_velocity, drive_.yaw_rate}, dt);
+        box2d().StepRobot({pose0, drive_.com_velocity, drive_.yaw_rate}, dt);
     if (after.touching) {
       ++contact_steps_;
       yaw_rad_ = yaw_before + base::WrapAngle(after.base.yaw_rad - yaw_before);

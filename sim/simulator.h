@@ -1,5 +1,6 @@
 // Simulator: everything that changes during a run (the role of MuJoCo's mjData), advanced by a
-// fixed step and reading no clock. WorldSpec and RobotSpec stay fixed.
+// fixed step and reading no clock. What stays fixed is its Model (sim/model.h), compiled once
+// and shared: the Simulator only reads it.
 //
 // Each Step(command) advances exactly options.dt_s and, on the schedule of real hardware:
 //   - motor control (30 Hz, as the TurtleBot3 firmware): the latched twist command is turned
@@ -28,6 +29,7 @@
 #include "sim/drive_dynamics.h"
 #include "sim/friction_field.h"
 #include "sim/lidar.h"
+#include "sim/model.h"
 #include "sim/ray_caster.h"
 #include "sim/rng.h"
 #include "sim/robot_spec.h"
@@ -37,10 +39,9 @@
 namespace odolab::sim {
 
 struct SimOptions {
-  double dt_s = 0.005;  // physics step; the contact solve is implicit, so any dt works
-  double gravity_mps2 = 9.81;
-  double control_rate_hz = 30.0;        // CONTROL_MOTOR_SPEED_FREQUENCY of the TurtleBot3 firmware
-  bool lidar_enabled = true;            // calibration runs switch it off for speed
+  double dt_s = 0.005;            // physics step; the contact solve is implicit, so any dt works
+  double control_rate_hz = 30.0;  // CONTROL_MOTOR_SPEED_FREQUENCY of the TurtleBot3 firmware
+  bool lidar_enabled = true;      // calibration runs switch it off for speed
   std::int32_t initial_left_ticks = 0;  // where the encoder counters start
   std::int32_t initial_right_ticks = 0;
 };
@@ -60,8 +61,11 @@ struct StepEvents {
 
 class Simulator {
  public:
-  // Starts the robot at rest at 'start' (the world's spawn if absent). Throws
-  // std::invalid_argument if the options or the robot cannot be simulated.
+  // Starts the robot of 'model' at rest at 'start' (the world's spawn if absent). Throws
+  // std::invalid_argument if the options cannot be simulated.
+  Simulator(std::shared_ptr<const Model> model, const SimOptions& options, std::uint64_t seed,
+            const std::optional<base::Pose2>& start = std::nullopt);
+  // The same with a model compiled for this run alone.
   Simulator(const WorldSpec& world, const RobotSpec& robot, const SimOptions& options,
             std::uint64_t seed, const std::optional<base::Pose2>& start = std::nullopt);
   ~Simulator();
@@ -84,10 +88,11 @@ class Simulator {
   // Steps in which Box2D resolved a contact with a solid.
   std::int64_t contact_steps() const { return contact_steps_; }
 
-  const WorldSpec& world() const { return world_; }
-  const RobotSpec& robot() const { return robot_; }
-  const WorldGeometry& geometry() const { return geometry_; }
-  const RayCaster& caster() const { return *caster_; }
+  const Model& model() const { return *model_; }
+  const WorldSpec& world() const { return model_->world; }
+  const RobotSpec& robot() const { return model_->robot; }
+  const WorldGeometry& geometry() const { return model_->geometry; }
+  const RayCaster& ray_caster() const { return *model_->ray_caster; }
   const FrictionField& friction() const { return friction_; }
   const Lidar& lidar() const { return lidar_; }
   const SimOptions& options() const { return options_; }
@@ -100,17 +105,18 @@ class Simulator {
   void FireBeams(double t0, const base::Pose2& p0, double t1, const base::Pose2& p1,
                  StepEvents& events);
 
-  const WorldSpec world_;
-  const RobotSpec robot_;
+  // Returns the Box2D world, made on the first step near a solid: until then Box2D has never
+  // stepped, so a world made now is in the state one made at the start would be.
+  Box2dWorld& box2d();
+
+  const std::shared_ptr<const Model> model_;
+  const RobotSpec& robot_;         // model_->robot
+  const DriveModel& drive_model_;  // model_->drive
   const SimOptions options_;
-  const WorldGeometry geometry_;
-  std::unique_ptr<RayCaster> caster_;
   std::unique_ptr<Box2dWorld> box2d_;
-  const DriveModel model_;
   FrictionField friction_;
   Lidar lidar_;
   Rng lidar_rng_;
-  double footprint_radius_m_ = 0.0;
 
   // State.
   std::int64_t step_count_ = 0;

@@ -21,7 +21,6 @@ add_library(odolab_lab
   lab/run_loop.cc
   lab/run_setup.cc
   lab/scenario.cc
-  lab/scene.cc
 )
 target_compile_definitions(odolab_lab PRIVATE ODOLAB_WORLDS_DIR="${ODOLAB_WORLDS_DIR}")
 target_link_libraries(odolab_lab PUBLIC odolab_sim odolab_mapper Threads::Threads)

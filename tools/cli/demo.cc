@@ -14,7 +14,7 @@
 #include "tools/cli/scan_json.h"
 #include "tools/lab/mapping_run.h"
 #include "tools/lab/resolve.h"
-#include "tools/lab/scene.h"
+#include "tools/lab/run_setup.h"
 #include "tools/render/top_down.h"
 
 namespace odolab::tools {
@@ -40,7 +40,8 @@ std::string Fixed(double v, int digits) {
 }  // namespace
 
 void RunDemo(const DemoOptions& options, std::ostream& log) {
-  const Scene scene = LoadScene(options.world, options.robot);
+  const std::shared_ptr<const sim::Model> model = LoadModel(options.world, options.robot);
+  const sim::Model& scene = *model;
   std::filesystem::create_directories(options.out_dir);
   const std::filesystem::path out(options.out_dir);
 
@@ -51,7 +52,7 @@ void RunDemo(const DemoOptions& options, std::ostream& log) {
   log << "wrote " << (out / "world.png").string() << "\n";
 
   // One LiDAR scan from the spawn.
-  const sim::Lidar lidar(scene.robot.lidar, *scene.caster);
+  const sim::Lidar lidar(scene.robot.lidar, *scene.ray_caster);
   sim::Rng rng(options.seed, "lidar");
   const base::LaserScan scan = lidar.Scan(scene.world.spawn, 0.0, rng);
   const base::Pose2 sensor = lidar.SensorPose(scene.world.spawn);

@@ -27,7 +27,6 @@
 #include "tools/cli/scan_json.h"
 #include "tools/cli/sweep.h"
 #include "tools/lab/run_setup.h"
-#include "tools/lab/scene.h"
 #include "tools/render/perspective.h"
 #include "tools/render/raster_image.h"
 #include "tools/render/top_down.h"
@@ -93,12 +92,14 @@ struct ScanFlags {
 };
 
 int RunScan(const ScanFlags& flags) {
-  odolab::tools::Scene scene =
-      odolab::tools::LoadScene(flags.world, flags.robot, ParseOverrides(flags.set));
+  // --no-noise and --no-return are overrides of the preset's lidar section, after --set's.
+  std::vector<odolab::tools::Override> overrides = ParseOverrides(flags.set);
+  if (flags.no_noise) overrides.push_back({"lidar.noise", "none"});
+  if (!flags.no_return.empty()) overrides.push_back({"lidar.no_return", flags.no_return});
+  const std::shared_ptr<const odolab::sim::Model> model =
+      odolab::tools::LoadModel(flags.world, flags.robot, overrides);
   const Pose2 pose = ParsePose(flags.pose, "--pose");
-  if (flags.no_noise) scene.robot.lidar.noise = odolab::sim::RangeNoise::kNone;
-  if (flags.no_return == "zero") scene.robot.lidar.no_return = odolab::sim::NoReturn::kZero;
-  const odolab::sim::Lidar lidar(scene.robot.lidar, *scene.caster);
+  const odolab::sim::Lidar lidar(model->robot.lidar, *model->ray_caster);
   odolab::sim::Rng rng(flags.seed, "lidar");
   const odolab::base::LaserScan scan = lidar.Scan(pose, 0.0, rng);
   const Pose2 sensor = lidar.SensorPose(pose);
@@ -131,7 +132,9 @@ struct RenderFlags {
 };
 
 int RunRender(const RenderFlags& flags) {
-  const odolab::tools::Scene scene = odolab::tools::LoadScene(flags.world, flags.robot);
+  const std::shared_ptr<const odolab::sim::Model> model =
+      odolab::tools::LoadModel(flags.world, flags.robot);
+  const odolab::sim::Model& scene = *model;
   if (flags.truth_resolution > 0.0) {
     const Pose2& spawn = scene.world.spawn;
     const double cells = odolab::sim::RasterCellCount(scene.geometry, flags.truth_resolution);
@@ -151,7 +154,7 @@ int RunRender(const RenderFlags& flags) {
   odolab::tools::TopDownOptions options;
   options.pixels_per_m = flags.pixels_per_m;
   std::optional<odolab::base::LaserScan> scan;
-  const odolab::sim::Lidar lidar(scene.robot.lidar, *scene.caster);
+  const odolab::sim::Lidar lidar(scene.robot.lidar, *scene.ray_caster);
   if (flags.scan) {
     odolab::sim::Rng rng(flags.seed, "lidar");
     scan = lidar.Scan(pose, 0.0, rng);

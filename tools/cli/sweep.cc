@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "mapper/base/input_error.h"
+#include "sim/model.h"
 #include "tools/cli/atomic_file.h"
 #include "tools/lab/calibration/experiments.h"
 #include "tools/lab/calibration/statistics.h"
@@ -349,6 +350,13 @@ nlohmann::json RunSweep(const SweepOptions& options, std::ostream& log) {
               : std::string())
       << ": " << items.size() << " trials\n";
 
+  // One compiled model per grid point, shared by its trials (compiled only for the points this
+  // shard runs).
+  std::vector<std::shared_ptr<const sim::Model>> models(points.size());
+  for (const int w : items) {
+    const int point = w / options.trials;
+    if (!models[point]) models[point] = sim::CompileModel(setups[point].world, setups[point].robot);
+  }
   std::atomic<int> done{0};
   std::mutex progress_mutex;
   const RadiusExperimentOptions radius_options;
@@ -366,7 +374,7 @@ nlohmann::json RunSweep(const SweepOptions& options, std::ostream& log) {
         const sim::RobotSpec& robot = setup.robot;
         const double two_pi = 2.0 * std::numbers::pi;
         if (options.experiment == "radius") {
-          const RadiusTrial t = RunRadiusTrial(setup.world, robot, radius_options, point_seed,
+          const RadiusTrial t = RunRadiusTrial(models[row.point], radius_options, point_seed,
                                                row.trial, options.cancel);
           row.estimate = t.radius_m;
           row.truth = 0.5 * (robot.wheel_radius_left + robot.wheel_radius_right);
@@ -380,7 +388,7 @@ nlohmann::json RunSweep(const SweepOptions& options, std::ostream& log) {
           row.prediction = row.truth * (std::abs(half) < 1e-9 ? 1.0 : std::sin(half) / half);
           row.quantization_bound = row.truth * two_pi / (robot.encoder.ticks_per_rev * phi);
         } else if (options.experiment == "separation") {
-          const SeparationTrial t = RunSeparationTrial(setup.world, robot, separation_options,
+          const SeparationTrial t = RunSeparationTrial(models[row.point], separation_options,
                                                        point_seed, row.trial, options.cancel);
           row.estimate = t.separation_m;
           row.truth = robot.wheel_separation;

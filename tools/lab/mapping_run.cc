@@ -90,7 +90,7 @@ MappingRunResult RunMapping(const MappingRunOptions& options) {
   sim::LidarSpec exact_spec = setup.robot.lidar;
   exact_spec.noise = sim::RangeNoise::kNone;
   exact_spec.no_return = sim::NoReturn::kInfinity;
-  const sim::Lidar exact(exact_spec, sim.caster());
+  const sim::Lidar exact(exact_spec, sim.ray_caster());
   sim::Rng unused(0, "unused");
 
   // Scans are inserted when they complete, with the poses at their first and last beams.

@@ -139,4 +139,10 @@ RunSetup LoadRunSetup(const std::string& world, const std::string& robot,
   return setup;
 }
 
+std::shared_ptr<const sim::Model> LoadModel(const std::string& world, const std::string& robot,
+                                            const std::vector<Override>& overrides) {
+  const RunSetup setup = LoadRunSetup(world, robot, overrides, 1);
+  return sim::CompileModel(setup.world, setup.robot);
+}
+
 }  // namespace odolab::tools

@@ -9,9 +9,11 @@
 #define ODOLAB_TOOLS_LAB_RUN_SETUP_H_
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "sim/model.h"
 #include "sim/robot_spec.h"
 #include "sim/world_spec.h"
 
@@ -35,6 +37,10 @@ struct RunSetup {
 // override sets it. Throws base::InputError naming the file, or --set and the key.
 RunSetup LoadRunSetup(const std::string& world, const std::string& robot,
                       const std::vector<Override>& overrides, std::uint64_t seed);
+
+// Loads the world and robot as LoadRunSetup does and compiles them into a model (sim/model.h).
+std::shared_ptr<const sim::Model> LoadModel(const std::string& world, const std::string& robot,
+                                            const std::vector<Override>& overrides = {});
 
 }  // namespace odolab::tools
 

@@ -40,15 +40,17 @@ double TicksToRadians(std::int64_t ticks, int ticks_per_rev) {
 
 }  // namespace
 
-RadiusTrial RunRadiusTrial(const sim::WorldSpec& world, const sim::RobotSpec& robot,
+RadiusTrial RunRadiusTrial(const std::shared_ptr<const sim::Model>& model,
                            const RadiusExperimentOptions& options, std::uint64_t seed, int index,
                            const CancelToken* cancel) {
+  const sim::WorldSpec& world = model->world;
+  const sim::RobotSpec& robot = model->robot;
   RadiusTrial trial;
   trial.index = index;
   trial.seed = TrialSeed(seed, index);
   sim::Rng rng(trial.seed, "trial");
   const base::Pose2 start = StartPose(world, options.variation, rng);
-  sim::Simulator sim(world, robot, CalibrationSim(options.dt_s), trial.seed, start);
+  sim::Simulator sim(model, CalibrationSim(options.dt_s), trial.seed, start);
   mapper::Odometry odometry(NominalOdometry(robot, options.integration), start);
   DriveStraight drive(
       {options.distance_m, options.speed_mps, options.acceleration_mps2, options.stop_by});
@@ -71,9 +73,9 @@ RadiusResult RunRadiusExperiment(const sim::WorldSpec& world, const sim::RobotSp
                                  const RadiusExperimentOptions& options, int trials,
                                  std::uint64_t seed, int jobs, const CancelToken* cancel) {
   RadiusResult result;
+  const std::shared_ptr<const sim::Model> model = sim::CompileModel(world, robot);
   result.trials = RunTrials<RadiusTrial>(
-      trials, jobs, [&](int i) { return RunRadiusTrial(world, robot, options, seed, i, cancel); },
-      cancel);
+      trials, jobs, [&](int i) { return RunRadiusTrial(model, options, seed, i, cancel); }, cancel);
   std::vector<double> estimates;
   for (const RadiusTrial& t : result.trials) estimates.push_back(t.radius_m);
   result.estimate = Summarize(estimates);
@@ -85,15 +87,17 @@ RadiusResult RunRadiusExperiment(const sim::WorldSpec& world, const sim::RobotSp
   return result;
 }
 
-SeparationTrial RunSeparationTrial(const sim::WorldSpec& world, const sim::RobotSpec& robot,
+SeparationTrial RunSeparationTrial(const std::shared_ptr<const sim::Model>& model,
                                    const SeparationExperimentOptions& options, std::uint64_t seed,
                                    int index, const CancelToken* cancel) {
+  const sim::WorldSpec& world = model->world;
+  const sim::RobotSpec& robot = model->robot;
   SeparationTrial trial;
   trial.index = index;
   trial.seed = TrialSeed(seed, index);
   sim::Rng rng(trial.seed, "trial");
   const base::Pose2 start = StartPose(world, options.variation, rng);
-  sim::Simulator sim(world, robot, CalibrationSim(options.dt_s), trial.seed, start);
+  sim::Simulator sim(model, CalibrationSim(options.dt_s), trial.seed, start);
   mapper::Odometry odometry(NominalOdometry(robot, options.integration), start);
   RotateInPlace rotate({static_cast<double>(options.turns), options.yaw_rate_radps,
                         options.angular_acceleration_radps2, options.stop_by,
@@ -125,9 +129,10 @@ SeparationResult RunSeparationExperiment(const sim::WorldSpec& world, const sim:
                                          const SeparationExperimentOptions& options, int trials,
                                          std::uint64_t seed, int jobs, const CancelToken* cancel) {
   SeparationResult result;
+  const std::shared_ptr<const sim::Model> model = sim::CompileModel(world, robot);
   result.trials = RunTrials<SeparationTrial>(
-      trials, jobs,
-      [&](int i) { return RunSeparationTrial(world, robot, options, seed, i, cancel); }, cancel);
+      trials, jobs, [&](int i) { return RunSeparationTrial(model, options, seed, i, cancel); },
+      cancel);
   std::vector<double> separations, halves;
   for (const SeparationTrial& t : result.trials) {
     separations.push_back(t.separation_m);

@@ -11,10 +11,12 @@
 #define ODOLAB_TOOLS_LAB_CALIBRATION_EXPERIMENTS_H_
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <vector>
 
 #include "mapper/odometry.h"
+#include "sim/model.h"
 #include "sim/robot_spec.h"
 #include "sim/world_spec.h"
 #include "tools/lab/calibration/statistics.h"
@@ -61,13 +63,14 @@ struct RadiusResult {
   double expected_ticks_per_wheel = 0.0;  // 4096 x / (2 pi r_nominal)
 };
 
-// Runs one radius trial (trial 'index' of the run seeded 'seed').
-RadiusTrial RunRadiusTrial(const sim::WorldSpec& world, const sim::RobotSpec& robot,
+// Runs one radius trial (trial 'index' of the run seeded 'seed') on 'model', which any number
+// of trials may share.
+RadiusTrial RunRadiusTrial(const std::shared_ptr<const sim::Model>& model,
                            const RadiusExperimentOptions& options, std::uint64_t seed, int index,
                            const CancelToken* cancel = nullptr);
 
-// Runs 'trials' trials on 'jobs' threads (0: all cores) and summarises them. Throws Cancelled
-// once 'cancel' is cancelled.
+// Runs 'trials' trials on 'jobs' threads (0: all cores), all on one model compiled from 'world'
+// and 'robot', and summarises them. Throws Cancelled once 'cancel' is cancelled.
 RadiusResult RunRadiusExperiment(const sim::WorldSpec& world, const sim::RobotSpec& robot,
                                  const RadiusExperimentOptions& options, int trials,
                                  std::uint64_t seed, int jobs, const CancelToken* cancel = nullptr);
@@ -105,7 +108,8 @@ struct SeparationResult {
   double expected_ticks_per_wheel = 0.0;  // 20480 s / r for N = 10 (nominal s and r)
 };
 
-SeparationTrial RunSeparationTrial(const sim::WorldSpec& world, const sim::RobotSpec& robot,
+// Runs one separation trial on 'model', which any number of trials may share.
+SeparationTrial RunSeparationTrial(const std::shared_ptr<const sim::Model>& model,
                                    const SeparationExperimentOptions& options, std::uint64_t seed,
                                    int index, const CancelToken* cancel = nullptr);
 

@@ -19,13 +19,13 @@ struct ReturnError {
 };
 
 // One square: the return error, true minus odometry, in the frame of the start heading.
-ReturnError RunSquare(const sim::WorldSpec& world, const sim::RobotSpec& robot,
-                      const UmbmarkOptions& options, Direction direction, std::uint64_t seed,
-                      const CancelToken* cancel) {
+ReturnError RunSquare(const std::shared_ptr<const sim::Model>& model, const UmbmarkOptions& options,
+                      Direction direction, std::uint64_t seed, const CancelToken* cancel) {
+  const sim::RobotSpec& robot = model->robot;
   sim::SimOptions sim_options;
   sim_options.dt_s = options.dt_s;
   sim_options.lidar_enabled = false;
-  sim::Simulator sim(world, robot, sim_options, seed);
+  sim::Simulator sim(model, sim_options, seed);
   const base::Pose2 start = sim.pose();
   mapper::Odometry odometry(NominalOdometry(robot, options.integration), start);
   const std::unique_ptr<Controller> square = MakeSquarePath(
@@ -47,11 +47,13 @@ UmbmarkResult RunUmbmark(const sim::WorldSpec& world, const sim::RobotSpec& robo
   const double L = options.side_m;
   const int n = options.runs_per_direction;
   for (int round = 0; round <= options.iterations; ++round) {
-    // 2n runs: the first n clockwise, the rest counter-clockwise.
+    // 2n runs on one model (the round's parameters): the first n clockwise, the rest
+    // counter-clockwise.
+    const std::shared_ptr<const sim::Model> model = sim::CompileModel(world, current);
     const std::vector<ReturnError> errors = RunTrials<ReturnError>(
         2 * n, jobs,
         [&](int i) {
-          return RunSquare(world, current, options,
+          return RunSquare(model, options,
                            i < n ? Direction::kClockwise : Direction::kCounterClockwise,
                            TrialSeed(seed, round * 1000 + i), cancel);
         },
