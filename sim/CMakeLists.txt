@@ -2,16 +2,20 @@
 add_library(odolab_sim
   box2d_world.cc
   drive_dynamics.cc
+  encoder_sensor.cc
   friction_field.cc
   geometry.cc
   ground_truth_raster.cc
   lidar.cc
+  lidar_sensor.cc
   model.cc
   map_image.cc
   ray_caster.cc
   rng.cc
   robot_spec.cc
+  sensors.cc
   simulator.cc
+  truth_sensor.cc
   world_geometry.cc
   world_spec.cc
 )

@@ -5,6 +5,9 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "sim/encoder_sensor.h"
+#include "sim/sensors.h"
+
 namespace odolab::sim {
 namespace {
 
@@ -26,7 +29,7 @@ Simulator::Simulator(std::shared_ptr<const Model> model, const SimOptions& optio
       options_(options),
       friction_(model_->world, seed),
       lidar_(robot_.lidar, *model_->ray_caster),
-      lidar_rng_(seed, "lidar") {
+      sensors_(MakeSensors(*model_, options, seed)) {
   if (!(options_.dt_s > 0.0) || options_.dt_s > 1.0 / robot_.encoder.rate_hz ||
       options_.dt_s > 1.0 / options_.control_rate_hz ||
       options_.dt_s > 1.0 / robot_.lidar.rate_hz) {
@@ -37,9 +40,6 @@ Simulator::Simulator(std::shared_ptr<const Model> model, const SimOptions& optio
   yaw_rad_ = base.yaw_rad;
   com_position_ = base.Apply(robot_.center_of_mass);
   inputs_.caster_mu.assign(robot_.casters.size(), model_->world.floor_mu);
-  filling_ = lidar_.EmptyScan(0.0);
-  filling_.ranges_m.assign(robot_.lidar.beams, 0.0f);
-  completed_ = filling_;
 }
 
 Simulator::~Simulator() = default;
@@ -57,17 +57,10 @@ base::Pose2 Simulator::pose() const {
   return {base.x(), base.y(), base::WrapAngle(yaw_rad_)};
 }
 
-std::int32_t Simulator::Ticks(double angle_rad, std::int32_t initial) const {
-  // Whole ticks of the true rotation; the int32 register wraps around as the firmware's does.
-  const auto counted = static_cast<std::int64_t>(
-      std::floor(angle_rad / (2.0 * std::numbers::pi) * robot_.encoder.ticks_per_rev));
-  return static_cast<std::int32_t>(static_cast<std::uint32_t>(initial) +
-                                   static_cast<std::uint32_t>(counted));
-}
-
 base::EncoderSample Simulator::encoders() const {
-  return {time_s_, Ticks(wheel_angle_[kLeft], options_.initial_left_ticks),
-          Ticks(wheel_angle_[kRight], options_.initial_right_ticks)};
+  const int per_rev = robot_.encoder.ticks_per_rev;
+  return {time_s_, EncoderTicks(wheel_angle_[kLeft], options_.initial_left_ticks, per_rev),
+          EncoderTicks(wheel_angle_[kRight], options_.initial_right_ticks, per_rev)};
 }
 
 void Simulator::MotorControl(const base::Twist& command) {
@@ -86,32 +79,8 @@ void Simulator::MotorControl(const base::Twist& command) {
   wheel_target_ = {left, right};
 }
 
-void Simulator::FireBeams(double t0, const base::Pose2& p0, double t1, const base::Pose2& p1,
-                          StepEvents& events) {
-  const int beams = robot_.lidar.beams;
-  const double time_increment = robot_.lidar.time_increment();
-  for (;; ++next_beam_) {
-    const double fire_time = static_cast<double>(next_beam_) * time_increment;
-    if (fire_time >= t1) break;
-    // The step's own heading, continuous (not wrapped), as the chassis integrates it.
-    const base::Pose2 pose_then =
-        base::Interpolate(p0, p1, (fire_time - t0) / (t1 - t0), /*wrap=*/false);
-    const int beam = static_cast<int>(next_beam_ % beams);
-    if (beam == 0) {
-      filling_.stamp_s = fire_time;
-      filling_start_pose_ = {pose_then.x_m, pose_then.y_m, base::WrapAngle(pose_then.yaw_rad)};
-    }
-    filling_.ranges_m[beam] = lidar_.MeasureBeam(beam, pose_then, lidar_rng_);
-    if (beam == beams - 1) {
-      std::swap(filling_, completed_);
-      events.scan = &completed_;
-      events.scan_start_pose = filling_start_pose_;
-    }
-  }
-}
-
-StepEvents Simulator::Step(const base::Twist& command) {
-  StepEvents events;
+const StepEvents& Simulator::Step(const base::Twist& command) {
+  events_.Clear();
   const double dt = options_.dt_s;
   const double t0 = static_cast<double>(step_count_) * dt;
   const double t1 = static_cast<double>(step_count_ + 1) * dt;
@@ -176,22 +145,17 @@ StepEvents Simulator::Step(const base::Twist& command) {
   time_s_ = t1;
   const base::Pose2 pose1 = pose();
 
-  // Encoder (and truth) samples due in [t0, t1), at their exact times.
-  const double sample_time = static_cast<double>(next_encoder_sample_) / robot_.encoder.rate_hz;
-  if (sample_time < t1) {
-    const double f = (sample_time - t0) / dt;
-    events.encoder =
-        base::EncoderSample{sample_time,
-                            Ticks(angle0[kLeft] + f * (wheel_angle_[kLeft] - angle0[kLeft]),
-                                  options_.initial_left_ticks),
-                            Ticks(angle0[kRight] + f * (wheel_angle_[kRight] - angle0[kRight]),
-                                  options_.initial_right_ticks)};
-    events.truth = TruthSample{sample_time, base::Interpolate(pose0, pose1, f)};
-    ++next_encoder_sample_;
-  }
-
-  if (options_.lidar_enabled) FireBeams(t0, pose0, t1, pose1, events);
-  return events;
+  // The sensors, on the motion of the step.
+  StepMotion motion;
+  motion.t0_s = t0;
+  motion.t1_s = t1;
+  motion.dt_s = dt;
+  motion.pose0 = pose0;
+  motion.pose1 = pose1;
+  motion.wheel_angle0_rad = angle0;
+  motion.wheel_angle1_rad = wheel_angle_;
+  for (const std::unique_ptr<Sensor>& sensor : sensors_) sensor->Step(motion, events_);
+  return events_;
 }
 
 }  // namespace odolab::sim

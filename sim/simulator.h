@@ -8,11 +8,10 @@
 //     down together if one would exceed the motor's speed limit;
 //   - every step: each wheel's servo and ground contact (sim/drive_dynamics.h) and the chassis,
 //     integrated in double precision; near a solid, Box2D resolves the contact (no tunnelling);
-//   - encoder samples (30 Hz): cumulative int32 ticks of each wheel's TRUE rotation, which wrap
-//     around, at exact sample times (wheel angles interpolated within the step);
-//   - LiDAR beams (360 per revolution at 5 Hz): each fires at its own time from the pose the
-//     robot has then (interpolated within the step), so a moving robot's scan is skewed.
-// The ground truth (the true base_link pose) is sampled with the encoders.
+//   - then each of the robot's sensors (sim/sensors.h), which emit their messages into the
+//     step's events at their own rates and exact times: encoder samples (30 Hz,
+//     sim/encoder_sensor.h), the ground truth (with the encoders, sim/truth_sensor.h), LiDAR
+//     revolutions (5 Hz, each beam from its own pose, sim/lidar_sensor.h).
 //
 // Deterministic: the same seed and build give identical outputs. Randomness comes from the
 // "lidar" and "friction" streams of the seed.
@@ -23,6 +22,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "mapper/base/messages.h"
 #include "sim/box2d_world.h"
@@ -31,33 +31,14 @@
 #include "sim/lidar.h"
 #include "sim/model.h"
 #include "sim/ray_caster.h"
-#include "sim/rng.h"
 #include "sim/robot_spec.h"
+#include "sim/sensor.h"
+#include "sim/sim_options.h"
+#include "sim/step_events.h"
 #include "sim/world_geometry.h"
 #include "sim/world_spec.h"
 
 namespace odolab::sim {
-
-struct SimOptions {
-  double dt_s = 0.005;            // physics step; the contact solve is implicit, so any dt works
-  double control_rate_hz = 30.0;  // CONTROL_MOTOR_SPEED_FREQUENCY of the TurtleBot3 firmware
-  bool lidar_enabled = true;      // calibration runs switch it off for speed
-  std::int32_t initial_left_ticks = 0;  // where the encoder counters start
-  std::int32_t initial_right_ticks = 0;
-};
-
-struct TruthSample {
-  double stamp_s = 0.0;
-  base::Pose2 pose;  // true base_link pose in the world
-};
-
-// What happened during one step. Pointers stay valid until the next Step.
-struct StepEvents {
-  std::optional<base::EncoderSample> encoder;
-  std::optional<TruthSample> truth;       // at the encoder sample's time
-  const base::LaserScan* scan = nullptr;  // a revolution that completed during the step
-  base::Pose2 scan_start_pose;            // true base_link pose when its first beam fired
-};
 
 class Simulator {
  public:
@@ -72,8 +53,13 @@ class Simulator {
   Simulator(const Simulator&) = delete;
   Simulator& operator=(const Simulator&) = delete;
 
-  // Advances the simulation by options.dt_s with 'command' latched for motor control.
-  StepEvents Step(const base::Twist& command);
+  // Advances the simulation by options.dt_s with 'command' latched for motor control; returns
+  // what the sensors emitted, valid until the next Step.
+  const StepEvents& Step(const base::Twist& command);
+
+  // Adds 'sensor' after the robot's own (sim/sensors.h): from the next Step on, its messages
+  // follow theirs in the events.
+  void AddSensor(std::unique_ptr<Sensor> sensor) { sensors_.push_back(std::move(sensor)); }
 
   double time_s() const { return time_s_; }
   // The true base_link pose now.
@@ -100,11 +86,6 @@ class Simulator {
  private:
   // Turns the latched command into wheel goal speeds (the firmware's inverse kinematics).
   void MotorControl(const base::Twist& command);
-  std::int32_t Ticks(double angle_rad, std::int32_t initial) const;
-  // Fires the LiDAR beams due in (t0, t1], interpolating the pose from p0 to p1.
-  void FireBeams(double t0, const base::Pose2& p0, double t1, const base::Pose2& p1,
-                 StepEvents& events);
-
   // Returns the Box2D world, made on the first step near a solid: until then Box2D has never
   // stepped, so a world made now is in the state one made at the start would be.
   Box2dWorld& box2d();
@@ -115,8 +96,9 @@ class Simulator {
   const SimOptions options_;
   std::unique_ptr<Box2dWorld> box2d_;
   FrictionField friction_;
-  Lidar lidar_;
-  Rng lidar_rng_;
+  Lidar lidar_;  // the LiDAR's measurement model, for lidar() (the LidarSensor has its own)
+  std::vector<std::unique_ptr<Sensor>> sensors_;
+  StepEvents events_;
 
   // State.
   std::int64_t step_count_ = 0;
@@ -130,13 +112,7 @@ class Simulator {
   DriveInputs inputs_;
   NewtonCache newton_cache_;
   std::int64_t next_control_tick_ = 0;
-  std::int64_t next_encoder_sample_ = 0;
-  std::int64_t next_beam_ = 0;  // index over all beams ever fired
   std::int64_t contact_steps_ = 0;
-  // LiDAR double buffer: one revolution being filled, one completed.
-  base::LaserScan filling_;
-  base::LaserScan completed_;
-  base::Pose2 filling_start_pose_;
 };
 
 }  // namespace odolab::sim

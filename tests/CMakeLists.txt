@@ -24,6 +24,7 @@ odolab_test(sim_tests odolab_sim
   sim/ray_caster_test.cc
   sim/drive_dynamics_test.cc
   sim/rng_test.cc
+  sim/sensors_test.cc
   sim/simulator_test.cc
   sim/robot_spec_test.cc
   sim/world_spec_test.cc

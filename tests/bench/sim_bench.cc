@@ -31,7 +31,7 @@ void BM_RealTimeFactor(benchmark::State& state, bool lidar) {
     std::unique_ptr<tools::Controller> loop = tools::LanesLoop(20);
     std::int64_t scans = 0;
     tools::RunSinks sinks;
-    sinks.scan = [&](const base::LaserScan&, const base::Pose2&) { ++scans; };
+    sinks.On<sim::LidarRevolution>([&](const sim::LidarRevolution&) { ++scans; });
     const tools::RunResult result = tools::RunController(sim, *loop, odometry, sinks, kSimulatedS);
     benchmark::DoNotOptimize(result);
     benchmark::DoNotOptimize(scans);

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <functional>
 
+#include "sim/lidar_sensor.h"
+#include "sim/truth_sensor.h"
 #include "sim/world_spec.h"
 #include "tests/shipped_files.h"
 
@@ -75,14 +77,14 @@ DriveRun Drive(Simulator& sim, double duration_s,
   const double total = duration_s + 2.0;
   while (sim.time_s() < total - 1e-9) {
     const double t = sim.time_s();
-    const StepEvents events = sim.Step(t < duration_s ? command(t) : base::Twist{});
+    const StepEvents& events = sim.Step(t < duration_s ? command(t) : base::Twist{});
     const double left = sim.wheel_angle_rad(kLeft);
     const double right = sim.wheel_angle_rad(kRight);
     run.ideal = ArcStep(run.ideal, robot.wheel_radius_left * (left - left0),
                         robot.wheel_radius_right * (right - right0), robot.wheel_separation);
     left0 = left;
     right0 = right;
-    if (events.truth) run.path.push_back(events.truth->pose);
+    if (const auto* truth = events.Get<TruthSample>()) run.path.push_back(truth->pose);
   }
   run.end = sim.pose();
   const base::EncoderSample last = sim.encoders();
@@ -282,11 +284,11 @@ TEST(SimulatorTest, EncoderCountersWrapAroundLikeInt32) {
   std::int64_t left = 0;
   std::int64_t right = 0;
   while (sim.time_s() < 3.0) {
-    const StepEvents events = sim.Step({0.2, -0.5});
-    if (events.encoder) {
-      left += TickDelta(first.left_ticks, events.encoder->left_ticks);
-      right += TickDelta(first.right_ticks, events.encoder->right_ticks);
-      first = *events.encoder;
+    const StepEvents& events = sim.Step({0.2, -0.5});
+    if (const auto* encoder = events.Get<base::EncoderSample>()) {
+      left += TickDelta(first.left_ticks, encoder->left_ticks);
+      right += TickDelta(first.right_ticks, encoder->right_ticks);
+      first = *encoder;
     }
   }
   left += TickDelta(first.left_ticks, sim.encoders().left_ticks);
@@ -301,11 +303,12 @@ TEST(SimulatorTest, EncodersAndTruthAreSampledAt30Hz) {
   Simulator sim(HallWithMu(0.8), WafflePi(), NoLidar(), 1);
   std::vector<double> stamps;
   while (sim.time_s() < 1.0) {
-    const StepEvents events = sim.Step({0.1, 0.0});
-    if (events.encoder) {
-      ASSERT_TRUE(events.truth);
-      EXPECT_EQ(events.truth->stamp_s, events.encoder->stamp_s);
-      stamps.push_back(events.encoder->stamp_s);
+    const StepEvents& events = sim.Step({0.1, 0.0});
+    if (const auto* encoder = events.Get<base::EncoderSample>()) {
+      const auto* truth = events.Get<TruthSample>();
+      ASSERT_NE(truth, nullptr);
+      EXPECT_EQ(truth->stamp_s, encoder->stamp_s);
+      stamps.push_back(encoder->stamp_s);
     }
   }
   ASSERT_EQ(stamps.size(), 30u);
@@ -317,10 +320,11 @@ TEST(SimulatorTest, TheLidarIgnoresTheRobotsOwnBody) {
   Simulator sim(LoadWorldSpec(odolab::testing::ShippedWorld("empty")), WafflePi(), SimOptions{}, 1);
   int scans = 0;
   while (scans < 3) {
-    const StepEvents events = sim.Step({0.1, 0.5});
-    if (events.scan == nullptr) continue;
+    const StepEvents& events = sim.Step({0.1, 0.5});
+    const auto* revolution = events.Get<LidarRevolution>();
+    if (revolution == nullptr) continue;
     ++scans;
-    for (const float r : events.scan->ranges_m) ASSERT_TRUE(std::isinf(r));
+    for (const float r : revolution->scan->ranges_m) ASSERT_TRUE(std::isinf(r));
   }
 }
 
@@ -340,10 +344,10 @@ obstacles:
   Pose2 start;
   int scans = 0;
   while (scans < 5) {  // the first revolutions are spent accelerating
-    const StepEvents events = sim.Step({0.2, 0.0});
-    if (events.scan) {
-      scan = events.scan;
-      start = events.scan_start_pose;
+    const StepEvents& events = sim.Step({0.2, 0.0});
+    if (const auto* revolution = events.Get<LidarRevolution>()) {
+      scan = revolution->scan;
+      start = revolution->true_start_pose;
       ++scans;
     }
   }

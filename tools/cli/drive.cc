@@ -48,25 +48,26 @@ void RunDrive(const DriveOptions& options, std::ostream& log) {
   std::int64_t scan_count = 0;
 
   RunSinks sinks;
-  sinks.encoder = [&](const base::EncoderSample& sample) {
+  sinks.On<base::EncoderSample>([&](const base::EncoderSample& sample) {
     char row[96];
     std::snprintf(row, sizeof row, "%.6f,%d,%d\n", sample.stamp_s, sample.left_ticks,
                   sample.right_ticks);
     encoders.stream() << row;
-  };
-  sinks.truth = [&](const sim::TruthSample& sample) {
+  });
+  sinks.On<OdometrySample>([&](const OdometrySample& sample) {
+    WritePoseRow(odometry_file.stream(), sample.stamp_s, sample.pose);
+  });
+  sinks.On<sim::TruthSample>([&](const sim::TruthSample& sample) {
     WritePoseRow(truth.stream(), sample.stamp_s, sample.pose);
-  };
-  sinks.odometry = [&](double t, const base::Pose2& pose) {
-    WritePoseRow(odometry_file.stream(), t, pose);
-  };
+  });
   const sim::Lidar& lidar_model = sim.lidar();
-  sinks.scan = [&](const base::LaserScan& scan, const base::Pose2& start) {
-    nlohmann::json line = ScanToJson(scan, lidar_model.SensorPose(start));
-    line["true_base_pose"] = PoseJson(start);
+  sinks.On<sim::LidarRevolution>([&](const sim::LidarRevolution& revolution) {
+    nlohmann::json line =
+        ScanToJson(*revolution.scan, lidar_model.SensorPose(revolution.true_start_pose));
+    line["true_base_pose"] = PoseJson(revolution.true_start_pose);
     scans.stream() << line.dump() << "\n";
     ++scan_count;
-  };
+  });
   const RunResult result =
       RunController(sim, *controller, odometry, sinks, options.max_duration_s, options.cancel);
 

@@ -103,11 +103,14 @@ MappingRunResult RunMapping(const MappingRunOptions& options) {
   result.truth_path.reserve(samples);
   result.odometry_path.reserve(samples);
   RunSinks sinks;
-  sinks.truth = [&](const sim::TruthSample& s) {
+  sinks.On<sim::TruthSample>([&](const sim::TruthSample& s) {
     result.truth_path.push_back({s.stamp_s, s.pose});
-  };
-  sinks.odometry = [&](double t, const base::Pose2& p) { result.odometry_path.push_back({t, p}); };
-  sinks.scan = [&](const base::LaserScan& scan, const base::Pose2&) {
+  });
+  sinks.On<OdometrySample>([&](const OdometrySample& o) {
+    result.odometry_path.push_back({o.stamp_s, o.pose});
+  });
+  sinks.On<sim::LidarRevolution>([&](const sim::LidarRevolution& revolution) {
+    const base::LaserScan& scan = *revolution.scan;
     const double start = scan.stamp_s;
     const double end = scan.stamp_s + scan.time_increment_s * (scan.ranges_m.size() - 1);
     for (auto [path, grid, inserter] :
@@ -122,7 +125,7 @@ MappingRunResult RunMapping(const MappingRunOptions& options) {
     result.last_scan = scan;
     ++result.scans;
     if (options.on_scan) options.on_scan({result.scans, scan.stamp_s, &by_odometry});
-  };
+  });
   const RunResult run = [&] {
     try {
       return RunController(sim, *controller, odometry, sinks, kMaxDurationS, options.cancel);

@@ -24,20 +24,28 @@ RunResult RunController(sim::Simulator& sim, Controller& controller, mapper::Odo
   const std::int64_t right0 = odometry.right_ticks();
   base::Twist command = controller.Command({sim.time_s(), odometry.pose(), sim.pose()});
   while (!controller.Done() && sim.time_s() - start_s < max_duration_s) {
-    const sim::StepEvents events = sim.Step(command);
-    if (events.encoder) {
-      if (IsCancelled(cancel)) {
-        char where[64];
-        std::snprintf(where, sizeof where, "at simulated t = %.2f s", sim.time_s());
-        throw Cancelled(where);
+    const sim::StepEvents& events = sim.Step(command);
+    const base::EncoderSample* encoder = nullptr;
+    base::Pose2 estimate;
+    for (const sim::StepEvents::Entry& entry : events.entries()) {
+      if (entry.type == sim::MessageTypeOf<base::EncoderSample>()) {
+        if (IsCancelled(cancel)) {
+          char where[64];
+          std::snprintf(where, sizeof where, "at simulated t = %.2f s", sim.time_s());
+          throw Cancelled(where);
+        }
+        encoder = static_cast<const base::EncoderSample*>(entry.message);
+        estimate = odometry.Update(*encoder);
+        sinks.Deliver(entry);
+        sinks.Deliver(OdometrySample{encoder->stamp_s, estimate});
+      } else {
+        sinks.Deliver(entry);
       }
-      const base::Pose2& estimate = odometry.Update(*events.encoder);
-      if (sinks.encoder) sinks.encoder(*events.encoder);
-      if (sinks.odometry) sinks.odometry(events.encoder->stamp_s, estimate);
-      if (sinks.truth && events.truth) sinks.truth(*events.truth);
-      command = controller.Command({events.encoder->stamp_s, estimate, events.truth->pose});
     }
-    if (events.scan != nullptr && sinks.scan) sinks.scan(*events.scan, events.scan_start_pose);
+    if (encoder != nullptr) {
+      const sim::TruthSample* truth = events.Get<sim::TruthSample>();
+      command = controller.Command({encoder->stamp_s, estimate, truth->pose});
+    }
   }
   result.completed = controller.Done();
   result.duration_s = sim.time_s() - start_s;

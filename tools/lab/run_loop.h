@@ -1,6 +1,7 @@
 // RunController: the robot's software loop around a Simulator. Every encoder sample updates the
 // odometry and asks the controller for the next command (30 Hz, as the TurtleBot3's control
-// loop); samples, truth and scans go to the sinks as they arrive.
+// loop); every message of every sensor, and each odometry estimate, goes to the subscribers of
+// its type as it arrives (an encoder sample is followed by the estimate it gave).
 #ifndef ODOLAB_TOOLS_LAB_RUN_LOOP_H_
 #define ODOLAB_TOOLS_LAB_RUN_LOOP_H_
 
@@ -8,19 +9,24 @@
 #include <functional>
 
 #include "mapper/odometry.h"
+#include "sim/lidar_sensor.h"
 #include "sim/simulator.h"
+#include "sim/step_events.h"
+#include "sim/truth_sensor.h"
 #include "tools/lab/cancel.h"
 #include "tools/lab/control/controller.h"
 
 namespace odolab::tools {
 
-struct RunSinks {
-  std::function<void(const base::EncoderSample&)> encoder;
-  std::function<void(const sim::TruthSample&)> truth;
-  std::function<void(double stamp_s, const base::Pose2& odometry)> odometry;
-  // A completed revolution and the true base_link pose when its first beam fired.
-  std::function<void(const base::LaserScan&, const base::Pose2& start_truth)> scan;
+// The robot software's pose estimate after an encoder sample (a message of the run loop's).
+struct OdometrySample {
+  double stamp_s = 0.0;
+  base::Pose2 pose;
 };
+
+// Subscribe with On<base::EncoderSample>, On<sim::TruthSample>, On<sim::LidarRevolution>,
+// On<OdometrySample>, or any other sensor's message type.
+using RunSinks = sim::Subscribers;
 
 struct RunResult {
   bool completed = false;  // the controller finished (else the time limit ended the run)

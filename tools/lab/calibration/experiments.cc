@@ -106,10 +106,10 @@ SeparationTrial RunSeparationTrial(const std::shared_ptr<const sim::Model>& mode
   double turned = 0.0;
   double last_yaw = start.yaw_rad;
   RunSinks sinks;
-  sinks.truth = [&](const sim::TruthSample& sample) {
+  sinks.On<sim::TruthSample>([&](const sim::TruthSample& sample) {
     turned += base::WrapAngle(sample.pose.yaw_rad - last_yaw);
     last_yaw = sample.pose.yaw_rad;
-  };
+  });
   const RunResult run = RunController(sim, rotate, odometry, sinks, kTrialLimitS, cancel);
   turned += base::WrapAngle(run.end_truth.yaw_rad - last_yaw);
   trial.true_turns = turned / kTwoPi;

@@ -1,0 +1,19 @@
+#include "sim/sensors.h"
+
+#include "sim/encoder_sensor.h"
+#include "sim/lidar_sensor.h"
+#include "sim/truth_sensor.h"
+
+namespace odolab::sim {
+
+std::vector<std::unique_ptr<Sensor>> MakeSensors(const Model& model, const SimOptions& options,
+                                                 std::uint64_t seed) {
+  std::vector<std::unique_ptr<Sensor>> sensors;
+  sensors.push_back(std::make_unique<EncoderSensor>(model.robot.encoder, options.initial_left_ticks,
+                                                    options.initial_right_ticks));
+  sensors.push_back(std::make_unique<TruthSensor>(model.robot.encoder.rate_hz));
+  if (options.lidar_enabled) sensors.push_back(std::make_unique<LidarSensor>(model, seed));
+  return sensors;
+}
+
+}  // namespace odolab::sim
