@@ -235,12 +235,22 @@ TEST(ScanInserterTest, FastPathEqualsTheReference) {
       plain_inserter.InsertReference(scan, sensor, plain, deskew);
     }
     EXPECT_EQ(fast_inserter.cell_updates(), plain_inserter.cell_updates()) << "variant " << v;
+    // Both paths did real work: 60 scans of 360 beams touch many cells, and some of them
+    // end up each way (occupied and free), so equal grids are not two empty ones.
+    EXPECT_GT(plain_inserter.cell_updates(), 100000) << "variant " << v;
+    int observed = 0, occupied = 0, free = 0;
     for (int i = 0; i < 120 * 90; ++i) {
       ASSERT_EQ(fast.observed(i), plain.observed(i)) << "variant " << v << " cell " << i;
       if (plain.observed(i)) {
         ASSERT_EQ(fast.log_odds(i), plain.log_odds(i)) << "variant " << v << " cell " << i;
+        ++observed;
+        occupied += plain.log_odds(i) > 0.0f;
+        free += plain.log_odds(i) < 0.0f;
       }
     }
+    EXPECT_GT(observed, 120 * 90 / 2) << "variant " << v;
+    EXPECT_GT(occupied, 0) << "variant " << v;
+    EXPECT_GT(free, 1000) << "variant " << v;
   }
 }
 

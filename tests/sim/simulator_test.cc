@@ -7,6 +7,7 @@
 #include <cmath>
 #include <functional>
 
+#include "sim/geometry.h"
 #include "sim/lidar_sensor.h"
 #include "sim/truth_sensor.h"
 #include "sim/world_spec.h"
@@ -315,16 +316,42 @@ TEST(SimulatorTest, EncodersAndTruthAreSampledAt30Hz) {
   for (std::size_t k = 0; k < stamps.size(); ++k) EXPECT_NEAR(stamps[k], k / 30.0, 1e-12);
 }
 
-// The chassis is a Box2D body, but the LiDAR never sees it: in an empty world nothing returns.
+// The chassis is a Box2D body, but the LiDAR never sees it: in a room every beam reads the
+// range an independent cast of the walls alone gives (the sensor sits inside the footprint, so
+// a body the rays could hit would end every beam within 0.2 m).
 TEST(SimulatorTest, TheLidarIgnoresTheRobotsOwnBody) {
-  Simulator sim(LoadWorldSpec(odolab::testing::ShippedWorld("empty")), WafflePi(), SimOptions{}, 1);
-  int scans = 0;
-  while (scans < 3) {
-    const StepEvents& events = sim.Step({0.1, 0.5});
-    const auto* revolution = events.Get<LidarRevolution>();
-    if (revolution == nullptr) continue;
-    ++scans;
-    for (const float r : revolution->scan->ranges_m) ASSERT_TRUE(std::isinf(r));
+  const WorldSpec room = ParseWorldSpec(R"(name: room
+bounds: [-2, -2, 2, 2]
+obstacles:
+  - {type: box, center: [0, 1.5], size: [3, 0.1]}
+  - {type: box, center: [0, -1.5], size: [3, 0.1]}
+  - {type: box, center: [1.5, 0], size: [0.1, 3]}
+  - {type: box, center: [-1.5, 0], size: [0.1, 3]}
+)",
+                                        "room.yaml", ".");
+  RobotSpec robot = WafflePi();
+  robot.lidar.noise = RangeNoise::kNone;
+  Simulator sim(room, robot, SimOptions{}, 1, Pose2{0.1, -0.2, 0.4});
+  const base::LaserScan* scan = nullptr;
+  while (scan == nullptr) {
+    if (const auto* revolution = sim.Step({}).Get<LidarRevolution>()) scan = revolution->scan;
+  }
+  // The robot stood still: each beam from the same sensor pose, cast against the walls here.
+  const Pose2 sensor = sim.pose().Compose(robot.lidar.mount);
+  const Vec2 origin = sensor.translation();
+  ASSERT_EQ(scan->ranges_m.size(), 360u);
+  for (std::size_t i = 0; i < scan->ranges_m.size(); ++i) {
+    const double angle = sensor.yaw_rad + scan->angle_min_rad + i * scan->angle_increment_rad;
+    const Vec2 dir(std::cos(angle), std::sin(angle));
+    double expected = kInfinity;
+    for (const Polygon& wall : sim.geometry().polygons) {
+      for (std::size_t k = 0; k < wall.size(); ++k) {
+        expected = std::min(expected,
+                            RaySegmentDistance(origin, dir, wall[k], wall[(k + 1) % wall.size()]));
+      }
+    }
+    ASSERT_GT(scan->ranges_m[i], 1.0) << "beam " << i;
+    EXPECT_NEAR(scan->ranges_m[i], expected, 1e-5) << "beam " << i;
   }
 }
 

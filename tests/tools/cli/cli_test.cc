@@ -58,13 +58,24 @@ TEST(CliTest, ScanJsonHasTheDocumentedShape) {
 }
 
 TEST(CliTest, NoReturnIsNullInJson) {
+  // In the empty world no beam returns: all 360 are no-returns, null in JSON (+inf) or 0.0.
   const CliRun run = OdolabStdout("scan --world empty --pose 0,0,0 --json");
   ASSERT_EQ(run.status, 0) << run.out;
   const nlohmann::json scan = nlohmann::json::parse(run.out);
+  ASSERT_EQ(scan["ranges"].size(), 360u);
   for (const auto& range : scan["ranges"]) EXPECT_TRUE(range.is_null());
   const CliRun zero = OdolabStdout("scan --world empty --pose 0,0,0 --json --no-return zero");
+  ASSERT_EQ(zero.status, 0) << zero.out;
   const nlohmann::json zero_scan = nlohmann::json::parse(zero.out);
+  ASSERT_EQ(zero_scan["ranges"].size(), 360u);
   for (const auto& range : zero_scan["ranges"]) EXPECT_EQ(range, 0.0);
+  // Where beams do return (turtlebot3_world), only the no-returns are null.
+  const CliRun world = OdolabStdout("scan --world turtlebot3_world --pose 0.5,0,0 --json");
+  ASSERT_EQ(world.status, 0) << world.out;
+  const nlohmann::json world_scan = nlohmann::json::parse(world.out);
+  int numbers = 0;
+  for (const auto& range : world_scan["ranges"]) numbers += range.is_number();
+  EXPECT_GT(numbers, 300);
 }
 
 TEST(CliTest, NoisyScansRepeatForTheSameSeed) {
