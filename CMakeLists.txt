@@ -20,10 +20,14 @@ option(ODOLAB_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer
 option(ODOLAB_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ODOLAB_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(ODOLAB_FUZZ "Build the libFuzzer targets (clang; tests/fuzz)" OFF)
+option(ODOLAB_PORTABLE "Build without any x86 intrinsic (the same maps, bit for bit)" OFF)
 
 # -ffp-contract=off keeps float results identical across optimisation levels (as Box2D does):
 # no fused multiply-add unless we write one.
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
+if(ODOLAB_PORTABLE)
+  add_compile_definitions(ODOLAB_PORTABLE)
+endif()
 if(ODOLAB_WERROR)
   add_compile_options(-Werror)
 endif()

@@ -1,13 +1,15 @@
 #include "mapper/scan_inserter.h"
 
-#include <emmintrin.h>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
 #include "mapper/log_odds.h"
+
+#if !defined(ODOLAB_PORTABLE) && defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace odolab::mapper {
 namespace {
@@ -23,19 +25,51 @@ int FloorToInt(double v) {
   return i - (v < i);
 }
 
+// The walks' arithmetic comes in two builds that give the same maps bit for bit (a test holds
+// them to the reference; README "Portability"): SSE2 registers on x86-64, where the compiler
+// otherwise turns the coin-toss selects below into branches, and plain C++ everywhere else (ARM,
+// a Raspberry Pi) or with -DODOLAB_PORTABLE=ON. Each portable function spells out the SSE
+// instruction's exact semantics (operand order of max/min, +0.0 from a cleared mask).
+#if defined(ODOLAB_PORTABLE) || !defined(__SSE2__)
+#define ODOLAB_SCAN_INSERTER_SSE2 0
+#else
+#define ODOLAB_SCAN_INSERTER_SSE2 1
+#endif
+
+#if ODOLAB_SCAN_INSERTER_SSE2
+using Lane = __m128;  // a float in lane 0
+inline Lane SetLane(float v) { return _mm_set_ss(v); }
+
 // OccupancyGrid::Update's arithmetic in SSE registers: clamp((NaN ? 0 : old) + delta), as
 // maxss + minss in std::min(std::max(l, lo), hi)'s operand order. (Left to itself the compiler
 // moves the NaN test through the integer unit and back.)
-inline void AddClamped(float* cell, __m128 delta, __m128 lo, __m128 hi) {
+inline void AddClamped(float* cell, Lane delta, Lane lo, Lane hi) {
   const __m128 old = _mm_load_ss(cell);
   const __m128 known = _mm_and_ps(old, _mm_cmpord_ss(old, old));
   _mm_store_ss(cell, _mm_min_ss(_mm_max_ss(_mm_add_ss(known, delta), lo), hi));
 }
 
 // 'delta' if 'keep', else +0.0 (a mask, no branch).
-inline __m128 KeepIf(bool keep, __m128 delta) {
+inline Lane KeepIf(bool keep, Lane delta) {
   return _mm_and_ps(delta, _mm_castsi128_ps(_mm_cvtsi32_si128(-static_cast<int>(keep))));
 }
+#else
+struct Lane {
+  float v;
+};
+inline Lane SetLane(float v) { return {v}; }
+
+// The same as the SSE build: maxss(a, b) is a > b ? a : b, minss(a, b) is a < b ? a : b.
+inline void AddClamped(float* cell, Lane delta, Lane lo, Lane hi) {
+  const float old = *cell;
+  const float known = old == old ? old : 0.0f;
+  const float sum = known + delta.v;
+  const float raised = sum > lo.v ? sum : lo.v;
+  *cell = raised < hi.v ? raised : hi.v;
+}
+
+inline Lane KeepIf(bool keep, Lane delta) { return {keep ? delta.v : 0.0f}; }
+#endif
 
 // The exact walk on flat indices (TraceRay's arithmetic, so the same cells), as a state that
 // steps on request. The next border crossed is x if t_max_x < t_max_y; as both outcomes are coin
@@ -43,7 +77,11 @@ inline __m128 KeepIf(bool keep, __m128 delta) {
 // as the reference's 'if' does).
 struct ExactWalk {
   int index;
+#if ODOLAB_SCAN_INSERTER_SSE2
   __m128d t_max, t_delta;  // lane 0: x, lane 1: y
+#else
+  double t_max_x, t_max_y, t_delta_x, t_delta_y;
+#endif
   int step_x, step_y;
 
   ExactWalk(double x0, double y0, double x1, double y1, int ix0, int iy0, int w) {
@@ -52,18 +90,35 @@ struct ExactWalk {
     step_x = dx > 0 ? 1 : -1;
     step_y = dy > 0 ? w : -w;
     constexpr double kInf = std::numeric_limits<double>::infinity();
-    t_delta =
-        _mm_set_pd(dy != 0.0 ? 1.0 / std::abs(dy) : kInf, dx != 0.0 ? 1.0 / std::abs(dx) : kInf);
-    t_max = _mm_set_pd(dy != 0.0 ? ((dy > 0 ? iy0 + 1 : iy0) - y0) / dy : kInf,
-                       dx != 0.0 ? ((dx > 0 ? ix0 + 1 : ix0) - x0) / dx : kInf);
+    const double delta_x = dx != 0.0 ? 1.0 / std::abs(dx) : kInf;
+    const double delta_y = dy != 0.0 ? 1.0 / std::abs(dy) : kInf;
+    const double max_x = dx != 0.0 ? ((dx > 0 ? ix0 + 1 : ix0) - x0) / dx : kInf;
+    const double max_y = dy != 0.0 ? ((dy > 0 ? iy0 + 1 : iy0) - y0) / dy : kInf;
+#if ODOLAB_SCAN_INSERTER_SSE2
+    t_delta = _mm_set_pd(delta_y, delta_x);
+    t_max = _mm_set_pd(max_y, max_x);
+#else
+    t_delta_x = delta_x;
+    t_delta_y = delta_y;
+    t_max_x = max_x;
+    t_max_y = max_y;
+#endif
     index = iy0 * w + ix0;
   }
   void Step() {
+#if ODOLAB_SCAN_INSERTER_SSE2
     const __m128d across_x = _mm_cmplt_sd(t_max, _mm_unpackhi_pd(t_max, t_max));
     const __m128d choose =
         _mm_xor_pd(_mm_unpacklo_pd(across_x, across_x), _mm_castsi128_pd(_mm_set_epi64x(-1, 0)));
     t_max = _mm_add_pd(t_max, _mm_and_pd(choose, t_delta));
     const int x_mask = -(_mm_movemask_pd(across_x) & 1);
+#else
+    const bool across = t_max_x < t_max_y;
+    // Both lanes add, one of them +0.0, as the masked SSE add does.
+    t_max_x += across ? t_delta_x : 0.0;
+    t_max_y += across ? 0.0 : t_delta_y;
+    const int x_mask = -static_cast<int>(across);
+#endif
     index += (step_x & x_mask) | (step_y & ~x_mask);
   }
 };
@@ -246,10 +301,10 @@ void ScanInserter::UpdateCells(const Beam& beam, int count, int free_count, bool
   // A beam wholly inside the grid (nearly all of them) walks flat indices with no checks, its
   // free and hit cells in two loops.
   if (!checked) {
-    const __m128 lo_v = _mm_set_ss(lo);
-    const __m128 hi_v = _mm_set_ss(hi);
+    const Lane lo_v = SetLane(lo);
+    const Lane hi_v = SetLane(hi);
     const auto apply = [&](int index, float delta) {
-      __m128 delta_v = _mm_set_ss(delta);
+      Lane delta_v = SetLane(delta);
       if constexpr (kDedupe) {
         const bool fresh = stamp[index] != id;
         stamp[index] = id;
@@ -411,9 +466,9 @@ void ScanInserter::MissTwoExactWalks(const Beam& a, int count_a, const Beam& b, 
   float* log_odds = grid.log_odds_data();
   std::uint32_t* stamp = stamp_.data();
   const std::uint32_t id = scan_id_;
-  const __m128 miss = _mm_set_ss(options_.miss_log_odds);
-  const __m128 lo = _mm_set_ss(grid.min_log_odds());
-  const __m128 hi = _mm_set_ss(grid.max_log_odds());
+  const Lane miss = SetLane(options_.miss_log_odds);
+  const Lane lo = SetLane(grid.min_log_odds());
+  const Lane hi = SetLane(grid.max_log_odds());
   std::int64_t updates = 0;
   // UpdateCells' dedupe update: the miss if the cell is fresh in this scan, else nothing.
   const auto apply = [&](int index) {

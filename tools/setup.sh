@@ -5,6 +5,8 @@
 #   bash tools/setup.sh test      install, build (warnings are errors), run every test (ctest)
 #   bash tools/setup.sh sanitize  the tests again under AddressSanitizer + UBSan (build-asan/),
 #                                 but for the long "soak" ones
+#   bash tools/setup.sh portable  the tests again built without any x86 intrinsic
+#                                 (-DODOLAB_PORTABLE=ON, build-portable/), but for the soak ones
 #   bash tools/setup.sh bench     install, build, run the benchmarks
 #   bash tools/setup.sh fuzz      install clang, build the libFuzzer targets (build-fuzz/), run
 #                                 each for ODOLAB_FUZZ_SECONDS (default 60) from its seed corpus
@@ -70,6 +72,11 @@ case "$command" in
       LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp" \
       ctest --test-dir build-asan --output-on-failure -j "$JOBS" --label-exclude soak "$@"
     ;;
+  portable)
+    install_missing
+    build build-portable -DODOLAB_PORTABLE=ON -DODOLAB_WERROR=ON -DODOLAB_BUILD_BENCHMARKS=OFF
+    ctest --test-dir build-portable --output-on-failure -j "$JOBS" --label-exclude soak "$@"
+    ;;
   bench)
     # OctoMap is the mapper benchmark's optional baseline: only this command installs it.
     PACKAGES+=(liboctomap-dev)
@@ -110,7 +117,7 @@ case "$command" in
     done
     ;;
   *)
-    sed -n '2,12p' "$0" >&2
+    sed -n '2,14p' "$0" >&2
     exit 2
     ;;
 esac

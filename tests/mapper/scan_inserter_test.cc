@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 
 #include "mapper/log_odds.h"
 
@@ -251,6 +252,47 @@ TEST(ScanInserterTest, FastPathEqualsTheReference) {
     EXPECT_GT(observed, 120 * 90 / 2) << "variant " << v;
     EXPECT_GT(occupied, 0) << "variant " << v;
     EXPECT_GT(free, 1000) << "variant " << v;
+  }
+}
+
+// The maps of a fixed set of scans, pinned: the SSE2 build and the portable one
+// (-DODOLAB_PORTABLE=ON, CI builds and tests both) must reach these exact bytes.
+TEST(ScanInserterTest, MapsArePinnedInEveryBuild) {
+  const struct {
+    ScanInserterOptions options;
+    std::uint64_t pinned;
+  } presets[] = {{ScanInserterOptions::Default(), 0x8cb638834e45a06eULL},
+                 {ScanInserterOptions::Lab(), 0x9bf31243efe14ad3ULL}};
+  for (const auto& [options, pinned] : presets) {
+    OccupancyGrid grid(160, 120, 0.05, {-4.0, -3.0, 0.0}, options.min_log_odds,
+                       options.max_log_odds);
+    ScanInserter inserter(options);
+    std::uint64_t state = 777;
+    const auto uniform = [&] {
+      state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+      return static_cast<double>(state >> 11) * 0x1.0p-53;
+    };
+    for (int s = 0; s < 40; ++s) {
+      base::LaserScan scan = OneBeam(1.0f);
+      scan.angle_increment_rad = 2 * M_PI / 360;
+      scan.ranges_m.clear();
+      for (int b = 0; b < 360; ++b) {
+        const double u = uniform();
+        scan.ranges_m.push_back(u < 0.1 ? INFINITY : static_cast<float>(0.2 + 3.4 * uniform()));
+      }
+      const base::Pose2 sensor{-3.0 + 6.0 * uniform(), -2.0 + 4.0 * uniform(),
+                               2 * M_PI * uniform()};
+      const base::Pose2 end{sensor.x_m + 0.03, sensor.y_m + 0.01, sensor.yaw_rad - 0.05};
+      inserter.Insert(scan, sensor, grid, s % 2 == 0 ? &end : nullptr);
+    }
+    std::uint64_t hash = 0xcbf29ce484222325ULL;
+    for (int i = 0; i < 160 * 120; ++i) {
+      const float l = grid.log_odds(i);
+      unsigned char bytes[sizeof l];
+      std::memcpy(bytes, &l, sizeof l);
+      for (const unsigned char c : bytes) hash = (hash ^ c) * 0x100000001b3ULL;
+    }
+    EXPECT_EQ(hash, pinned) << "actual: 0x" << std::hex << hash;
   }
 }
 
