@@ -18,8 +18,8 @@ struct NominalKinematics {
   double wheel_radius = 0.033;      // m
   double wheel_separation = 0.287;  // m, wheel centre to wheel centre
   // Per-wheel radii, as a calibration (UMBmark) corrects them; both wheel_radius unless given.
-  double wheel_radius_left = 0.033;
-  double wheel_radius_right = 0.033;
+  double wheel_radius_left = 0.033;   // m
+  double wheel_radius_right = 0.033;  // m
 };
 
 // Each wheel's motor is a velocity servo, as a Dynamixel in velocity mode (a PI loop): the goal
@@ -34,8 +34,8 @@ struct MotorSpec {
 };
 
 struct EncoderSpec {
-  int ticks_per_rev = 4096;  // TICK2RAD = 2 pi / 4096 in the TurtleBot3 firmware
-  double rate_hz = 30.0;     // DRIVE_INFORMATION_PUBLISH_FREQUENCY
+  int ticks_per_rev = 4096;  // ticks per wheel turn: TICK2RAD = 2 pi / 4096 in the firmware
+  double rate_hz = 30.0;     // Hz: DRIVE_INFORMATION_PUBLISH_FREQUENCY
 };
 
 enum class RangeNoise {
@@ -50,29 +50,29 @@ enum class NoReturn {
 };
 
 struct LidarSpec {
-  base::Pose2 mount{-0.064, 0.0, 0.0};  // base_scan in base_link (Waffle Pi URDF)
-  int beams = 360;                      // over a full turn, counter-clockwise
-  double angle_min = 0.0;               // rad, the first beam's angle in base_scan
-  double range_min = 0.12;              // m
-  double range_max = 3.5;               // m
-  double rate_hz = 5.0;                 // revolutions per second (300 rpm)
-  RangeNoise noise = RangeNoise::kGaussian;
-  double noise_stddev = 0.01;  // m, for RangeNoise::kGaussian
-  NoReturn no_return = NoReturn::kInfinity;
+  base::Pose2 mount{-0.064, 0.0, 0.0};       // m, m, rad: base_scan in base_link (Waffle Pi URDF)
+  int beams = 360;                           // count, over a full turn, counter-clockwise
+  double angle_min = 0.0;                    // rad, the first beam's angle in base_scan
+  double range_min = 0.12;                   // m
+  double range_max = 3.5;                    // m
+  double rate_hz = 5.0;                      // Hz: revolutions per second (300 rpm)
+  RangeNoise noise = RangeNoise::kGaussian;  // the range noise model (no unit)
+  double noise_stddev = 0.01;                // m, for RangeNoise::kGaussian
+  NoReturn no_return = NoReturn::kInfinity;  // the value a beam with no return reads
 
   double angle_increment() const;  // rad: one full turn / beams
   double time_increment() const;   // s between consecutive beams: 1 / (rate_hz * beams)
 };
 
 struct RobotSpec {
-  std::string name;
+  std::string name;                   // the preset's name ("waffle_pi")
   std::string source;                 // the file it came from, for messages
   double wheel_radius_left = 0.033;   // m, true
   double wheel_radius_right = 0.033;  // m, true
   double wheel_separation = 0.287;    // m, true
   double wheel_width = 0.018;         // m
   double wheel_inertia = 1.0e-3;      // kg m^2 about the axle: wheel plus reflected gearmotor rotor
-  double caster_friction = 0.1;       // sliding friction coefficient of the casters (capped by mu)
+  double caster_friction = 0.1;       // 1: sliding friction coefficient of the casters (<= mu)
   double stiction_speed = 0.002;      // m/s: regularised Coulomb friction saturates over this slip
   NominalKinematics nominal;
   double mass = 1.554;                 // kg

@@ -131,8 +131,9 @@ nlohmann::json RunMapCommand(const MapCommandOptions& options, std::ostream& log
   if (options.seed) scenario.run.seed = *options.seed;
   if (options.integration) scenario.run.integration = *options.integration;
   scenario.run.cancel = options.cancel;
-  const std::string source =
-      options.pose_source.empty() ? scenario.pose_source : options.pose_source;
+  const std::string source = !options.pose_source.empty()                 ? options.pose_source
+                             : scenario.pose_source == PoseSource::kTruth ? "truth"
+                                                                          : "odometry";
   if (source != "odometry" && source != "truth" && source != "both") {
     throw base::InputError("--pose-source", 0, "", "must be odometry, truth or both");
   }

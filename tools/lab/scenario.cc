@@ -92,8 +92,9 @@ Scenario LoadScenario(const std::string& name_or_path) {
           side == "past_hit" ? mapper::ObstacleSide::kPastHit : mapper::ObstacleSide::kBeforeHit;
     }
     if (m.Has("pose_source")) {
-      scenario.pose_source = m["pose_source"].String();
-      if (scenario.pose_source != "odometry" && scenario.pose_source != "truth") {
+      const std::string source = m["pose_source"].String();
+      scenario.pose_source = source == "truth" ? PoseSource::kTruth : PoseSource::kOdometry;
+      if (source != "odometry" && source != "truth") {
         m["pose_source"].Fail("must be odometry or truth");
       }
     }

@@ -11,7 +11,8 @@ namespace odolab::tools {
 
 struct Scenario {
   MappingRunOptions run;
-  std::string pose_source = "odometry";  // odometry | truth: which map is "the" map
+  // Which map is "the" map: the one at the odometry poses (the lab's) or at the true ones.
+  PoseSource pose_source = PoseSource::kOdometry;
   std::string source;
 };
 
