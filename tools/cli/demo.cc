@@ -12,6 +12,7 @@
 #include "tools/cli/calibrate.h"
 #include "tools/cli/metrics_json.h"
 #include "tools/cli/scan_json.h"
+#include "tools/lab/calibration/experiments.h"
 #include "tools/lab/mapping_run.h"
 #include "tools/lab/resolve.h"
 #include "tools/lab/run_setup.h"
@@ -34,6 +35,13 @@ std::string Percent(double v) {
 std::string Fixed(double v, int digits) {
   char text[32];
   std::snprintf(text, sizeof text, "%.*f", digits, v);
+  return text;
+}
+
+// The shortest exact-enough form: "33" for 33.0, "32.9" for 32.9.
+std::string Shortest(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", v);
   return text;
 }
 
@@ -70,28 +78,34 @@ void RunDemo(const DemoOptions& options, std::ostream& log) {
     }
   }
 
-  // The calibration experiments, a few trials each, on the calibration hall.
-  std::ostringstream ignore;
-  CalibrateOptions radius;
-  radius.experiment = "radius";
-  radius.trials = 5;
-  radius.seed = options.seed;
-  radius.json = true;
-  radius.cancel = options.cancel;
-  const nlohmann::json radius_json = RunCalibrate(radius, ignore, log);
-  CalibrateOptions separation = radius;
-  separation.experiment = "separation";
-  const nlohmann::json separation_json = RunCalibrate(separation, ignore, log);
-  CalibrateOptions ice = radius;
-  ice.overrides = {ParseOverride("floor.mu=0.05")};
-  ice.radius.acceleration_mps2 = 1.0;
-  const nlohmann::json ice_json = RunCalibrate(ice, ignore, log);
-  WriteFileAtomically(
-      (out / "calibration.json").string(),
-      nlohmann::json{
-          {"radius", radius_json}, {"separation", separation_json}, {"radius_on_ice", ice_json}}
-              .dump(2) +
-          "\n");
+  // The calibration experiments, a few trials each, on the calibration hall: typed results,
+  // turned into JSON only for calibration.json.
+  constexpr int kTrials = 5;
+  const RunSetup hall = LoadRunSetup("calibration_hall", options.robot, {}, options.seed);
+  const RadiusExperimentOptions radius_options;
+  log << "radius: " << kTrials << " trials of " << radius_options.distance_m << " m on "
+      << hall.world.name << "\n";
+  const RadiusResult radius = RunRadiusExperiment(hall.world, hall.robot, radius_options, kTrials,
+                                                  hall.seed, 0, options.cancel);
+  const SeparationExperimentOptions separation_options;
+  log << "separation: " << kTrials << " trials of " << separation_options.turns << " turns on "
+      << hall.world.name << "\n";
+  const SeparationResult separation = RunSeparationExperiment(
+      hall.world, hall.robot, separation_options, kTrials, hall.seed, 0, options.cancel);
+  const RunSetup ice_hall = LoadRunSetup("calibration_hall", options.robot,
+                                         {ParseOverride("floor.mu=0.05")}, options.seed);
+  RadiusExperimentOptions ice_options;
+  ice_options.acceleration_mps2 = 1.0;
+  log << "radius: " << kTrials << " trials of " << ice_options.distance_m << " m on "
+      << ice_hall.world.name << "\n";
+  const RadiusResult ice = RunRadiusExperiment(ice_hall.world, ice_hall.robot, ice_options, kTrials,
+                                               ice_hall.seed, 0, options.cancel);
+  WriteFileAtomically((out / "calibration.json").string(),
+                      nlohmann::json{{"radius", RadiusJson(radius, kTrials, hall.seed)},
+                                     {"separation", SeparationJson(separation, kTrials, hall.seed)},
+                                     {"radius_on_ice", RadiusJson(ice, kTrials, ice_hall.seed)}}
+                              .dump(2) +
+                          "\n");
   log << "wrote " << (out / "calibration.json").string() << "\n";
 
   // Mapping: the lanes of turtlebot3_world, scans at the odometry and at the true poses.
@@ -121,28 +135,27 @@ void RunDemo(const DemoOptions& options, std::ostream& log) {
                           "\n");
   log << "wrote the maps and " << (out / "maps.json").string() << "\n";
 
-  const auto r = [&](const nlohmann::json& j, const char* key) { return j[key].get<double>(); };
   std::ostringstream summary;
   summary
       << "# odolab demo\n\n"
       << "The ROB521 Lab III on the simulated Waffle Pi (seed " << options.seed << ").\n\n"
-      << "## 1. Calibration (calibration_hall, 5 trials each)\n\n"
+      << "## 1. Calibration (calibration_hall, " << kTrials << " trials each)\n\n"
       << "| experiment | estimate | truth | bias | error source it shows |\n|---|---|---|---|---|\n"
-      << "| radius, 10 m on tile | "
-      << Fixed(1000 * radius_json["estimate"]["mean_m"].get<double>(), 4) << " mm | 33 mm | "
-      << Percent(r(radius_json, "relative_bias"))
+      << "| radius, 10 m on tile | " << Fixed(1000 * radius.estimate.mean, 4) << " mm | "
+      << Shortest(1000 * radius.truth_mean_radius_m) << " mm | " << Percent(radius.relative_bias)
       << " | tyre creep against caster drag: encoders over-count, r low |\n"
-      << "| radius, 10 m on ice (mu 0.05), 1 m/s^2 | "
-      << Fixed(1000 * ice_json["estimate"]["mean_m"].get<double>(), 4) << " mm | 33 mm | "
-      << Percent(r(ice_json, "relative_bias")) << " | wheel slip: r low |\n"
-      << "| separation, 10 turns, laser pointer | "
-      << Fixed(1000 * separation_json["estimate"]["mean_m"].get<double>(), 3) << " mm (half-track "
-      << Fixed(1000 * separation_json["half_track_estimate_m"].get<double>(), 3)
-      << " mm) | 287 mm | " << Percent(r(separation_json, "relative_bias"))
+      << "| radius, 10 m on ice (mu 0.05), 1 m/s^2 | " << Fixed(1000 * ice.estimate.mean, 4)
+      << " mm | " << Shortest(1000 * ice.truth_mean_radius_m) << " mm | "
+      << Percent(ice.relative_bias) << " | wheel slip: r low |\n"
+      << "| separation, 10 turns, laser pointer | " << Fixed(1000 * separation.estimate.mean, 3)
+      << " mm (half-track " << Fixed(1000 * separation.half_track.mean, 3) << " mm) | "
+      << Shortest(1000 * separation.truth_separation_m) << " mm | "
+      << Percent(separation.relative_bias)
       << " | caster scrub in turns: the wheels turn more than the chassis, b high |\n\n"
-      << "Expected ticks per wheel: " << Fixed(r(radius_json, "expected_ticks_per_wheel"), 0)
-      << " for the 10 m run, " << Fixed(r(separation_json, "expected_ticks_per_wheel"), 0)
-      << " for the 10 turns.\n\n"
+      << "Expected ticks per wheel: " << Fixed(radius.expected_ticks_per_wheel, 0) << " for the "
+      << Fixed(radius_options.distance_m, 0) << " m run, "
+      << Fixed(separation.expected_ticks_per_wheel, 0) << " for the " << separation_options.turns
+      << " turns.\n\n"
       << "## 2. Mapping (turtlebot3_world lanes, " << tile.scans
       << " scans, default preset, 5 cm)\n\n"
       << "| scans placed at | floor | occupied F1 (1 cell) | chamfer | odometry ATE | final error "
