@@ -45,6 +45,7 @@ odolab_test(mapper_tests odolab_mapper
 odolab_test(lab_tests odolab_lab
   tools/lab/calibration_test.cc
   tools/lab/controllers_test.cc
+  tools/lab/experiment_registry_test.cc
   tools/lab/mapping_run_test.cc
   tools/lab/run_setup_test.cc
   tools/lab/shipped_worlds_test.cc

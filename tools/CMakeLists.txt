@@ -7,6 +7,7 @@
 find_package(Threads REQUIRED)
 
 add_library(odolab_lab
+  lab/calibration/experiment_registry.cc
   lab/calibration/experiments.cc
   lab/calibration/statistics.cc
   lab/calibration/umbmark.cc
@@ -21,6 +22,7 @@ add_library(odolab_lab
   lab/run_loop.cc
   lab/run_setup.cc
   lab/scenario.cc
+  lab/sweep.cc
 )
 target_compile_definitions(odolab_lab PRIVATE ODOLAB_WORLDS_DIR="${ODOLAB_WORLDS_DIR}")
 target_link_libraries(odolab_lab PUBLIC odolab_sim odolab_mapper Threads::Threads)
@@ -28,11 +30,12 @@ target_link_libraries(odolab_lab PUBLIC odolab_sim odolab_mapper Threads::Thread
 add_library(odolab_render
   render/perspective.cc
   render/raster_image.cc
+  render/sweep_plot.cc
   render/map_video.cc
   render/top_down.cc
 )
 target_link_libraries(odolab_render
-  PUBLIC odolab_sim opencv::core
+  PUBLIC odolab_lab opencv::core
   PRIVATE opencv::imgproc opencv::videoio osmesa::osmesa)
 
 add_library(odolab_bench

@@ -26,6 +26,7 @@
 #include "tools/cli/replay.h"
 #include "tools/cli/scan_json.h"
 #include "tools/cli/sweep.h"
+#include "tools/lab/calibration/experiment_registry.h"
 #include "tools/lab/run_setup.h"
 #include "tools/render/perspective.h"
 #include "tools/render/raster_image.h"
@@ -235,7 +236,7 @@ int main(int argc, char** argv) {
   CLI::App* calibrate_cmd = app.add_subcommand("calibrate", "the lab's calibration experiments");
   calibrate_cmd->add_option("experiment", calibrate.experiment, "radius, separation or umbmark")
       ->required()
-      ->check(CLI::IsMember({"radius", "separation", "umbmark"}));
+      ->check(CLI::IsMember(odolab::tools::ExperimentNames()));
   calibrate_cmd->add_option("--world", calibrate.world, "world name or path")
       ->capture_default_str();
   calibrate_cmd->add_option("--robot", calibrate.robot, "robot preset name or path")
@@ -298,7 +299,7 @@ int main(int argc, char** argv) {
   std::string shard = "0/1";
   CLI::App* sweep_cmd = app.add_subcommand("sweep", "an experiment's bias across a parameter grid");
   sweep_cmd->add_option("--experiment", sweep.experiment, "radius, separation or umbmark")
-      ->check(CLI::IsMember({"radius", "separation", "umbmark"}));
+      ->check(CLI::IsMember(odolab::tools::ExperimentNames()));
   sweep_cmd->add_option("--vary", sweep_vary, "KEY=V1,V2,... (repeatable: a grid)");
   sweep_cmd->add_option("--trials", sweep.trials, "trials per grid point")
       ->check(CLI::Range(1, 1000000))

@@ -1,9 +1,7 @@
-// `odolab sweep`: an experiment's bias across a grid of parameters, with the analytic prediction
-// where one exists; shardable across machines (`--shard K/N`, then `odolab sweep merge`).
-//
-// The unit of work is one trial of one grid point; work item w = point * trials + trial. Shard K
-// of N runs the items with w % N == K; every item draws from its own seed, so the union of the
-// shards' trials.csv is exactly an unsharded run's, and merge computes the same summary.
+// `odolab sweep`: an experiment's bias across a grid of parameters (tools/lab/sweep.h) written
+// out, shardable across machines (`--shard K/N`, then `odolab sweep merge`). Shard K of N runs
+// the items with w % N == K; every item draws from its own seed, so the union of the shards'
+// trials.csv is exactly an unsharded run's, and merge computes the same summary.
 #ifndef ODOLAB_TOOLS_CLI_SWEEP_H_
 #define ODOLAB_TOOLS_CLI_SWEEP_H_
 
@@ -15,16 +13,9 @@
 
 #include "tools/lab/cancel.h"
 #include "tools/lab/run_setup.h"
+#include "tools/lab/sweep.h"
 
 namespace odolab::tools {
-
-struct SweepAxis {
-  std::string key;                  // an override key, e.g. robot.wheel_radius_left
-  std::vector<std::string> values;  // as written
-};
-
-// Parses "KEY=V1,V2,..." given to --vary. Throws base::InputError naming --vary.
-SweepAxis ParseSweepAxis(const std::string& text);
 
 struct SweepOptions {
   std::string experiment;  // radius | separation | umbmark

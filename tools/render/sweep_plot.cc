@@ -1,0 +1,115 @@
+#include "tools/render/sweep_plot.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <opencv2/imgproc.hpp>
+
+namespace odolab::tools {
+
+cv::Mat RenderSweepPlot(const std::string& title, const std::vector<SweepAxis>& axes,
+                        const std::vector<std::vector<std::string>>& points,
+                        const std::vector<PointSummary>& summaries) {
+  const int width = 900, height = 600, left = 110, right = 40, top = 110, bottom = 70;
+  cv::Mat image(height, width, CV_8UC3, cv::Scalar(255, 255, 255));
+  const auto x_of = [&](int p) {
+    char* end = nullptr;
+    const double v = std::strtod(points[p][0].c_str(), &end);
+    if (*end == '\0') return v;
+    const auto& values = axes[0].values;
+    return static_cast<double>(std::find(values.begin(), values.end(), points[p][0]) -
+                               values.begin());
+  };
+  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+  for (std::size_t p = 0; p < points.size(); ++p) {
+    const PointSummary& s = summaries[p];
+    x0 = std::min(x0, x_of(p));
+    x1 = std::max(x1, x_of(p));
+    for (const double y :
+         {s.estimate.ci95_lo - s.truth, s.estimate.ci95_hi - s.truth,
+          std::isnan(s.prediction) ? s.estimate.mean - s.truth : s.prediction - s.truth}) {
+      y0 = std::min(y0, y);
+      y1 = std::max(y1, y);
+    }
+  }
+  y0 = std::min(y0, 0.0);
+  y1 = std::max(y1, 0.0);
+  if (x1 <= x0) {
+    x0 -= 1.0;
+    x1 += 1.0;
+  }
+  const double x_pad = 0.06 * (x1 - x0);
+  x0 -= x_pad;
+  x1 += x_pad;
+  if (y1 <= y0) {
+    y0 -= 1e-6;
+    y1 += 1e-6;
+  }
+  const double pad = 0.08 * (y1 - y0);
+  y0 -= pad;
+  y1 += pad;
+  const auto px = [&](double x) { return left + (x - x0) / (x1 - x0) * (width - left - right); };
+  const auto py = [&](double y) { return top + (y1 - y) / (y1 - y0) * (height - top - bottom); };
+  const cv::Scalar axis(40, 40, 40), grid(225, 225, 225);
+  for (int k = 0; k <= 5; ++k) {
+    const double y = y0 + k * (y1 - y0) / 5;
+    cv::line(image, {left, static_cast<int>(py(y))}, {width - right, static_cast<int>(py(y))},
+             grid);
+    char label[32];
+    std::snprintf(label, sizeof label, "%.3g", y);
+    cv::putText(image, label, {8, static_cast<int>(py(y)) + 4}, cv::FONT_HERSHEY_SIMPLEX, 0.45,
+                axis, 1, cv::LINE_AA);
+  }
+  for (std::size_t i = 0; i < axes[0].values.size(); ++i) {
+    double x = 0;
+    for (std::size_t p = 0; p < points.size(); ++p) {
+      if (points[p][0] == axes[0].values[i]) x = x_of(p);
+    }
+    cv::putText(image, axes[0].values[i], {static_cast<int>(px(x)) - 20, height - bottom + 22},
+                cv::FONT_HERSHEY_SIMPLEX, 0.45, axis, 1, cv::LINE_AA);
+  }
+  cv::line(image, {left, static_cast<int>(py(0))}, {width - right, static_cast<int>(py(0))}, axis,
+           1);
+  cv::rectangle(image, {left, top}, {width - right, height - bottom}, axis, 1);
+  cv::putText(image, title, {12, 28}, cv::FONT_HERSHEY_SIMPLEX, 0.65, axis, 1, cv::LINE_AA);
+  cv::putText(image, axes[0].key, {width / 2 - 60, height - 20}, cv::FONT_HERSHEY_SIMPLEX, 0.55,
+              axis, 1, cv::LINE_AA);
+  cv::putText(image, "bias (estimate - truth)", {8, top - 10}, cv::FONT_HERSHEY_SIMPLEX, 0.45, axis,
+              1, cv::LINE_AA);
+  // Series: points sharing the values of the other axes.
+  const cv::Scalar colours[] = {
+      {200, 80, 30}, {40, 40, 200}, {40, 150, 40}, {150, 60, 150}, {30, 150, 200}};
+  std::map<std::vector<std::string>, int> series;
+  for (std::size_t p = 0; p < points.size(); ++p) {
+    const std::vector<std::string> rest(points[p].begin() + 1, points[p].end());
+    const int s = series.emplace(rest, static_cast<int>(series.size())).first->second;
+    const cv::Scalar colour = colours[s % 5];
+    const PointSummary& sum = summaries[p];
+    const int x = static_cast<int>(px(x_of(p)));
+    cv::line(image, {x, static_cast<int>(py(sum.estimate.ci95_lo - sum.truth))},
+             {x, static_cast<int>(py(sum.estimate.ci95_hi - sum.truth))}, colour, 2, cv::LINE_AA);
+    cv::circle(image, {x, static_cast<int>(py(sum.estimate.mean - sum.truth))}, 5, colour,
+               cv::FILLED, cv::LINE_AA);
+    if (!std::isnan(sum.prediction)) {
+      cv::drawMarker(image, {x, static_cast<int>(py(sum.prediction - sum.truth))}, colour,
+                     cv::MARKER_TILTED_CROSS, 12, 1, cv::LINE_AA);
+    }
+  }
+  cv::putText(image, "dot: mean, bar: 95% CI, x: analytic prediction (no slip)", {12, 52},
+              cv::FONT_HERSHEY_SIMPLEX, 0.45, axis, 1, cv::LINE_AA);
+  int legend_x = 12;
+  for (const auto& [rest, index] : series) {
+    if (rest.empty()) break;
+    std::string label;
+    for (std::size_t a = 0; a < rest.size(); ++a)
+      label.append(axes[a + 1].key).append("=").append(rest[a]).append("  ");
+    cv::putText(image, label, {legend_x, 74}, cv::FONT_HERSHEY_SIMPLEX, 0.45, colours[index % 5], 1,
+                cv::LINE_AA);
+    legend_x += 12 + 8 * static_cast<int>(label.size());
+  }
+  return image;
+}
+
+}  // namespace odolab::tools
