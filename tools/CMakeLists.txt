@@ -56,10 +56,13 @@ add_library(odolab_cli
   cli/calibrate.cc
   cli/demo.cc
   cli/drive.cc
+  cli/flags.cc
   cli/interrupt.cc
   cli/map_command.cc
   cli/metrics_json.cc
+  cli/render_command.cc
   cli/replay.cc
+  cli/scan_command.cc
   cli/scan_json.cc
   cli/sweep.cc
 )

@@ -13,29 +13,24 @@
 
 #include "mapper/base/input_error.h"
 #include "mapper/odometry.h"
-#include "sim/ground_truth_raster.h"
-#include "sim/lidar.h"
-#include "sim/rng.h"
 #include "tools/bench/bench.h"
 #include "tools/cli/atomic_file.h"
 #include "tools/cli/calibrate.h"
 #include "tools/cli/demo.h"
 #include "tools/cli/drive.h"
+#include "tools/cli/flags.h"
 #include "tools/cli/interrupt.h"
 #include "tools/cli/map_command.h"
+#include "tools/cli/render_command.h"
 #include "tools/cli/replay.h"
-#include "tools/cli/scan_json.h"
+#include "tools/cli/scan_command.h"
 #include "tools/cli/sweep.h"
 #include "tools/lab/calibration/experiment_registry.h"
 #include "tools/lab/run_setup.h"
-#include "tools/render/perspective.h"
-#include "tools/render/raster_image.h"
-#include "tools/render/top_down.h"
 
 namespace {
 
 using odolab::base::InputError;
-using odolab::base::Pose2;
 
 // A seed is a whole number from 0 to 2^64 - 1, never a negative one wrapped round.
 const CLI::Validator kSeedValidator(
@@ -59,124 +54,6 @@ constexpr int kExitFailure = 1;
 constexpr int kExitBadInput = 2;
 constexpr int kExitInterrupted = 130;  // 128 + SIGINT, as a shell reports a Ctrl-C
 
-// Parses "X,Y,YAW" (metres, metres, radians) given to 'flag'.
-Pose2 ParsePose(const std::string& text, const std::string& flag) {
-  std::istringstream in(text);
-  double values[3];
-  char comma1 = 0, comma2 = 0;
-  in >> values[0] >> comma1 >> values[1] >> comma2 >> values[2];
-  if (!in || comma1 != ',' || comma2 != ',' || !(in >> std::ws).eof()) {
-    throw InputError(flag, 0, "", "expected X,Y,YAW (metres, metres, radians), got '" + text + "'");
-  }
-  for (const double v : values) {
-    if (!std::isfinite(v))
-      throw InputError(flag, 0, "", "values must be finite, got '" + text + "'");
-  }
-  return {values[0], values[1], odolab::base::WrapAngle(values[2])};
-}
-
-std::vector<odolab::tools::Override> ParseOverrides(const std::vector<std::string>& texts) {
-  std::vector<odolab::tools::Override> overrides;
-  for (const std::string& text : texts) overrides.push_back(odolab::tools::ParseOverride(text));
-  return overrides;
-}
-
-struct ScanFlags {
-  std::string world;
-  std::vector<std::string> set;
-  std::string robot = "waffle_pi";
-  std::string pose;
-  std::uint64_t seed = 1;
-  bool no_noise = false;
-  std::string no_return;
-  bool json = false;
-};
-
-int RunScan(const ScanFlags& flags) {
-  // --no-noise and --no-return are overrides of the preset's lidar section, after --set's.
-  std::vector<odolab::tools::Override> overrides = ParseOverrides(flags.set);
-  if (flags.no_noise) overrides.push_back({"lidar.noise", "none"});
-  if (!flags.no_return.empty()) overrides.push_back({"lidar.no_return", flags.no_return});
-  const std::shared_ptr<const odolab::sim::Model> model =
-      odolab::tools::LoadModel(flags.world, flags.robot, overrides);
-  const Pose2 pose = ParsePose(flags.pose, "--pose");
-  const odolab::sim::Lidar lidar(model->robot.lidar, *model->ray_caster);
-  odolab::sim::Rng rng(flags.seed, "lidar");
-  const odolab::base::LaserScan scan = lidar.Scan(pose, 0.0, rng);
-  const Pose2 sensor = lidar.SensorPose(pose);
-  if (flags.json) {
-    std::cout << odolab::tools::ScanToJson(scan, sensor).dump() << "\n";
-    return 0;
-  }
-  int hits = 0;
-  for (const float r : scan.ranges_m) hits += odolab::base::IsReturn(r, scan);
-  std::printf("scan of %zu beams from LiDAR pose (%.4f, %.4f, %.4f): %d returns\n",
-              scan.ranges_m.size(), sensor.x_m, sensor.y_m, sensor.yaw_rad, hits);
-  for (std::size_t i = 0; i < scan.ranges_m.size(); i += 30) {
-    std::printf(
-        "  beam %3zu  %7.2f deg  %s\n", i, i * scan.angle_increment_rad * 180.0 / M_PI,
-        std::isfinite(scan.ranges_m[i]) ? std::to_string(scan.ranges_m[i]).c_str() : "no return");
-  }
-  return 0;
-}
-
-struct RenderFlags {
-  std::string world;
-  std::string robot = "waffle_pi";
-  std::string out;
-  std::string pose;
-  bool scan = false;
-  std::uint64_t seed = 1;
-  double pixels_per_m = 100.0;
-  double truth_resolution = 0.0;
-  bool three_d = false;
-};
-
-int RunRender(const RenderFlags& flags) {
-  const std::shared_ptr<const odolab::sim::Model> model =
-      odolab::tools::LoadModel(flags.world, flags.robot);
-  const odolab::sim::Model& scene = *model;
-  if (flags.truth_resolution > 0.0) {
-    const Pose2& spawn = scene.world.spawn;
-    const double cells = odolab::sim::RasterCellCount(scene.geometry, flags.truth_resolution);
-    if (cells > odolab::sim::kMaxRasterCells) {
-      throw InputError("--truth", 0, "",
-                       std::to_string(static_cast<long long>(cells)) +
-                           " cells over this world; at most 25 M (use coarser cells)");
-    }
-    const odolab::sim::GroundTruthRaster raster =
-        odolab::sim::RasterizeWorld(scene.geometry, flags.truth_resolution, {spawn.x_m, spawn.y_m});
-    odolab::tools::WriteImageAtomically(flags.out, odolab::tools::RasterImage(raster));
-    std::cerr << "wrote " << flags.out << " (" << raster.width << " x " << raster.height
-              << " cells of " << flags.truth_resolution << " m)\n";
-    return 0;
-  }
-  const Pose2 pose = flags.pose.empty() ? scene.world.spawn : ParsePose(flags.pose, "--pose");
-  odolab::tools::TopDownOptions options;
-  options.pixels_per_m = flags.pixels_per_m;
-  std::optional<odolab::base::LaserScan> scan;
-  const odolab::sim::Lidar lidar(scene.robot.lidar, *scene.ray_caster);
-  if (flags.scan) {
-    odolab::sim::Rng rng(flags.seed, "lidar");
-    scan = lidar.Scan(pose, 0.0, rng);
-  }
-  if (flags.three_d) {
-    const cv::Mat image = odolab::tools::RenderOverview(
-        scene.geometry, odolab::tools::RobotOverlay{pose, &scene.robot}, scan ? &*scan : nullptr,
-        lidar.SensorPose(pose));
-    odolab::tools::WriteImageAtomically(flags.out, image);
-    std::cerr << "wrote " << flags.out << " (" << image.cols << " x " << image.rows
-              << " px, OSMesa)\n";
-    return 0;
-  }
-  const cv::Mat image = odolab::tools::RenderTopDown(
-      scene.world, scene.geometry, odolab::tools::RobotOverlay{pose, &scene.robot},
-      scan ? &*scan : nullptr, lidar.SensorPose(pose), options);
-  odolab::tools::WriteImageAtomically(flags.out, image);
-  std::cerr << "wrote " << flags.out << " (" << image.cols << " x " << image.rows << " px)\n";
-  return 0;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -193,7 +70,7 @@ int main(int argc, char** argv) {
       ->check(kSeedValidator)
       ->capture_default_str();
 
-  ScanFlags scan;
+  odolab::tools::ScanCommandOptions scan;
   CLI::App* scan_cmd = app.add_subcommand("scan", "one LiDAR scan from a base_link pose");
   scan_cmd->add_option("--world", scan.world, "world name or .yaml path")->required();
   scan_cmd->add_option("--pose", scan.pose, "base_link pose X,Y,YAW (m, m, rad)")->required();
@@ -363,7 +240,7 @@ int main(int argc, char** argv) {
   replay_cmd->add_flag("--clear-no-returns", replay.clear_no_returns,
                        "let max-range readings clear free space up to the usable range");
 
-  RenderFlags render;
+  odolab::tools::RenderCommandOptions render;
   CLI::App* render_cmd =
       app.add_subcommand("render", "a top-down (or --3d perspective) picture of a world");
   render_cmd->add_option("--world", render.world, "world name or .yaml path")->required();
@@ -432,15 +309,21 @@ int main(int argc, char** argv) {
       odolab::tools::RunDemo(demo, std::cerr);
       return 0;
     }
-    if (*scan_cmd) return RunScan(scan);
+    if (*scan_cmd) {
+      odolab::tools::RunScanCommand(scan, std::cout);
+      return 0;
+    }
     if (*drive_cmd) {
-      drive.overrides = ParseOverrides(drive_set);
+      drive.overrides = odolab::tools::ParseOverrides(drive_set);
       drive.integration = *odolab::mapper::ParseIntegration(drive_integration);
       drive.cancel = odolab::tools::ProcessCancelToken();
       odolab::tools::RunDrive(drive, std::cerr);
       return 0;
     }
-    if (*render_cmd) return RunRender(render);
+    if (*render_cmd) {
+      odolab::tools::RunRenderCommand(render, std::cerr);
+      return 0;
+    }
     if (*bench_cmd) {
       const odolab::tools::BenchResult result = odolab::tools::RunBench(bench, std::cerr);
       if (bench_json) std::cout << odolab::tools::BenchToJson(result).dump(2) << "\n";
@@ -448,7 +331,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*calibrate_cmd) {
-      calibrate.overrides = ParseOverrides(calibrate_set);
+      calibrate.overrides = odolab::tools::ParseOverrides(calibrate_set);
       calibrate.radius.stop_by = stop_by == "truth"  ? odolab::tools::StopBy::kTruth
                                  : stop_by == "time" ? odolab::tools::StopBy::kTime
                                                      : odolab::tools::StopBy::kOdometry;
@@ -464,7 +347,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*map_cmd) {
-      map_options.overrides = ParseOverrides(map_set);
+      map_options.overrides = odolab::tools::ParseOverrides(map_set);
       if (map_seed_option->count() > 0) map_options.seed = map_seed;
       map_options.progress = !map_quiet && ::isatty(2) != 0;
       if (!map_integration.empty()) {
@@ -484,7 +367,7 @@ int main(int argc, char** argv) {
       if (sweep.out_dir.empty()) throw InputError("--out", 0, "", "is required");
       for (const std::string& v : sweep_vary)
         sweep.axes.push_back(odolab::tools::ParseSweepAxis(v));
-      sweep.overrides = ParseOverrides(sweep_set);
+      sweep.overrides = odolab::tools::ParseOverrides(sweep_set);
       int k = -1, n = -1;
       char slash = 0;
       std::istringstream in(shard);

@@ -1,0 +1,59 @@
+#include "tools/cli/render_command.h"
+
+#include <opencv2/core.hpp>
+#include <optional>
+
+#include "mapper/base/input_error.h"
+#include "sim/ground_truth_raster.h"
+#include "sim/lidar.h"
+#include "sim/rng.h"
+#include "tools/cli/atomic_file.h"
+#include "tools/cli/flags.h"
+#include "tools/lab/run_setup.h"
+#include "tools/render/perspective.h"
+#include "tools/render/raster_image.h"
+#include "tools/render/top_down.h"
+
+namespace odolab::tools {
+
+void RunRenderCommand(const RenderCommandOptions& flags, std::ostream& log) {
+  const std::shared_ptr<const sim::Model> model = LoadModel(flags.world, flags.robot);
+  const sim::Model& scene = *model;
+  if (flags.truth_resolution > 0.0) {
+    const base::Pose2& spawn = scene.world.spawn;
+    const double cells = sim::RasterCellCount(scene.geometry, flags.truth_resolution);
+    if (cells > sim::kMaxRasterCells) {
+      throw base::InputError("--truth", 0, "",
+                             std::to_string(static_cast<long long>(cells)) +
+                                 " cells over this world; at most 25 M (use coarser cells)");
+    }
+    const sim::GroundTruthRaster raster =
+        sim::RasterizeWorld(scene.geometry, flags.truth_resolution, {spawn.x_m, spawn.y_m});
+    WriteImageAtomically(flags.out, RasterImage(raster));
+    log << "wrote " << flags.out << " (" << raster.width << " x " << raster.height << " cells of "
+        << flags.truth_resolution << " m)\n";
+    return;
+  }
+  const base::Pose2 pose = flags.pose.empty() ? scene.world.spawn : ParsePose(flags.pose, "--pose");
+  TopDownOptions options;
+  options.pixels_per_m = flags.pixels_per_m;
+  std::optional<base::LaserScan> scan;
+  const sim::Lidar lidar(scene.robot.lidar, *scene.ray_caster);
+  if (flags.scan) {
+    sim::Rng rng(flags.seed, "lidar");
+    scan = lidar.Scan(pose, 0.0, rng);
+  }
+  if (flags.three_d) {
+    const cv::Mat image = RenderOverview(scene.geometry, RobotOverlay{pose, &scene.robot},
+                                         scan ? &*scan : nullptr, lidar.SensorPose(pose));
+    WriteImageAtomically(flags.out, image);
+    log << "wrote " << flags.out << " (" << image.cols << " x " << image.rows << " px, OSMesa)\n";
+    return;
+  }
+  const cv::Mat image = RenderTopDown(scene.world, scene.geometry, RobotOverlay{pose, &scene.robot},
+                                      scan ? &*scan : nullptr, lidar.SensorPose(pose), options);
+  WriteImageAtomically(flags.out, image);
+  log << "wrote " << flags.out << " (" << image.cols << " x " << image.rows << " px)\n";
+}
+
+}  // namespace odolab::tools

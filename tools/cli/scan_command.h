@@ -1,0 +1,29 @@
+// `odolab scan`: one LiDAR scan from a base_link pose, as JSON (see README "odolab scan") or a
+// short table.
+#ifndef ODOLAB_TOOLS_CLI_SCAN_COMMAND_H_
+#define ODOLAB_TOOLS_CLI_SCAN_COMMAND_H_
+
+#include <cstdint>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace odolab::tools {
+
+struct ScanCommandOptions {
+  std::string world;
+  std::vector<std::string> set;
+  std::string robot = "waffle_pi";
+  std::string pose;
+  std::uint64_t seed = 1;
+  bool no_noise = false;
+  std::string no_return;
+  bool json = false;
+};
+
+// Writes the scan to 'out'. Throws base::InputError on bad input.
+void RunScanCommand(const ScanCommandOptions& flags, std::ostream& out);
+
+}  // namespace odolab::tools
+
+#endif  // ODOLAB_TOOLS_CLI_SCAN_COMMAND_H_
