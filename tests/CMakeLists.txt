@@ -91,3 +91,9 @@ foreach(target world robot scenario drive_script carmen map_server set)
             ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${target}
             ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions/${target})
 endforeach()
+
+# The layers, checked on the sources (README "Layout").
+add_executable(layers_tests layers/layers_test.cc)
+target_link_libraries(layers_tests PRIVATE GTest::gtest GTest::gtest_main)
+target_compile_definitions(layers_tests PRIVATE ODOLAB_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(layers_tests DISCOVERY_TIMEOUT 60)
