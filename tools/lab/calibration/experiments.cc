@@ -38,27 +38,41 @@ double TicksToRadians(std::int64_t ticks, int ticks_per_rev) {
   return kTwoPi * static_cast<double>(ticks) / ticks_per_rev;
 }
 
+// What every trial starts from: its own seed and random stream, the start jittered by it, a
+// Simulator on the shared model and the robot's odometry from there.
+struct TrialStart {
+  TrialStart(const std::shared_ptr<const sim::Model>& model, const TrialVariation& variation,
+             double dt_s, mapper::Integration integration, std::uint64_t run_seed, int index)
+      : seed(TrialSeed(run_seed, index)),
+        rng(seed, "trial"),
+        start(StartPose(model->world, variation, rng)),
+        sim(model, CalibrationSim(dt_s), seed, start),
+        odometry(NominalOdometry(model->robot, integration), start) {}
+
+  const std::uint64_t seed;
+  sim::Rng rng;
+  const base::Pose2 start;
+  sim::Simulator sim;
+  mapper::Odometry odometry;
+};
+
 }  // namespace
 
 RadiusTrial RunRadiusTrial(const std::shared_ptr<const sim::Model>& model,
                            const RadiusExperimentOptions& options, std::uint64_t seed, int index,
                            const CancelToken* cancel) {
-  const sim::WorldSpec& world = model->world;
   const sim::RobotSpec& robot = model->robot;
+  TrialStart t(model, options.variation, options.dt_s, options.integration, seed, index);
   RadiusTrial trial;
   trial.index = index;
-  trial.seed = TrialSeed(seed, index);
-  sim::Rng rng(trial.seed, "trial");
-  const base::Pose2 start = StartPose(world, options.variation, rng);
-  sim::Simulator sim(model, CalibrationSim(options.dt_s), trial.seed, start);
-  mapper::Odometry odometry(NominalOdometry(robot, options.integration), start);
+  trial.seed = t.seed;
   DriveStraight drive(
       {options.distance_m, options.speed_mps, options.acceleration_mps2, options.stop_by});
-  const RunResult run = RunController(sim, drive, odometry, {}, kTrialLimitS, cancel);
+  const RunResult run = RunController(t.sim, drive, t.odometry, {}, kTrialLimitS, cancel);
 
   trial.true_displacement_m =
       std::hypot(run.end_truth.x_m - run.start_truth.x_m, run.end_truth.y_m - run.start_truth.y_m);
-  trial.tape_m = trial.true_displacement_m + options.tape_noise_m * rng.Normal();
+  trial.tape_m = trial.true_displacement_m + options.tape_noise_m * t.rng.Normal();
   trial.left_ticks = run.left_ticks;
   trial.right_ticks = run.right_ticks;
   trial.wheel_angle_sum_rad =
@@ -90,27 +104,23 @@ RadiusResult RunRadiusExperiment(const sim::WorldSpec& world, const sim::RobotSp
 SeparationTrial RunSeparationTrial(const std::shared_ptr<const sim::Model>& model,
                                    const SeparationExperimentOptions& options, std::uint64_t seed,
                                    int index, const CancelToken* cancel) {
-  const sim::WorldSpec& world = model->world;
   const sim::RobotSpec& robot = model->robot;
+  TrialStart t(model, options.variation, options.dt_s, options.integration, seed, index);
   SeparationTrial trial;
   trial.index = index;
-  trial.seed = TrialSeed(seed, index);
-  sim::Rng rng(trial.seed, "trial");
-  const base::Pose2 start = StartPose(world, options.variation, rng);
-  sim::Simulator sim(model, CalibrationSim(options.dt_s), trial.seed, start);
-  mapper::Odometry odometry(NominalOdometry(robot, options.integration), start);
+  trial.seed = t.seed;
   RotateInPlace rotate({static_cast<double>(options.turns), options.yaw_rate_radps,
                         options.angular_acceleration_radps2, options.stop_by,
                         options.tolerance_rad});
   // The true turn is accumulated from the truth samples (the heading wraps).
   double turned = 0.0;
-  double last_yaw = start.yaw_rad;
+  double last_yaw = t.start.yaw_rad;
   RunSinks sinks;
   sinks.On<sim::TruthSample>([&](const sim::TruthSample& sample) {
     turned += base::WrapAngle(sample.pose.yaw_rad - last_yaw);
     last_yaw = sample.pose.yaw_rad;
   });
-  const RunResult run = RunController(sim, rotate, odometry, sinks, kTrialLimitS, cancel);
+  const RunResult run = RunController(t.sim, rotate, t.odometry, sinks, kTrialLimitS, cancel);
   turned += base::WrapAngle(run.end_truth.yaw_rad - last_yaw);
   trial.true_turns = turned / kTwoPi;
   trial.left_ticks = run.left_ticks;
