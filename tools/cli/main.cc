@@ -5,7 +5,9 @@
 #include <CLI/CLI.hpp>
 #include <cstdint>
 #include <cstdio>
+#include <functional>
 #include <iostream>
+#include <memory>
 #include <opencv2/core/utils/logger.hpp>
 #include <optional>
 #include <sstream>
@@ -54,23 +56,36 @@ constexpr int kExitFailure = 1;
 constexpr int kExitBadInput = 2;
 constexpr int kExitInterrupted = 130;  // 128 + SIGINT, as a shell reports a Ctrl-C
 
-}  // namespace
+// A command: its CLI11 subcommand and what runs when it was given (its flags already parsed).
+struct Command {
+  CLI::App* app;
+  std::function<void()> run;
+};
 
-int main(int argc, char** argv) {
-  odolab::tools::InstallInterruptHandler();
-  // One message per bad input: ours (naming the file, line and key), not OpenCV's own as well.
-  cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
-  CLI::App app{"odolab: a TurtleBot3 simulator with a LiDAR mapper and a calibration harness"};
-  app.require_subcommand(1);
-
-  odolab::tools::DemoOptions demo;
+Command AddDemo(CLI::App& app) {
+  struct Flags {
+    odolab::tools::DemoOptions demo;
+  };
+  const auto flags = std::make_shared<Flags>();
+  auto& [demo] = *flags;
   CLI::App* demo_cmd = app.add_subcommand("demo", "the lab end to end on the shipped defaults");
   demo_cmd->add_option("--out", demo.out_dir, "output folder")->capture_default_str();
   demo_cmd->add_option("--seed", demo.seed, "run seed")
       ->check(kSeedValidator)
       ->capture_default_str();
+  return {demo_cmd, [flags] {
+            auto& [demo] = *flags;
+            demo.cancel = odolab::tools::ProcessCancelToken();
+            odolab::tools::RunDemo(demo, std::cerr);
+          }};
+}
 
-  odolab::tools::ScanCommandOptions scan;
+Command AddScan(CLI::App& app) {
+  struct Flags {
+    odolab::tools::ScanCommandOptions scan;
+  };
+  const auto flags = std::make_shared<Flags>();
+  auto& [scan] = *flags;
   CLI::App* scan_cmd = app.add_subcommand("scan", "one LiDAR scan from a base_link pose");
   scan_cmd->add_option("--world", scan.world, "world name or .yaml path")->required();
   scan_cmd->add_option("--pose", scan.pose, "base_link pose X,Y,YAW (m, m, rad)")->required();
@@ -83,9 +98,20 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"inf", "zero"}));
   scan_cmd->add_flag("--json", scan.json, "print the scan as one JSON object");
   scan_cmd->add_option("--set", scan.set, "override KEY=VALUE (e.g. lidar.noise=datasheet)");
+  return {scan_cmd, [flags] {
+            auto& [scan] = *flags;
+            odolab::tools::RunScanCommand(scan, std::cout);
+          }};
+}
 
-  odolab::tools::DriveOptions drive;
-  std::vector<std::string> drive_set;
+Command AddDrive(CLI::App& app) {
+  struct Flags {
+    odolab::tools::DriveOptions drive;
+    std::vector<std::string> drive_set;
+    std::string drive_integration = "midpoint";
+  };
+  const auto flags = std::make_shared<Flags>();
+  auto& [drive, drive_set, drive_integration] = *flags;
   CLI::App* drive_cmd =
       app.add_subcommand("drive", "run a drive script; record encoders, truth, scans");
   drive_cmd->add_option("--world", drive.world, "world name or .yaml path")->required();
@@ -102,14 +128,27 @@ int main(int argc, char** argv) {
   drive_cmd->add_option("--max-duration", drive.max_duration_s, "stop after this many simulated s")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  std::string drive_integration = "midpoint";
   drive_cmd->add_option("--integration", drive_integration, "odometry.csv's integration")
       ->check(CLI::IsMember(kIntegrationNames))
       ->capture_default_str();
+  return {drive_cmd, [flags] {
+            auto& [drive, drive_set, drive_integration] = *flags;
+            drive.overrides = odolab::tools::ParseOverrides(drive_set);
+            drive.integration = *odolab::mapper::ParseIntegration(drive_integration);
+            drive.cancel = odolab::tools::ProcessCancelToken();
+            odolab::tools::RunDrive(drive, std::cerr);
+          }};
+}
 
-  odolab::tools::CalibrateOptions calibrate;
-  std::vector<std::string> calibrate_set;
-  std::string stop_by = "odometry";
+Command AddCalibrate(CLI::App& app) {
+  struct Flags {
+    odolab::tools::CalibrateOptions calibrate;
+    std::vector<std::string> calibrate_set;
+    std::string stop_by = "odometry";
+    std::string calibrate_integration;
+  };
+  const auto flags = std::make_shared<Flags>();
+  auto& [calibrate, calibrate_set, stop_by, calibrate_integration] = *flags;
   CLI::App* calibrate_cmd = app.add_subcommand("calibrate", "the lab's calibration experiments");
   calibrate_cmd->add_option("experiment", calibrate.experiment, "radius, separation or umbmark")
       ->required()
@@ -165,15 +204,40 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   calibrate_cmd->add_flag("--radius-from-estimate", calibrate.radius_from_estimate,
                           "separation: use r from a radius experiment run first");
-  std::string calibrate_integration;
   calibrate_cmd
       ->add_option("--integration", calibrate_integration,
                    "the robot's odometry (default: midpoint; umbmark: exact_arc)")
       ->check(CLI::IsMember(kIntegrationNames));
+  return {calibrate_cmd, [flags] {
+            auto& [calibrate, calibrate_set, stop_by, calibrate_integration] = *flags;
+            calibrate.overrides = odolab::tools::ParseOverrides(calibrate_set);
+            calibrate.radius.stop_by = stop_by == "truth"  ? odolab::tools::StopBy::kTruth
+                                       : stop_by == "time" ? odolab::tools::StopBy::kTime
+                                                           : odolab::tools::StopBy::kOdometry;
+            calibrate.separation.variation = calibrate.radius.variation;
+            if (!calibrate_integration.empty()) {
+              const auto integration = *odolab::mapper::ParseIntegration(calibrate_integration);
+              calibrate.radius.integration = integration;
+              calibrate.separation.integration = integration;
+              calibrate.umbmark.integration = integration;
+            }
+            calibrate.cancel = odolab::tools::ProcessCancelToken();
+            odolab::tools::RunCalibrate(calibrate, std::cout, std::cerr);
+          }};
+}
 
-  odolab::tools::SweepOptions sweep;
-  std::vector<std::string> sweep_vary, sweep_set;
-  std::string shard = "0/1";
+// Returns `sweep merge`, then `sweep` (a parsed merge also marks its parent as given).
+std::vector<Command> AddSweep(CLI::App& app) {
+  struct Flags {
+    odolab::tools::SweepOptions sweep;
+    std::vector<std::string> sweep_vary;
+    std::vector<std::string> sweep_set;
+    std::string shard = "0/1";
+    std::string merge_out;
+    std::vector<std::string> merge_parts;
+  };
+  const auto flags = std::make_shared<Flags>();
+  auto& [sweep, sweep_vary, sweep_set, shard, merge_out, merge_parts] = *flags;
   CLI::App* sweep_cmd = app.add_subcommand("sweep", "an experiment's bias across a parameter grid");
   sweep_cmd->add_option("--experiment", sweep.experiment, "radius, separation or umbmark")
       ->check(CLI::IsMember(odolab::tools::ExperimentNames()));
@@ -190,38 +254,87 @@ int main(int argc, char** argv) {
   sweep_cmd->add_option("--set", sweep_set, "override KEY=VALUE for every grid point");
   sweep_cmd->add_option("--jobs", sweep.jobs, "threads (0: all cores)")->check(CLI::Range(0, 1024));
   sweep_cmd->add_option("--shard", shard, "run slice K of N (K/N, 0-based)")->capture_default_str();
-  std::string merge_out;
-  std::vector<std::string> merge_parts;
   CLI::App* merge_cmd = sweep_cmd->add_subcommand("merge", "join the shards of one sweep");
   merge_cmd->add_option("--out", merge_out, "output folder")->required();
   merge_cmd->add_option("parts", merge_parts, "the shards' output folders")->required();
+  return {{merge_cmd,
+           [flags] {
+             auto& [sweep, sweep_vary, sweep_set, shard, merge_out, merge_parts] = *flags;
+             odolab::tools::MergeSweep(merge_parts, merge_out, std::cerr);
+           }},
+          {sweep_cmd, [flags] {
+             auto& [sweep, sweep_vary, sweep_set, shard, merge_out, merge_parts] = *flags;
+             if (sweep.experiment.empty()) throw InputError("--experiment", 0, "", "is required");
+             if (sweep.out_dir.empty()) throw InputError("--out", 0, "", "is required");
+             for (const std::string& v : sweep_vary)
+               sweep.axes.push_back(odolab::tools::ParseSweepAxis(v));
+             sweep.overrides = odolab::tools::ParseOverrides(sweep_set);
+             int k = -1, n = -1;
+             char slash = 0;
+             std::istringstream in(shard);
+             in >> k >> slash >> n;
+             if (!in || slash != '/' || !(in >> std::ws).eof() || n < 1 || k < 0 || k >= n) {
+               throw InputError("--shard", 0, "",
+                                "expected K/N with 0 <= K < N, got '" + shard + "'");
+             }
+             sweep.shard = k;
+             sweep.shards = n;
+             sweep.progress = ::isatty(2) != 0;
+             sweep.cancel = odolab::tools::ProcessCancelToken();
+             odolab::tools::RunSweep(sweep, std::cerr);
+           }}};
+}
 
-  odolab::tools::MapCommandOptions map_options;
-  std::vector<std::string> map_set;
-  std::uint64_t map_seed = 0;
+Command AddMap(CLI::App& app) {
+  struct Flags {
+    odolab::tools::MapCommandOptions map_options;
+    std::vector<std::string> map_set;
+    std::uint64_t map_seed = 0;
+    CLI::Option* map_seed_option = nullptr;
+    bool map_quiet = false;
+    std::string map_integration;
+  };
+  const auto flags = std::make_shared<Flags>();
+  auto& [map_options, map_set, map_seed, map_seed_option, map_quiet, map_integration] = *flags;
   CLI::App* map_cmd =
       app.add_subcommand("map", "a scenario's mapping run: maps, pictures, metrics");
   map_cmd->add_option("--scenario", map_options.scenario, "scenario name or .yaml path")
       ->required();
   map_cmd->add_option("--out", map_options.out_dir, "output folder")->required();
   map_cmd->add_option("--set", map_set, "override KEY=VALUE (after the scenario's own)");
-  CLI::Option* map_seed_option =
-      map_cmd->add_option("--seed", map_seed, "run seed (default: the scenario's)")
-          ->check(kSeedValidator);
+  map_seed_option = map_cmd->add_option("--seed", map_seed, "run seed (default: the scenario's)")
+                        ->check(kSeedValidator);
   map_cmd->add_option("--pose-source", map_options.pose_source, "odometry, truth or both")
       ->check(CLI::IsMember({"odometry", "truth", "both"}));
   map_cmd->add_flag("--video", map_options.video, "also DIR/map.mp4: the odometry map growing");
   map_cmd->add_flag("--render-3d", map_options.render_3d,
                     "also DIR/view.png: a 3D view (OSMesa) with the robot and its last scan");
-  bool map_quiet = false;
   map_cmd->add_flag("--quiet", map_quiet, "no progress or summary on stderr (errors only)");
-  std::string map_integration;
   map_cmd
       ->add_option("--integration", map_integration,
                    "the robot's odometry (default: the scenario's, else midpoint)")
       ->check(CLI::IsMember(kIntegrationNames));
+  return {map_cmd, [flags] {
+            auto& [map_options, map_set, map_seed, map_seed_option, map_quiet, map_integration] =
+                *flags;
+            map_options.overrides = odolab::tools::ParseOverrides(map_set);
+            if (map_seed_option->count() > 0) map_options.seed = map_seed;
+            map_options.progress = !map_quiet && ::isatty(2) != 0;
+            if (!map_integration.empty()) {
+              map_options.integration = *odolab::mapper::ParseIntegration(map_integration);
+            }
+            std::ostringstream discarded;
+            map_options.cancel = odolab::tools::ProcessCancelToken();
+            odolab::tools::RunMapCommand(map_options, map_quiet ? discarded : std::cerr);
+          }};
+}
 
-  odolab::tools::ReplayOptions replay;
+Command AddReplay(CLI::App& app) {
+  struct Flags {
+    odolab::tools::ReplayOptions replay;
+  };
+  const auto flags = std::make_shared<Flags>();
+  auto& [replay] = *flags;
   CLI::App* replay_cmd = app.add_subcommand("replay", "map a real laser log (CARMEN)");
   replay_cmd->add_option("--log", replay.log, "CARMEN log (FLASER, RLASER, ROBOTLASER1, ODOM)")
       ->required();
@@ -239,8 +352,19 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   replay_cmd->add_flag("--clear-no-returns", replay.clear_no_returns,
                        "let max-range readings clear free space up to the usable range");
+  return {replay_cmd, [flags] {
+            auto& [replay] = *flags;
+            replay.cancel = odolab::tools::ProcessCancelToken();
+            odolab::tools::RunReplay(replay, std::cerr);
+          }};
+}
 
-  odolab::tools::RenderCommandOptions render;
+Command AddRender(CLI::App& app) {
+  struct Flags {
+    odolab::tools::RenderCommandOptions render;
+  };
+  const auto flags = std::make_shared<Flags>();
+  auto& [render] = *flags;
   CLI::App* render_cmd =
       app.add_subcommand("render", "a top-down (or --3d perspective) picture of a world");
   render_cmd->add_option("--world", render.world, "world name or .yaml path")->required();
@@ -261,10 +385,20 @@ int main(int argc, char** argv) {
       ->add_option("--truth", render.truth_resolution,
                    "write the ground-truth raster at this cell size (m) instead")
       ->check(CLI::PositiveNumber);
+  return {render_cmd, [flags] {
+            auto& [render] = *flags;
+            odolab::tools::RunRenderCommand(render, std::cerr);
+          }};
+}
 
-  odolab::tools::BenchOptions bench;
-  bool bench_json = false;
-  bool bench_markdown = false;
+Command AddBench(CLI::App& app) {
+  struct Flags {
+    odolab::tools::BenchOptions bench;
+    bool bench_json = false;
+    bool bench_markdown = false;
+  };
+  const auto flags = std::make_shared<Flags>();
+  auto& [bench, bench_json, bench_markdown] = *flags;
   CLI::App* bench_cmd =
       app.add_subcommand("bench", "measure the speed claims on this machine (about 30 s)");
   bench_cmd->add_flag("--json", bench_json, "print the figures as JSON on stdout");
@@ -275,6 +409,27 @@ int main(int argc, char** argv) {
   bench_cmd->add_option("--scale", bench.scale, "scale every workload (1: full)")
       ->check(CLI::Range(0.001, 100.0))
       ->capture_default_str();
+  return {bench_cmd, [flags] {
+            auto& [bench, bench_json, bench_markdown] = *flags;
+            const odolab::tools::BenchResult result = odolab::tools::RunBench(bench, std::cerr);
+            if (bench_json) std::cout << odolab::tools::BenchToJson(result).dump(2) << "\n";
+            if (bench_markdown || !bench_json) std::cout << odolab::tools::BenchToMarkdown(result);
+          }};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  odolab::tools::InstallInterruptHandler();
+  // One message per bad input: ours (naming the file, line and key), not OpenCV's own as well.
+  cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
+  CLI::App app{"odolab: a TurtleBot3 simulator with a LiDAR mapper and a calibration harness"};
+  app.require_subcommand(1);
+  std::vector<Command> commands = {AddDemo(app), AddScan(app), AddDrive(app), AddCalibrate(app)};
+  for (Command& c : AddSweep(app)) commands.push_back(std::move(c));
+  for (Command c : {AddMap(app), AddReplay(app), AddRender(app), AddBench(app)}) {
+    commands.push_back(std::move(c));
+  }
 
   // An unknown command gets a message naming it (CLI11 would only say one is required).
   if (argc > 1 && argv[1][0] != '-') {
@@ -304,88 +459,11 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (*demo_cmd) {
-      demo.cancel = odolab::tools::ProcessCancelToken();
-      odolab::tools::RunDemo(demo, std::cerr);
-      return 0;
-    }
-    if (*scan_cmd) {
-      odolab::tools::RunScanCommand(scan, std::cout);
-      return 0;
-    }
-    if (*drive_cmd) {
-      drive.overrides = odolab::tools::ParseOverrides(drive_set);
-      drive.integration = *odolab::mapper::ParseIntegration(drive_integration);
-      drive.cancel = odolab::tools::ProcessCancelToken();
-      odolab::tools::RunDrive(drive, std::cerr);
-      return 0;
-    }
-    if (*render_cmd) {
-      odolab::tools::RunRenderCommand(render, std::cerr);
-      return 0;
-    }
-    if (*bench_cmd) {
-      const odolab::tools::BenchResult result = odolab::tools::RunBench(bench, std::cerr);
-      if (bench_json) std::cout << odolab::tools::BenchToJson(result).dump(2) << "\n";
-      if (bench_markdown || !bench_json) std::cout << odolab::tools::BenchToMarkdown(result);
-      return 0;
-    }
-    if (*calibrate_cmd) {
-      calibrate.overrides = odolab::tools::ParseOverrides(calibrate_set);
-      calibrate.radius.stop_by = stop_by == "truth"  ? odolab::tools::StopBy::kTruth
-                                 : stop_by == "time" ? odolab::tools::StopBy::kTime
-                                                     : odolab::tools::StopBy::kOdometry;
-      calibrate.separation.variation = calibrate.radius.variation;
-      if (!calibrate_integration.empty()) {
-        const auto integration = *odolab::mapper::ParseIntegration(calibrate_integration);
-        calibrate.radius.integration = integration;
-        calibrate.separation.integration = integration;
-        calibrate.umbmark.integration = integration;
+    for (const Command& command : commands) {
+      if (*command.app) {
+        command.run();
+        return 0;
       }
-      calibrate.cancel = odolab::tools::ProcessCancelToken();
-      odolab::tools::RunCalibrate(calibrate, std::cout, std::cerr);
-      return 0;
-    }
-    if (*map_cmd) {
-      map_options.overrides = odolab::tools::ParseOverrides(map_set);
-      if (map_seed_option->count() > 0) map_options.seed = map_seed;
-      map_options.progress = !map_quiet && ::isatty(2) != 0;
-      if (!map_integration.empty()) {
-        map_options.integration = *odolab::mapper::ParseIntegration(map_integration);
-      }
-      std::ostringstream discarded;
-      map_options.cancel = odolab::tools::ProcessCancelToken();
-      odolab::tools::RunMapCommand(map_options, map_quiet ? discarded : std::cerr);
-      return 0;
-    }
-    if (*merge_cmd) {
-      odolab::tools::MergeSweep(merge_parts, merge_out, std::cerr);
-      return 0;
-    }
-    if (*sweep_cmd) {
-      if (sweep.experiment.empty()) throw InputError("--experiment", 0, "", "is required");
-      if (sweep.out_dir.empty()) throw InputError("--out", 0, "", "is required");
-      for (const std::string& v : sweep_vary)
-        sweep.axes.push_back(odolab::tools::ParseSweepAxis(v));
-      sweep.overrides = odolab::tools::ParseOverrides(sweep_set);
-      int k = -1, n = -1;
-      char slash = 0;
-      std::istringstream in(shard);
-      in >> k >> slash >> n;
-      if (!in || slash != '/' || !(in >> std::ws).eof() || n < 1 || k < 0 || k >= n) {
-        throw InputError("--shard", 0, "", "expected K/N with 0 <= K < N, got '" + shard + "'");
-      }
-      sweep.shard = k;
-      sweep.shards = n;
-      sweep.progress = ::isatty(2) != 0;
-      sweep.cancel = odolab::tools::ProcessCancelToken();
-      odolab::tools::RunSweep(sweep, std::cerr);
-      return 0;
-    }
-    if (*replay_cmd) {
-      replay.cancel = odolab::tools::ProcessCancelToken();
-      odolab::tools::RunReplay(replay, std::cerr);
-      return 0;
     }
   } catch (const InputError& e) {
     std::cerr << "odolab: error: " << e.what() << "\n";
