@@ -18,7 +18,7 @@ EncoderSensor::EncoderSensor(const EncoderSpec& spec, std::int32_t initial_left,
 
 void EncoderSensor::Step(const StepMotion& motion, StepEvents& events) {
   // The sample due in [t0, t1), at its exact time.
-  const double sample_time = static_cast<double>(next_sample_) / spec_.rate_hz;
+  const double sample_time = next_sample_time_s_;
   if (sample_time >= motion.t1_s) return;
   const double f = (sample_time - motion.t0_s) / motion.dt_s;
   const auto angle = [&](int w) {
@@ -29,6 +29,7 @@ void EncoderSensor::Step(const StepMotion& motion, StepEvents& events) {
              EncoderTicks(angle(1), initial_right_, spec_.ticks_per_rev)};
   events.Put(sample_);
   ++next_sample_;
+  next_sample_time_s_ = static_cast<double>(next_sample_) / spec_.rate_hz;
 }
 
 }  // namespace odolab::sim

@@ -24,6 +24,7 @@ class TruthSensor : public Sensor {
  private:
   double rate_hz_;
   std::int64_t next_sample_ = 0;
+  double next_sample_time_s_ = 0.0;  // next_sample_ / rate, kept (one division per sample)
   TruthSample sample_;
 };
 
