@@ -14,13 +14,14 @@ std::int32_t EncoderTicks(double angle_rad, std::int32_t initial, int ticks_per_
 
 EncoderSensor::EncoderSensor(const EncoderSpec& spec, std::int32_t initial_left,
                              std::int32_t initial_right)
-    : spec_(spec), initial_left_(initial_left), initial_right_(initial_right) {}
+    : spec_(spec),
+      initial_left_(initial_left),
+      initial_right_(initial_right),
+      clock_(spec.rate_hz) {}
 
 void EncoderSensor::Step(const StepMotion& motion, StepEvents& events) {
-  // The sample due in [t0, t1), at its exact time.
-  const double sample_time = next_sample_time_s_;
-  if (sample_time >= motion.t1_s) return;
-  const double f = (sample_time - motion.t0_s) / motion.dt_s;
+  double sample_time, f;
+  if (!clock_.Due(motion, sample_time, f)) return;
   const auto angle = [&](int w) {
     return motion.wheel_angle0_rad[w] +
            f * (motion.wheel_angle1_rad[w] - motion.wheel_angle0_rad[w]);
@@ -28,8 +29,7 @@ void EncoderSensor::Step(const StepMotion& motion, StepEvents& events) {
   sample_ = {sample_time, EncoderTicks(angle(0), initial_left_, spec_.ticks_per_rev),
              EncoderTicks(angle(1), initial_right_, spec_.ticks_per_rev)};
   events.Put(sample_);
-  ++next_sample_;
-  next_sample_time_s_ = static_cast<double>(next_sample_) / spec_.rate_hz;
+  clock_.Advance();
 }
 
 }  // namespace odolab::sim

@@ -25,8 +25,7 @@ class EncoderSensor : public Sensor {
   EncoderSpec spec_;
   std::int32_t initial_left_;
   std::int32_t initial_right_;
-  std::int64_t next_sample_ = 0;
-  double next_sample_time_s_ = 0.0;  // next_sample_ / rate, kept (one division per sample)
+  SampleClock clock_;
   base::EncoderSample sample_;
 };
 

@@ -7,6 +7,7 @@
 #define ODOLAB_SIM_SENSOR_H_
 
 #include <array>
+#include <cstdint>
 
 #include "mapper/base/pose2.h"
 #include "sim/model.h"
@@ -23,6 +24,27 @@ struct StepMotion {
   base::Pose2 pose1;                         // at t1
   std::array<double, 2> wheel_angle0_rad{};  // true wheel rotation since the start (left, right)
   std::array<double, 2> wheel_angle1_rad{};
+};
+
+// The exact sample instants k / rate_hz of a sensor sampled at a fixed rate (one at most per
+// step: rates are below 1 / dt).
+class SampleClock {
+ public:
+  explicit SampleClock(double rate_hz) : rate_hz_(rate_hz) {}
+  // Returns true if the next sample falls in 'motion' ([t0, t1)), with its time and its
+  // fraction of the step; the caller takes the sample, then calls Advance.
+  bool Due(const StepMotion& motion, double& time_s, double& fraction) const {
+    if (next_time_s_ >= motion.t1_s) return false;
+    time_s = next_time_s_;
+    fraction = (next_time_s_ - motion.t0_s) / motion.dt_s;
+    return true;
+  }
+  void Advance() { next_time_s_ = static_cast<double>(++next_) / rate_hz_; }
+
+ private:
+  double rate_hz_;
+  std::int64_t next_ = 0;
+  double next_time_s_ = 0.0;  // next_ / rate_hz_, kept (one division per sample)
 };
 
 class Sensor {

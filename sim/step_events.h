@@ -72,7 +72,6 @@ class Subscribers {
       if (h.type == entry.type) h.call(entry.message);
     }
   }
-  bool empty() const { return handlers_.empty(); }
 
  private:
   struct Handler {

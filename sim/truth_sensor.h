@@ -18,13 +18,11 @@ struct TruthSample {
 
 class TruthSensor : public Sensor {
  public:
-  explicit TruthSensor(double rate_hz) : rate_hz_(rate_hz) {}
+  explicit TruthSensor(double rate_hz) : clock_(rate_hz) {}
   void Step(const StepMotion& motion, StepEvents& events) override;
 
  private:
-  double rate_hz_;
-  std::int64_t next_sample_ = 0;
-  double next_sample_time_s_ = 0.0;  // next_sample_ / rate, kept (one division per sample)
+  SampleClock clock_;
   TruthSample sample_;
 };
 

@@ -138,9 +138,6 @@ nlohmann::json RunMapCommand(const MapCommandOptions& options, std::ostream& log
     throw base::InputError("--pose-source", 0, "", "must be odometry, truth or both");
   }
   std::filesystem::create_directories(options.out_dir);
-  // The run's world and robot as the run loads them, for the video's grid and the 3D view.
-  const RunSetup setup = LoadRunSetup(scenario.run.world, scenario.run.robot,
-                                      scenario.run.overrides, scenario.run.seed);
   std::unique_ptr<MapVideo> video;
   scenario.run.on_scan = [&](const MappingProgress& progress) {
     if (options.video) {
@@ -167,11 +164,12 @@ nlohmann::json RunMapCommand(const MapCommandOptions& options, std::ostream& log
   }
   if (video) video->Finish();
   if (options.render_3d) {
-    const sim::WorldGeometry geometry = sim::BuildWorldGeometry(setup.world);
-    const base::Pose2 sensor = run.last_scan_pose.Compose(setup.robot.lidar.mount);
-    WriteImageAtomically((std::filesystem::path(options.out_dir) / "view.png").string(),
-                         RenderOverview(geometry, RobotOverlay{run.last_scan_pose, &setup.robot},
-                                        run.last_scan ? &*run.last_scan : nullptr, sensor));
+    const sim::Model& model = *run.model;
+    const base::Pose2 sensor = run.last_scan_pose.Compose(model.robot.lidar.mount);
+    WriteImageAtomically(
+        (std::filesystem::path(options.out_dir) / "view.png").string(),
+        RenderOverview(model.geometry, RobotOverlay{run.last_scan_pose, &model.robot},
+                       run.last_scan ? &*run.last_scan : nullptr, sensor));
   }
 
   std::filesystem::create_directories(options.out_dir);

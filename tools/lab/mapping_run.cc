@@ -55,7 +55,9 @@ MappingRunResult RunMapping(const MappingRunOptions& options) {
     follow.steer_by = options.steer_by;
     controller = std::make_unique<WaypointFollower>(follow);
   }
-  sim::Simulator sim(setup.world, setup.robot, {}, setup.seed);
+  MappingRunResult result;
+  result.model = sim::CompileModel(setup.world, setup.robot);
+  sim::Simulator sim(result.model, {}, setup.seed);
   mapper::Odometry odometry(NominalOdometry(setup.robot, options.integration), sim.pose());
 
   // The truth raster fixes the grid that the maps share.
@@ -66,7 +68,6 @@ MappingRunResult RunMapping(const MappingRunOptions& options) {
                                std::to_string(static_cast<long long>(cells)) +
                                " cells over this world; at most 25 M (use coarser cells)");
   }
-  MappingRunResult result;
   const sim::GroundTruthRaster raster = sim::RasterizeWorld(
       sim.geometry(), options.resolution_m, {setup.world.spawn.x_m, setup.world.spawn.y_m});
   result.truth.width = raster.width;
@@ -102,6 +103,7 @@ MappingRunResult RunMapping(const MappingRunOptions& options) {
       static_cast<std::size_t>(std::ceil(kMaxDurationS * setup.robot.encoder.rate_hz)) + 2;
   result.truth_path.reserve(samples);
   result.odometry_path.reserve(samples);
+  const base::LaserScan* last_scan = nullptr;
   RunSinks sinks;
   sinks.On<sim::TruthSample>([&](const sim::TruthSample& s) {
     result.truth_path.push_back({s.stamp_s, s.pose});
@@ -122,7 +124,7 @@ MappingRunResult RunMapping(const MappingRunOptions& options) {
     }
     const base::Pose2 true_start = PoseAt(result.truth_path, start);
     seen_inserter.Insert(exact.Scan(true_start, start, unused), exact.SensorPose(true_start), seen);
-    result.last_scan = scan;
+    last_scan = &scan;  // the sensor's buffer, valid until the next revolution completes
     ++result.scans;
     if (options.on_scan) options.on_scan({result.scans, scan.stamp_s, &by_odometry});
   });
@@ -134,8 +136,8 @@ MappingRunResult RunMapping(const MappingRunOptions& options) {
     }
   }();
   result.duration_s = run.duration_s;
-  result.last_scan_pose =
-      result.last_scan ? PoseAt(result.truth_path, result.last_scan->stamp_s) : sim.pose();
+  if (last_scan != nullptr) result.last_scan = *last_scan;
+  result.last_scan_pose = last_scan ? PoseAt(result.truth_path, last_scan->stamp_s) : sim.pose();
   result.map_odometry = by_odometry.ToValues();
   result.map_truth = by_truth.ToValues();
   result.observable.resize(result.truth.data.size());

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,6 +18,7 @@
 #include "mapper/odometry.h"
 #include "mapper/scan_inserter.h"
 #include "sim/geometry.h"
+#include "sim/model.h"
 #include "tools/lab/cancel.h"
 #include "tools/lab/control/controller.h"
 #include "tools/lab/run_setup.h"
@@ -51,10 +53,11 @@ struct MappingRunOptions {
 };
 
 struct MappingRunResult {
-  base::OccupancyValues truth;           // 100 occupied, 0 free, -1 outside
-  base::OccupancyValues map_odometry;    // scans at the odometry poses
-  base::OccupancyValues map_truth;       // scans at the true poses
-  std::vector<std::uint8_t> observable;  // cells an ideal LiDAR saw from the true poses
+  std::shared_ptr<const sim::Model> model;  // the world and robot the run was compiled from
+  base::OccupancyValues truth;              // 100 occupied, 0 free, -1 outside
+  base::OccupancyValues map_odometry;       // scans at the odometry poses
+  base::OccupancyValues map_truth;          // scans at the true poses
+  std::vector<std::uint8_t> observable;     // cells an ideal LiDAR saw from the true poses
   mapper::MapMetrics metrics_odometry;
   mapper::MapMetrics metrics_truth;
   mapper::TrajectoryError trajectory;  // odometry against truth

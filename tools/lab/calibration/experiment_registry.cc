@@ -62,10 +62,9 @@ TrialOutcome UmbmarkTrialOutcome(const std::shared_ptr<const sim::Model>& model,
 
 const std::vector<Experiment>& Experiments() {
   static const std::vector<Experiment> experiments = {
-      {"radius", "wheel radius r, m (10 m straight)", "tape reading, m", RadiusTrialOutcome},
-      {"separation", "wheel separation 2b, m (10 turns)", "half-track b, m",
-       SeparationTrialOutcome},
-      {"umbmark", "wheelbase error E_b (UMBmark)", "diameter ratio E_d", UmbmarkTrialOutcome},
+      {"radius", RadiusTrialOutcome},          // r (m); secondary: the tape (m)
+      {"separation", SeparationTrialOutcome},  // 2b (m); secondary: the half-track b (m)
+      {"umbmark", UmbmarkTrialOutcome},        // E_b; secondary: E_d
   };
   return experiments;
 }

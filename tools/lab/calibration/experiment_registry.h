@@ -28,9 +28,7 @@ struct TrialOutcome {
 };
 
 struct Experiment {
-  std::string name;       // as --experiment takes it
-  std::string estimates;  // what 'estimate' is, for people
-  std::string secondary;  // what 'secondary' is
+  std::string name;  // as --experiment takes it
   // Runs trial 'trial' of a point seeded 'seed' on 'model' with the experiment's default
   // options. Throws Cancelled once 'cancel' is cancelled.
   std::function<TrialOutcome(const std::shared_ptr<const sim::Model>& model, std::uint64_t seed,
