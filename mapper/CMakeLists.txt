@@ -7,6 +7,7 @@ add_library(odolab_mapper
   distance_transform.cc
   map_alignment.cc
   map_metrics.cc
+  grid_plan.cc
   occupancy_grid.cc
   odometry.cc
   ray_trace.cc

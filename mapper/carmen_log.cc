@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "mapper/base/input_error.h"
+#include "mapper/base/input_file.h"
 
 namespace odolab::mapper {
 namespace {
@@ -30,6 +31,14 @@ class Tokens {
   void Need(std::size_t count, const std::string& layout) const {
     if (tokens_.size() < count) {
       Fail("expected at least " + std::to_string(count) + " fields (" + layout + "), got " +
+           std::to_string(tokens_.size()));
+    }
+  }
+  // A line longer than its message's whole layout holds fields that would be silently dropped
+  // (or, from a file with CR-only line ends, the next lines).
+  void NeedAtMost(std::size_t count, const std::string& layout) const {
+    if (tokens_.size() > count) {
+      Fail("expected at most " + std::to_string(count) + " fields (" + layout + "), got " +
            std::to_string(tokens_.size()));
     }
   }
@@ -78,6 +87,8 @@ CarmenScan ReadFlaser(const Tokens& t, int line) {
   t.Need(2, "num_readings");
   const int n = t.Count(1, "num_readings");
   t.Need(2 + n + 7, "num_readings, ranges, laser pose, robot pose, timestamp");
+  t.NeedAtMost(2 + n + 9,
+               "num_readings, ranges, laser pose, robot pose, timestamp, host, logger_timestamp");
   CarmenScan out;
   out.line = line;
   out.message = t.message();
@@ -108,6 +119,9 @@ CarmenScan ReadRobotLaser(const Tokens& t, int line) {
   const std::size_t after = 10 + n + m;
   t.Need(after + 12,
          "remissions, laser pose, robot pose, tv, rv, safety distances, turn axis, timestamp");
+  t.NeedAtMost(after + 14,
+               "remissions, laser pose, robot pose, tv, rv, safety distances, turn axis, "
+               "timestamp, host, logger_timestamp");
   CarmenScan out;
   out.line = line;
   out.message = t.message();
@@ -130,6 +144,7 @@ CarmenScan ReadRobotLaser(const Tokens& t, int line) {
 // ODOM x y theta tv rv accel ipc_timestamp host logger_ts
 CarmenOdometry ReadOdom(const Tokens& t, int line) {
   t.Need(8, "x, y, theta, tv, rv, accel, ipc_timestamp");
+  t.NeedAtMost(10, "x, y, theta, tv, rv, accel, ipc_timestamp, host, logger_timestamp");
   CarmenOdometry out;
   out.line = line;
   out.pose = PoseAt(t, 1, "pose");
@@ -142,6 +157,7 @@ CarmenOdometry ReadOdom(const Tokens& t, int line) {
 // PARAM name value [host logger_ts]
 void ReadParam(const Tokens& t, int line, std::map<std::string, CarmenParam>& params) {
   t.Need(3, "name, value");
+  t.NeedAtMost(5, "name, value, host, logger_timestamp");
   params[t.Token(1)] = CarmenParam{line, t.Token(2)};
 }
 
@@ -170,7 +186,13 @@ void ApplyMaxRange(CarmenScan& s, const CarmenMaxRange& max_range) {
 // Reads a file line by line through zlib, which passes a plain file through unchanged.
 class LineReader {
  public:
-  explicit LineReader(const std::string& path) : path_(path), file_(gzopen(path.c_str(), "rb")) {
+  // The longest line read: 64 MiB (the longest real CARMEN line is a few kB).
+  static constexpr std::size_t kMaxLineBytes = 64u << 20;
+
+  explicit LineReader(const std::string& path) : path_(path) {
+    // A FIFO or device would block or never end: only a regular file is a log.
+    base::RequireRegularInput(path, "log file", std::numeric_limits<std::uint64_t>::max());
+    file_ = gzopen(path.c_str(), "rb");
     if (file_ == nullptr) throw base::InputError(path, 0, "", "cannot open log file");
     gzbuffer(file_, 1 << 17);
   }
@@ -178,33 +200,64 @@ class LineReader {
   LineReader(const LineReader&) = delete;
   LineReader& operator=(const LineReader&) = delete;
 
-  // The next line without its end-of-line; false at the end of the file.
+  // The next line without its end-of-line (LF, CRLF or a lone CR, as old Mac files end lines);
+  // false at the end of the file.
   bool Next(std::string& text) {
     text.clear();
-    char buffer[1 << 14];
-    while (gzgets(file_, buffer, sizeof buffer) != nullptr) {
-      text += buffer;
-      if (!text.empty() && text.back() == '\n') {
-        text.pop_back();
+    for (;;) {
+      if (at_ == buffer_.size() && !Fill()) {
+        if (text.empty()) return false;
+        ++line_;  // a last line without a newline
+        return true;
+      }
+      const char* begin = buffer_.data() + at_;
+      const char* end = buffer_.data() + buffer_.size();
+      if (skip_lf_) {
+        skip_lf_ = false;
+        if (*begin == '\n') {
+          ++at_;
+          continue;
+        }
+      }
+      const char* stop = begin;
+      while (stop != end && *stop != '\n' && *stop != '\r') ++stop;
+      text.append(begin, stop);
+      at_ += static_cast<std::size_t>(stop - begin);
+      if (text.size() > kMaxLineBytes) {
+        throw base::InputError(path_, line_ + 1, "", "line is longer than 64 MiB");
+      }
+      if (stop != end) {
+        skip_lf_ = *stop == '\r';
+        ++at_;
         ++line_;
         return true;
       }
     }
-    int code = Z_OK;
-    std::string message = gzerror(file_, &code);
-    if (code != Z_OK && code != Z_STREAM_END) {
-      if (message.rfind(path_ + ": ", 0) == 0) message.erase(0, path_.size() + 2);  // zlib's prefix
-      throw base::InputError(path_, line_ + 1, "", "damaged or truncated gzip data: " + message);
-    }
-    if (text.empty()) return false;
-    ++line_;  // a last line without a newline
-    return true;
   }
   int line() const { return line_; }
 
  private:
+  // Reads the next block; false at the end of the file.
+  bool Fill() {
+    buffer_.resize(1 << 17);
+    at_ = 0;
+    const int n = gzread(file_, buffer_.data(), static_cast<unsigned>(buffer_.size()));
+    int code = Z_OK;
+    std::string message = gzerror(file_, &code);
+    // The data read before damage is used first: the error is reported at the line it hits.
+    if (n <= 0 && (n < 0 || (code != Z_OK && code != Z_STREAM_END))) {
+      if (message.rfind(path_ + ": ", 0) == 0) message.erase(0, path_.size() + 2);  // zlib's prefix
+      throw base::InputError(path_, line_ + 1, "", "damaged or truncated gzip data: " + message);
+    }
+    buffer_.resize(static_cast<std::size_t>(std::max(n, 0)));
+    return n > 0;
+  }
+
   std::string path_;
-  gzFile file_;
+  gzFile file_ = nullptr;
+  std::string buffer_;
+  std::size_t at_ = 0;
+  bool skip_lf_ = false;  // the last line ended in CR: a LF next is part of its end
   int line_ = 0;
 };
 

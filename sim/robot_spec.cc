@@ -30,7 +30,13 @@ LidarSpec ReadLidar(const YamlValue& value) {
   if (value.Has("range_min")) lidar.range_min = value["range_min"].NonNegative();
   if (value.Has("range_max")) lidar.range_max = value["range_max"].Positive();
   if (!(lidar.range_max > lidar.range_min)) value["range_max"].Fail("must be > range_min");
-  if (value.Has("rate_hz")) lidar.rate_hz = value["rate_hz"].Positive();
+  if (value.Has("rate_hz")) {
+    // At most 100 revolutions a second (the step is 5 ms); at least one a minute.
+    lidar.rate_hz = value["rate_hz"].Positive();
+    if (!(lidar.rate_hz >= 1.0 / 60 && lidar.rate_hz <= 100.0)) {
+      value["rate_hz"].Fail("must lie in [1/60, 100] Hz, got " + value["rate_hz"].String());
+    }
+  }
   if (value.Has("noise")) {
     const std::string noise = value["noise"].String();
     if (noise == "none") {
@@ -187,7 +193,16 @@ RobotSpec RobotSpecFromYaml(const YamlValue& root) {
       if (ticks < 1 || ticks > (1 << 24)) encoder["ticks_per_rev"].Fail("must lie in [1, 2^24]");
       robot.encoder.ticks_per_rev = static_cast<int>(ticks);
     }
-    if (encoder.Has("rate_hz")) robot.encoder.rate_hz = encoder["rate_hz"].Positive();
+    if (encoder.Has("rate_hz")) {
+      // At most one sample per physics step (5 ms by default); at least one a second.
+      robot.encoder.rate_hz = encoder["rate_hz"].Positive();
+      if (!(robot.encoder.rate_hz >= 1.0 && robot.encoder.rate_hz <= 200.0)) {
+        encoder["rate_hz"].Fail(
+            "must lie in [1, 200] Hz (one sample per 5 ms physics step at "
+            "most), got " +
+            encoder["rate_hz"].String());
+      }
+    }
   }
   if (root.Has("lidar")) robot.lidar = ReadLidar(root["lidar"]);
   if (robot.footprint.size() > 8) footprint.Fail("at most 8 points (a Box2D polygon)");

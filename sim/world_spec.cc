@@ -47,9 +47,28 @@ double ReadRelief(const YamlValue& value) {
   return h;
 }
 
+// Resource limits, as bad input before anything is built: a polygon or wall of at most
+// kMaxPoints points (its self-intersection check is quadratic: 5e7 edge pairs, a tenth of a
+// second), at most kMaxObstacles obstacles and kMaxWorldPoints points in all (the lab's worlds
+// have tens of obstacles and hundreds of points).
+constexpr std::size_t kMaxPoints = 10'000;
+constexpr std::size_t kMaxObstacles = 10'000;
+constexpr std::size_t kMaxWorldPoints = 100'000;
+
+// The points an obstacle holds (a polygon's or wall's; a circle, box or map image holds none).
+std::size_t ObstaclePoints(const Obstacle& obstacle) {
+  if (const auto* polygon = std::get_if<PolygonObstacle>(&obstacle.shape)) {
+    return polygon->points.size();
+  }
+  if (const auto* wall = std::get_if<WallObstacle>(&obstacle.shape)) return wall->points.size();
+  return 0;
+}
+
 Polygon ReadPoints(const YamlValue& value) {
   Polygon points;
-  for (const YamlValue& element : value.Elements()) points.push_back(ReadPoint(element));
+  for (const YamlValue& element : value.Elements(kMaxPoints, "points")) {
+    points.push_back(ReadPoint(element));
+  }
   return points;
 }
 
@@ -117,7 +136,10 @@ Obstacle ReadObstacle(const YamlValue& value, const std::string& base_dir) {
     std::filesystem::path path = yaml_value.String();
     if (path.is_relative()) path = std::filesystem::path(base_dir) / path;
     std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec)) {
+    if (std::filesystem::is_directory(path, ec)) {
+      yaml_value.Fail("map file '" + path.string() + "' is a folder, not a map_server YAML file");
+    }
+    if (!std::filesystem::exists(path, ec)) {
       yaml_value.Fail("map file '" + path.string() + "' does not exist");
     }
     MapImageObstacle image;
@@ -229,12 +251,18 @@ WorldSpec WorldSpecFromYaml(const YamlValue& root, const std::string& base_dir) 
     world.bounds = bounds;
   }
   if (root.Has("obstacles")) {
-    for (const YamlValue& element : root["obstacles"].Elements()) {
+    std::size_t points = 0;
+    for (const YamlValue& element : root["obstacles"].Elements(kMaxObstacles, "obstacles")) {
       world.obstacles.push_back(ReadObstacle(element, base_dir));
+      points += ObstaclePoints(world.obstacles.back());
+      if (points > kMaxWorldPoints) {
+        element.Fail("the world's obstacles hold more than " + std::to_string(kMaxWorldPoints) +
+                     " points in all");
+      }
     }
   }
   if (root.Has("surfaces")) {
-    for (const YamlValue& element : root["surfaces"].Elements()) {
+    for (const YamlValue& element : root["surfaces"].Elements(kMaxObstacles, "surfaces")) {
       element.RequireMap({"name", "mu", "rolling_resistance", "tile_joints", "polygon"});
       FrictionZone zone;
       zone.name = element["name"].String();

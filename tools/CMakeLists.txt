@@ -56,8 +56,9 @@ if(octomap_FOUND)
 endif()
 
 add_library(odolab_cli
-  cli/atomic_file.cc
+  cli/output_set.cc
   cli/calibrate.cc
+  cli/cli_app.cc
   cli/demo.cc
   cli/drive.cc
   cli/flags.cc
@@ -75,7 +76,7 @@ add_library(odolab_cli
 )
 target_link_libraries(odolab_cli
   PUBLIC odolab_lab odolab_render odolab_bench opencv::core nlohmann_json::nlohmann_json
-  PRIVATE opencv::imgproc opencv::imgcodecs opencv::videoio)
+  PRIVATE opencv::imgproc opencv::imgcodecs opencv::videoio CLI11::CLI11)
 # odolab's version (git describe) for every JSON output, regenerated at each build.
 set(ODOLAB_VERSION_HEADER ${PROJECT_BINARY_DIR}/generated/odolab_version.h)
 add_custom_target(odolab_version
@@ -87,5 +88,5 @@ add_dependencies(odolab_cli odolab_version)
 target_include_directories(odolab_cli PRIVATE ${PROJECT_BINARY_DIR}/generated)
 
 add_executable(odolab cli/main.cc)
-target_link_libraries(odolab PRIVATE odolab_cli CLI11::CLI11)
+target_link_libraries(odolab PRIVATE odolab_cli)
 set_target_properties(odolab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -2,6 +2,7 @@
 # messages, InputError, the strict YAML reader, map_server files and occupancy values. It
 # depends on nothing of odolab; sim/ and the estimator in mapper/ both build on it.
 add_library(odolab_base
+  input_file.cc
   map_io.cc
   yaml_reader.cc
 )

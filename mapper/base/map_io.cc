@@ -11,6 +11,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "mapper/base/silenced_stderr.h"
 #include "mapper/base/yaml_reader.h"
 
 namespace odolab::base {
@@ -22,15 +23,27 @@ namespace {
 // pixels.
 // Checked before OpenCV, which would print its own message for a truncated file besides failing.
 std::string PgmProblem(const std::filesystem::path& path) {
+  // Read lazily, only as far as the header and (plain PGM) the declared values go: a 1 x 1
+  // header on a 6 GB (sparse) file costs a few bytes.
   std::FILE* file = std::fopen(path.c_str(), "rb");
   if (file == nullptr) return "cannot open it";
   std::string bytes;
-  char buffer[65536];
-  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, file)) > 0;)
-    bytes.append(buffer, n);
-  std::fclose(file);
+  bool at_end = false;
+  const auto have = [&](std::size_t count) {
+    char buffer[65536];
+    while (bytes.size() < count && !at_end) {
+      const std::size_t n = std::fread(buffer, 1, sizeof buffer, file);
+      bytes.append(buffer, n);
+      at_end = n == 0;
+    }
+    return bytes.size() >= count;
+  };
+  struct Closer {
+    std::FILE* file;
+    ~Closer() { std::fclose(file); }
+  } closer{file};
   // A PNG declares its size in the IHDR chunk: refuse a decompression bomb before decoding.
-  if (bytes.size() >= 24 && bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0 &&
+  if (have(24) && bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0 &&
       bytes.compare(12, 4, "IHDR") == 0) {
     const auto be32 = [&](std::size_t at) {
       return (static_cast<unsigned long long>(static_cast<unsigned char>(bytes[at])) << 24) |
@@ -47,24 +60,24 @@ std::string PgmProblem(const std::filesystem::path& path) {
   }
   // Only the two formats map_server maps come in reach OpenCV's decoders (whose other formats
   // would take any declared size on trust).
-  if (bytes.size() < 2 || bytes[0] != 'P' || (bytes[1] != '5' && bytes[1] != '2')) {
+  if (!have(2) || bytes[0] != 'P' || (bytes[1] != '5' && bytes[1] != '2')) {
     return "not a PGM (P5 or P2) or PNG file";
   }
   std::size_t at = 2;
   // The header: width, height and maxval, separated by whitespace and '#' comments.
   const auto number = [&](long long& value) {
-    while (at < bytes.size()) {
+    while (have(at + 1)) {
       if (std::isspace(static_cast<unsigned char>(bytes[at]))) {
         ++at;
       } else if (bytes[at] == '#') {
-        while (at < bytes.size() && bytes[at] != '\n') ++at;
+        while (have(at + 1) && bytes[at] != '\n') ++at;
       } else {
         break;
       }
     }
-    if (at >= bytes.size() || !std::isdigit(static_cast<unsigned char>(bytes[at]))) return false;
+    if (!have(at + 1) || !std::isdigit(static_cast<unsigned char>(bytes[at]))) return false;
     value = 0;
-    while (at < bytes.size() && std::isdigit(static_cast<unsigned char>(bytes[at]))) {
+    while (have(at + 1) && std::isdigit(static_cast<unsigned char>(bytes[at]))) {
       // Saturated at 2^31, so that width x height (both checked below) cannot overflow.
       value = std::min<long long>(value * 10 + (bytes[at++] - '0'), 1LL << 31);
     }
@@ -79,10 +92,13 @@ std::string PgmProblem(const std::filesystem::path& path) {
   if (width * height > 400'000'000) return "PGM would exceed 400 M pixels";
   const long long pixels = width * height;
   if (bytes[1] == '5') {
+    // The data's size from the file's, without reading it.
+    std::error_code ec;
+    const auto size = static_cast<long long>(std::filesystem::file_size(path, ec));
     const long long need = pixels * (maxval > 255 ? 2 : 1);
-    const long long have = static_cast<long long>(bytes.size()) - static_cast<long long>(at) - 1;
-    if (have < need) {
-      return "PGM data ends after " + std::to_string(std::max(have, 0LL)) + " of " +
+    const long long data = ec ? 0 : size - static_cast<long long>(at) - 1;
+    if (data < need) {
+      return "PGM data ends after " + std::to_string(std::max(data, 0LL)) + " of " +
              std::to_string(need) + " bytes (" + std::to_string(width) + " x " +
              std::to_string(height) + ")";
     }
@@ -94,34 +110,14 @@ std::string PgmProblem(const std::filesystem::path& path) {
       return "plain PGM data ends after " + std::to_string(i) + " of " + std::to_string(pixels) +
              " values";
     }
+    // Consumed values are not kept: the plain data may be large.
+    if (at > (1u << 20)) {
+      bytes.erase(0, at);
+      at = 0;
+    }
   }
   return "";
 }
-
-// Sends stderr to /dev/null while it lives: libpng (inside OpenCV) prints "libpng error: ..."
-// for a damaged PNG before the decoder fails, and the user should get one message, ours.
-class SilencedStderr {
- public:
-  SilencedStderr() {
-    std::fflush(stderr);
-    saved_ = ::dup(2);
-    const int null = ::open("/dev/null", O_WRONLY);
-    if (saved_ >= 0 && null >= 0) ::dup2(null, 2);
-    if (null >= 0) ::close(null);
-  }
-  ~SilencedStderr() {
-    std::fflush(stderr);
-    if (saved_ >= 0) {
-      ::dup2(saved_, 2);
-      ::close(saved_);
-    }
-  }
-  SilencedStderr(const SilencedStderr&) = delete;
-  SilencedStderr& operator=(const SilencedStderr&) = delete;
-
- private:
-  int saved_ = -1;
-};
 
 }  // namespace
 
@@ -162,8 +158,15 @@ OccupancyValues ReadMapServer(const std::string& yaml_path) {
     image_path = std::filesystem::path(yaml_path).parent_path() / image_path;
   }
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(image_path, ec)) {
+  if (std::filesystem::is_directory(image_path, ec)) {
+    image_value.Fail("image '" + image_path.string() + "' is a folder, not an image file");
+  }
+  if (!std::filesystem::exists(image_path, ec)) {
     image_value.Fail("image file '" + image_path.string() + "' does not exist");
+  }
+  if (!std::filesystem::is_regular_file(image_path, ec)) {
+    image_value.Fail("image '" + image_path.string() +
+                     "' is not a regular file (a pipe, device or socket)");
   }
   if (const std::string problem = PgmProblem(image_path); !problem.empty()) {
     image_value.Fail("image '" + image_path.string() + "': " + problem);

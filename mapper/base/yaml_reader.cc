@@ -5,6 +5,8 @@
 #include <set>
 #include <sstream>
 
+#include "mapper/base/input_file.h"
+
 namespace odolab::base {
 
 YamlValue::YamlValue(YAML::Node node, std::string file, std::string key, int fallback_line)
@@ -14,15 +16,14 @@ YamlValue::YamlValue(YAML::Node node, std::string file, std::string key, int fal
       fallback_line_(fallback_line) {}
 
 YamlValue YamlValue::LoadFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, 0, "", "cannot open file");
-  std::stringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(path, 0, "", "cannot read file");
-  return LoadString(text.str(), path);
+  return LoadString(ReadInputFile(path, "file"), path);
 }
 
 YamlValue YamlValue::LoadString(const std::string& text, const std::string& file_label) {
+  // YAML is Unicode (YAML 1.2, 5.2), and its strings go on into JSON outputs: bytes that are not
+  // UTF-8 are bad input here, before anything is written.
+  if (const auto bad = FindNonUtf8(text))
+    throw InputError(file_label, bad->line, "", bad->Describe());
   try {
     YAML::Node root = YAML::Load(text);
     return YamlValue(root, file_label, "", 1);
@@ -89,6 +90,14 @@ std::vector<YamlValue> YamlValue::Elements() const {
     out.emplace_back(node_[i], file_, key_ + "[" + std::to_string(i) + "]", line());
   }
   return out;
+}
+
+std::vector<YamlValue> YamlValue::Elements(std::size_t at_most, std::string_view items) const {
+  if (node_.IsSequence() && node_.size() > at_most) {
+    Fail(std::to_string(node_.size()) + " " + std::string(items) + "; at most " +
+         std::to_string(at_most));
+  }
+  return Elements();
 }
 
 double YamlValue::Double() const {

@@ -48,6 +48,9 @@ class YamlValue {
   YamlValue operator[](std::string_view key) const;
   // Requires a sequence; returns its elements.
   std::vector<YamlValue> Elements() const;
+  // Requires a sequence of at most 'at_most' elements (else fails with "N ITEMS; at most M",
+  // before building any); returns its elements. A resource limit stated as bad input.
+  std::vector<YamlValue> Elements(std::size_t at_most, std::string_view items) const;
 
   // Scalars. Numbers must be finite.
   double Double() const;

@@ -8,9 +8,9 @@
 #include "mapper/base/map_io.h"
 #include "sim/lidar.h"
 #include "sim/rng.h"
-#include "tools/cli/atomic_file.h"
 #include "tools/cli/calibrate.h"
 #include "tools/cli/metrics_json.h"
+#include "tools/cli/output_set.h"
 #include "tools/cli/run_config.h"
 #include "tools/cli/scan_json.h"
 #include "tools/lab/calibration/experiments.h"
@@ -23,10 +23,16 @@
 namespace odolab::tools {
 namespace {
 
-void WriteMapPicture(const std::filesystem::path& path, const base::OccupancyValues& map,
+void WriteMapPicture(OutputSet& files, const std::string& name, const base::OccupancyValues& map,
                      const std::string& title) {
-  WriteImageAtomically(path.string(), MapFigure(map, title));
+  files.WriteImage(name, MapFigure(map, title));
 }
+
+// The demo's files, committed together when the demo has finished.
+const std::vector<std::string> kDemoOutputs = {
+    "world.png",        "scan.png",           "scan.json",        "calibration.json",
+    "ground_truth.png", "map_true_poses.png", "map_odometry.png", "map_odometry_slippery.png",
+    "maps.json",        "summary.md"};
 
 std::string Percent(double v) {
   char text[32];
@@ -52,24 +58,20 @@ std::string Shortest(double v) {
 void RunDemo(const DemoOptions& options, std::ostream& log) {
   const std::shared_ptr<const sim::Model> model = LoadModel(options.world, options.robot);
   const sim::Model& scene = *model;
-  std::filesystem::create_directories(options.out_dir);
   const std::filesystem::path out(options.out_dir);
+  OutputSet files(out, kDemoOutputs, options.cancel);
 
   // The world with the robot at its spawn.
   const RobotOverlay robot{scene.world.spawn, &scene.robot};
-  WriteImageAtomically((out / "world.png").string(),
-                       RenderTopDown(scene.world, scene.geometry, robot, nullptr, {}));
-  log << "wrote " << (out / "world.png").string() << "\n";
+  files.WriteImage("world.png", RenderTopDown(scene.world, scene.geometry, robot, nullptr, {}));
 
   // One LiDAR scan from the spawn.
   const sim::Lidar lidar(scene.robot.lidar, *scene.ray_caster);
   sim::Rng rng(options.seed, "lidar");
   const base::LaserScan scan = lidar.Scan(scene.world.spawn, 0.0, rng);
   const base::Pose2 sensor = lidar.SensorPose(scene.world.spawn);
-  WriteImageAtomically((out / "scan.png").string(),
-                       RenderTopDown(scene.world, scene.geometry, robot, &scan, sensor));
-  WriteFileAtomically((out / "scan.json").string(), ScanToJson(scan, sensor).dump(1) + "\n");
-  log << "wrote " << (out / "scan.png").string() << " and scan.json\n";
+  files.WriteImage("scan.png", RenderTopDown(scene.world, scene.geometry, robot, &scan, sensor));
+  files.Write("scan.json", ScanToJson(scan, sensor).dump(1) + "\n");
 
   int hits = 0;
   double nearest = INFINITY;
@@ -102,13 +104,12 @@ void RunDemo(const DemoOptions& options, std::ostream& log) {
       << ice_hall.world.name << "\n";
   const RadiusResult ice = RunRadiusExperiment(ice_hall.world, ice_hall.robot, ice_options, kTrials,
                                                ice_hall.seed, 0, options.cancel);
-  WriteFileAtomically((out / "calibration.json").string(),
-                      nlohmann::json{{"radius", RadiusJson(radius, kTrials, hall.seed)},
-                                     {"separation", SeparationJson(separation, kTrials, hall.seed)},
-                                     {"radius_on_ice", RadiusJson(ice, kTrials, ice_hall.seed)}}
-                              .dump(2) +
-                          "\n");
-  log << "wrote " << (out / "calibration.json").string() << "\n";
+  files.Write("calibration.json",
+              nlohmann::json{{"radius", RadiusJson(radius, kTrials, hall.seed)},
+                             {"separation", SeparationJson(separation, kTrials, hall.seed)},
+                             {"radius_on_ice", RadiusJson(ice, kTrials, ice_hall.seed)}}
+                      .dump(2) +
+                  "\n");
 
   // Mapping: the lanes of turtlebot3_world, scans at the odometry and at the true poses.
   MappingRunOptions mapping;
@@ -128,31 +129,30 @@ void RunDemo(const DemoOptions& options, std::ostream& log) {
       log << "mapping on " << name << ": " << DescribeIncidents(run->incidents) << "\n";
     }
   }
-  WriteMapPicture(out / "ground_truth.png", tile.truth,
+  WriteMapPicture(files, "ground_truth.png", tile.truth,
                   tile.model->world.name + ": the ground truth");
-  WriteMapPicture(out / "map_true_poses.png", tile.map_truth,
+  WriteMapPicture(files, "map_true_poses.png", tile.map_truth,
                   "The lab loop mapped at the true poses");
-  WriteMapPicture(out / "map_odometry.png", tile.map_odometry,
+  WriteMapPicture(files, "map_odometry.png", tile.map_odometry,
                   "The lab loop mapped at the odometry poses (tile, mu 0.8)");
-  WriteMapPicture(out / "map_odometry_slippery.png", slippery.map_odometry,
+  WriteMapPicture(files, "map_odometry_slippery.png", slippery.map_odometry,
                   "The lab loop mapped at the odometry poses (Gazebo's mu 0.1)");
-  WriteFileAtomically((out / "maps.json").string(),
-                      nlohmann::json{{"odolab_version", OdolabVersion()},
-                                     {"config", RunConfigJson(tile.model->world, tile.model->robot,
-                                                              {}, tile.seed, tile.dt_s)},
-                                     {"tile",
-                                      {{"truth_poses", MetricsJson(tile.metrics_truth)},
-                                       {"odometry_poses", MetricsJson(tile.metrics_odometry)},
-                                       {"trajectory", TrajectoryJson(tile.trajectory)},
-                                       {"incidents", IncidentsJson(tile.incidents)}}},
-                                     {"slippery_mu_0.1",
-                                      {{"overrides", {"floor.mu=0.1", "robot.caster_type=sliding"}},
-                                       {"odometry_poses", MetricsJson(slippery.metrics_odometry)},
-                                       {"incidents", IncidentsJson(slippery.incidents)},
-                                       {"trajectory", TrajectoryJson(slippery.trajectory)}}}}
-                              .dump(2) +
-                          "\n");
-  log << "wrote the maps and " << (out / "maps.json").string() << "\n";
+  files.Write("maps.json",
+              nlohmann::json{{"odolab_version", OdolabVersion()},
+                             {"config", RunConfigJson(tile.model->world, tile.model->robot, {},
+                                                      tile.seed, tile.dt_s)},
+                             {"tile",
+                              {{"truth_poses", MetricsJson(tile.metrics_truth)},
+                               {"odometry_poses", MetricsJson(tile.metrics_odometry)},
+                               {"trajectory", TrajectoryJson(tile.trajectory)},
+                               {"incidents", IncidentsJson(tile.incidents)}}},
+                             {"slippery_mu_0.1",
+                              {{"overrides", {"floor.mu=0.1", "robot.caster_type=sliding"}},
+                               {"odometry_poses", MetricsJson(slippery.metrics_odometry)},
+                               {"incidents", IncidentsJson(slippery.incidents)},
+                               {"trajectory", TrajectoryJson(slippery.trajectory)}}}}
+                      .dump(2) +
+                  "\n");
 
   std::ostringstream summary;
   summary
@@ -203,8 +203,11 @@ void RunDemo(const DemoOptions& options, std::ostream& log) {
       << scene.world.spawn.x_m << ", " << scene.world.spawn.y_m << ", " << scene.world.spawn.yaw_rad
       << "): " << hits << " of " << scan.ranges_m.size() << " beams returned, the nearest at "
       << nearest << " m.\n\n![world](world.png) ![scan](scan.png)\n";
-  WriteFileAtomically((out / "summary.md").string(), summary.str());
-  log << "wrote " << (out / "summary.md").string() << "\n";
+  files.Write("summary.md", summary.str());
+  files.Commit();
+  log << "wrote " << out.string() << "/{world.png,scan.png,scan.json,calibration.json,"
+      << "ground_truth.png,map_true_poses.png,map_odometry.png,map_odometry_slippery.png,"
+      << "maps.json,summary.md}\n";
 }
 
 }  // namespace odolab::tools

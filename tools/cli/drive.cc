@@ -1,14 +1,16 @@
 #include "tools/cli/drive.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "mapper/base/input_error.h"
 #include "mapper/odometry.h"
 #include "sim/simulator.h"
-#include "tools/cli/atomic_file.h"
 #include "tools/cli/metrics_json.h"
+#include "tools/cli/output_set.h"
 #include "tools/cli/run_config.h"
 #include "tools/cli/scan_json.h"
 #include "tools/lab/drive_script.h"
@@ -34,18 +36,30 @@ void RunDrive(const DriveOptions& options, std::ostream& log) {
 
   sim::SimOptions sim_options;
   sim_options.dt_s = options.dt_s;
+  // The step samples the sensors: one step may not span two encoder samples or two revolutions.
+  const double fastest_hz = std::max(
+      {setup.robot.encoder.rate_hz, setup.robot.lidar.rate_hz, sim_options.control_rate_hz});
+  if (options.dt_s > 1.0 / fastest_hz) {
+    char text[160];
+    std::snprintf(text, sizeof text,
+                  "%g s is longer than one period of the fastest clock (%g Hz: the encoder, "
+                  "LiDAR or control loop)",
+                  options.dt_s, fastest_hz);
+    throw base::InputError("--dt", 0, "", text);
+  }
   sim::Simulator sim(setup.world, setup.robot, sim_options, setup.seed);
   mapper::Odometry odometry(NominalOdometry(setup.robot, options.integration), sim.pose());
 
-  std::filesystem::create_directories(options.out_dir);
   const std::filesystem::path out(options.out_dir);
-  AtomicFile encoders((out / "encoders.csv").string());
-  AtomicFile truth((out / "truth.csv").string());
-  AtomicFile odometry_file((out / "odometry.csv").string());
-  AtomicFile scans((out / "scans.jsonl").string());
-  encoders.stream() << "t_s,left_ticks,right_ticks\n";
-  truth.stream() << "t_s,x_m,y_m,yaw_rad\n";
-  odometry_file.stream() << "t_s,x_m,y_m,yaw_rad\n";
+  OutputSet files(out, {"encoders.csv", "truth.csv", "odometry.csv", "scans.jsonl", "summary.json"},
+                  options.cancel);
+  std::ostream& encoders = files.Stream("encoders.csv");
+  std::ostream& truth = files.Stream("truth.csv");
+  std::ostream& odometry_file = files.Stream("odometry.csv");
+  std::ostream& scans = files.Stream("scans.jsonl");
+  encoders << "t_s,left_ticks,right_ticks\n";
+  truth << "t_s,x_m,y_m,yaw_rad\n";
+  odometry_file << "t_s,x_m,y_m,yaw_rad\n";
   std::int64_t scan_count = 0;
 
   RunSinks sinks;
@@ -53,20 +67,19 @@ void RunDrive(const DriveOptions& options, std::ostream& log) {
     char row[96];
     std::snprintf(row, sizeof row, "%.6f,%d,%d\n", sample.stamp_s, sample.left_ticks,
                   sample.right_ticks);
-    encoders.stream() << row;
+    encoders << row;
   });
   sinks.On<OdometrySample>([&](const OdometrySample& sample) {
-    WritePoseRow(odometry_file.stream(), sample.stamp_s, sample.pose);
+    WritePoseRow(odometry_file, sample.stamp_s, sample.pose);
   });
-  sinks.On<sim::TruthSample>([&](const sim::TruthSample& sample) {
-    WritePoseRow(truth.stream(), sample.stamp_s, sample.pose);
-  });
+  sinks.On<sim::TruthSample>(
+      [&](const sim::TruthSample& sample) { WritePoseRow(truth, sample.stamp_s, sample.pose); });
   const sim::Lidar& lidar_model = sim.lidar();
   sinks.On<sim::LidarRevolution>([&](const sim::LidarRevolution& revolution) {
     nlohmann::json line =
         ScanToJson(*revolution.scan, lidar_model.SensorPose(revolution.true_start_pose));
     line["true_base_pose"] = PoseJson(revolution.true_start_pose);
-    scans.stream() << line.dump() << "\n";
+    scans << line.dump() << "\n";
     ++scan_count;
   });
   const RunResult result =
@@ -91,11 +104,8 @@ void RunDrive(const DriveOptions& options, std::ostream& log) {
       {"config",
        RunConfigJson(setup.world, setup.robot, options.overrides, setup.seed, options.dt_s)},
   };
-  encoders.Commit();
-  truth.Commit();
-  odometry_file.Commit();
-  scans.Commit();
-  WriteFileAtomically((out / "summary.json").string(), summary.dump(2) + "\n");
+  files.Write("summary.json", summary.dump(2) + "\n");
+  files.Commit();
   char line[256];
   std::snprintf(line, sizeof line,
                 "drove %.1f s%s: true end (%.3f, %.3f, %.3f), odometry end (%.3f, %.3f, %.3f), "

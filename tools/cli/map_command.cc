@@ -11,8 +11,8 @@
 
 #include "mapper/base/input_error.h"
 #include "mapper/base/map_io.h"
-#include "tools/cli/atomic_file.h"
 #include "tools/cli/metrics_json.h"
+#include "tools/cli/output_set.h"
 #include "tools/cli/recording_files.h"
 #include "tools/cli/run_config.h"
 #include "tools/lab/scenario.h"
@@ -23,12 +23,26 @@
 namespace odolab::tools {
 namespace {
 
-void WriteMap(const std::filesystem::path& out, const std::string& stem,
-              const base::OccupancyValues& map) {
-  WriteFileAtomically((out / (stem + ".pgm")).string(), base::EncodeMapServerPgm(map));
-  WriteFileAtomically((out / (stem + ".yaml")).string(), base::MapServerYaml(map, stem + ".pgm"));
-  WriteImageAtomically((out / (stem + ".png")).string(), MapImage(map));
+void WriteMap(OutputSet& files, const std::string& stem, const base::OccupancyValues& map) {
+  files.Write(stem + ".pgm", base::EncodeMapServerPgm(map));
+  files.Write(stem + ".yaml", base::MapServerYaml(map, stem + ".pgm"));
+  files.WriteImage(stem + ".png", MapImage(map));
 }
+
+// Every file `map` may write: the ones a run does not write are removed on commit, so a
+// map.mp4 or map_true_poses.* of an earlier run in the folder cannot pass for this run's.
+const std::vector<std::string> kMapOutputs = {"map.pgm",
+                                              "map.yaml",
+                                              "map.png",
+                                              "map_true_poses.pgm",
+                                              "map_true_poses.yaml",
+                                              "map_true_poses.png",
+                                              "ground_truth.png",
+                                              "compare.png",
+                                              "trajectory.png",
+                                              "metrics.json",
+                                              "map.mp4",
+                                              "view.png"};
 
 }  // namespace
 
@@ -59,14 +73,14 @@ nlohmann::json RunMapCommand(const MapCommandOptions& options, std::ostream& log
   if (source != "odometry" && source != "truth" && source != "both") {
     throw base::InputError("--pose-source", 0, "", "must be odometry, truth or both");
   }
-  std::filesystem::create_directories(options.out_dir);
+  OutputSet files(options.out_dir, kMapOutputs, options.cancel);
+  const std::string video_path = options.video ? files.StagePath("map.mp4") : std::string();
   std::unique_ptr<MapVideo> video;
   scenario.run.on_scan = [&](const MappingProgress& progress) {
     if (options.video) {
       if (!video) {
-        video = std::make_unique<MapVideo>(
-            (std::filesystem::path(options.out_dir) / "map.mp4").string(),
-            progress.odometry_map->width(), progress.odometry_map->height());
+        video = std::make_unique<MapVideo>(video_path, progress.odometry_map->width(),
+                                           progress.odometry_map->height());
       }
       video->AddFrame(progress.odometry_map->ToValues());
     }
@@ -83,35 +97,30 @@ nlohmann::json RunMapCommand(const MapCommandOptions& options, std::ostream& log
       from_recording ? MapRecording(recording, scenario.run) : RunMapping(scenario.run);
   if (options.progress) log << "\n";
   if (options.video && !video) {  // no scan: a video of no frames, as the run had none
-    video =
-        std::make_unique<MapVideo>((std::filesystem::path(options.out_dir) / "map.mp4").string(),
-                                   run.truth.width, run.truth.height);
+    video = std::make_unique<MapVideo>(video_path, run.truth.width, run.truth.height);
   }
-  if (video) video->Finish();
+  if (video) video->Finish(files.Path("map.mp4").string());
   if (options.render_3d) {
     const sim::Model& model = *run.model;
     const base::Pose2 sensor = run.last_scan_pose.Compose(model.robot.lidar.mount);
-    WriteImageAtomically(
-        (std::filesystem::path(options.out_dir) / "view.png").string(),
-        RenderOverview(model.geometry, RobotOverlay{run.last_scan_pose, &model.robot},
-                       run.last_scan ? &*run.last_scan : nullptr, sensor));
+    files.WriteImage("view.png",
+                     RenderOverview(model.geometry, RobotOverlay{run.last_scan_pose, &model.robot},
+                                    run.last_scan ? &*run.last_scan : nullptr, sensor));
   }
 
-  std::filesystem::create_directories(options.out_dir);
   const std::filesystem::path out(options.out_dir);
   const bool truth_only = source == "truth";
   const base::OccupancyValues& map = truth_only ? run.map_truth : run.map_odometry;
-  WriteMap(out, "map", map);
-  if (source == "both") WriteMap(out, "map_true_poses", run.map_truth);
-  WriteImageAtomically((out / "ground_truth.png").string(), MapImage(run.truth));
+  WriteMap(files, "map", map);
+  if (source == "both") WriteMap(files, "map_true_poses", run.map_truth);
+  files.WriteImage("ground_truth.png", MapImage(run.truth));
   const std::string name = std::filesystem::path(scenario.source).filename().stem().string();
   const std::string poses = truth_only ? "true poses" : "odometry poses";
-  WriteImageAtomically((out / "compare.png").string(),
-                       CompareFigure(map, run.truth, run.observable,
-                                     name + ": the map at the " + poses + " against the truth"));
-  WriteImageAtomically((out / "trajectory.png").string(),
-                       TrajectoryFigure(run.truth, run.truth_path, run.odometry_path,
-                                        name + ": the true and the odometry paths"));
+  files.WriteImage("compare.png",
+                   CompareFigure(map, run.truth, run.observable,
+                                 name + ": the map at the " + poses + " against the truth"));
+  files.WriteImage("trajectory.png", TrajectoryFigure(run.truth, run.truth_path, run.odometry_path,
+                                                      name + ": the true and the odometry paths"));
   nlohmann::json metrics = MetricsJson(truth_only ? run.metrics_truth : run.metrics_odometry);
   metrics["pose_source"] = truth_only ? "truth" : "odometry";
   metrics["trajectory"] = TrajectoryJson(run.trajectory);
@@ -132,7 +141,8 @@ nlohmann::json RunMapCommand(const MapCommandOptions& options, std::ostream& log
       {"deskew", scenario.run.deskew}};
   metrics["incidents"] = IncidentsJson(run.incidents);
   if (source == "both") metrics["truth_poses"] = MetricsJson(run.metrics_truth);
-  WriteFileAtomically((out / "metrics.json").string(), metrics.dump(2) + "\n");
+  files.Write("metrics.json", metrics.dump(2) + "\n");
+  files.Commit();
   log << "mapped " << run.scans << " scans over " << run.duration_s << " s: occupied F1 (1 cell) "
       << metrics["occupied_tol1"]["f1"].get<double>() << ", odometry ATE "
       << run.trajectory.ate_rmse_m << " m\nwrote " << out.string()

@@ -7,6 +7,8 @@
 #include <ostream>
 #include <string>
 
+#include "tools/lab/cancel.h"
+
 namespace odolab::tools {
 
 struct RenderCommandOptions {
@@ -19,10 +21,11 @@ struct RenderCommandOptions {
   double pixels_per_m = 100.0;
   double truth_resolution = 0.0;
   bool three_d = false;
+  const CancelToken* cancel = nullptr;  // checked before the picture is committed
 };
 
-// Writes the picture to flags.out (atomically) and says so on 'log'. Throws base::InputError on
-// bad input.
+// Writes the picture to flags.out (with --truth, its map_server .pgm and .yaml beside it; all
+// or none) and says so on 'log'. Throws base::InputError on bad input, before any work.
 void RunRenderCommand(const RenderCommandOptions& flags, std::ostream& log);
 
 }  // namespace odolab::tools

@@ -12,9 +12,10 @@
 #include "mapper/base/map_io.h"
 #include "mapper/carmen_log.h"
 #include "mapper/carmen_odometry.h"
+#include "mapper/grid_plan.h"
 #include "mapper/occupancy_grid.h"
 #include "mapper/scan_inserter.h"
-#include "tools/cli/atomic_file.h"
+#include "tools/cli/output_set.h"
 #include "tools/cli/run_config.h"
 #include "tools/lab/cancel.h"
 #include "tools/render/map_figures.h"
@@ -187,12 +188,18 @@ nlohmann::json RunReplay(const ReplayOptions& options, std::ostream& log) {
     ForEachHit(s.scan, s.laser_pose, [&](const EndPoint& p) { extend(p.x, p.y); });
   }
   const double res = options.resolution_m;
-  const base::Pose2 origin{xmin - kMarginM, ymin - kMarginM, 0.0};
-  const int width = static_cast<int>(std::ceil((xmax - xmin + 2 * kMarginM) / res));
-  const int height = static_cast<int>(std::ceil((ymax - ymin + 2 * kMarginM) / res));
-  if (static_cast<double>(width) * height > 4e8) {
-    throw base::InputError("--resolution", 0, "", "the map would exceed 400 M cells");
+  // What the map will need, said before anything is allocated.
+  const mapper::GridPlan plan = mapper::PlanGrid(xmin, ymin, xmax, ymax, res, kMarginM);
+  if (!plan.fits) {
+    throw base::InputError(options.log, 0, "",
+                           "the laser poses and end points need " + plan.Describe(res) +
+                               " (use coarser --resolution, or check the log's poses)");
   }
+  const base::Pose2 origin = plan.origin;
+  const int width = static_cast<int>(plan.width_cells);
+  const int height = static_cast<int>(plan.height_cells);
+  OutputSet files(options.out_dir, {"map.pgm", "map.yaml", "map.png", "summary.json"},
+                  options.cancel);
   mapper::OccupancyGrid grid(width, height, res, origin, inserter_options.min_log_odds,
                              inserter_options.max_log_odds);
   mapper::ScanInserter inserter(inserter_options);
@@ -228,11 +235,10 @@ nlohmann::json RunReplay(const ReplayOptions& options, std::ostream& log) {
     });
   }
 
-  std::filesystem::create_directories(options.out_dir);
   const std::filesystem::path out(options.out_dir);
-  WriteFileAtomically((out / "map.pgm").string(), base::EncodeMapServerPgm(values));
-  WriteFileAtomically((out / "map.yaml").string(), base::MapServerYaml(values, "map.pgm"));
-  WriteImageAtomically((out / "map.png").string(), MapImage(values));
+  files.Write("map.pgm", base::EncodeMapServerPgm(values));
+  files.Write("map.yaml", base::MapServerYaml(values, "map.pgm"));
+  files.WriteImage("map.png", MapImage(values));
   nlohmann::json summary = {
       {"odolab_version", OdolabVersion()},
       {"log", options.log},
@@ -263,7 +269,8 @@ nlohmann::json RunReplay(const ReplayOptions& options, std::ostream& log) {
       {"cell_updates", inserter.cell_updates()},
   };
   if (options.poses == "odometry") summary["odometry_drift"] = odometry_json;
-  WriteFileAtomically((out / "summary.json").string(), summary.dump(2) + "\n");
+  files.Write("summary.json", summary.dump(2) + "\n");
+  files.Commit();
   if (stream_counts.count("FLASER") && stream_counts.count("ROBOTLASER1")) {
     log << "the log records the front laser twice (" << stream_counts["FLASER"] << " FLASER, "
         << stream_counts["ROBOTLASER1"] << " ROBOTLASER1 lines): used " << front << "\n";

@@ -7,12 +7,14 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
 #include "mapper/base/input_error.h"
+#include "mapper/base/input_file.h"
 #include "sim/model.h"
-#include "tools/cli/atomic_file.h"
+#include "tools/cli/output_set.h"
 #include "tools/cli/run_config.h"
 #include "tools/lab/calibration/experiment_registry.h"
 #include "tools/lab/calibration/experiments.h"
@@ -81,15 +83,19 @@ std::string RowsCsv(const std::vector<Row>& rows, const std::vector<SweepAxis>& 
   return out;
 }
 
-// Writes trials.csv, sweep.json and (complete runs) the summary files.
+// Every file a sweep may write (a shard writes only trials.csv and sweep.json: the summaries of
+// an earlier complete run in the folder are removed when it commits).
+const std::vector<std::string> kSweepOutputs = {"trials.csv", "sweep.csv", "sweep.md", "sweep.png",
+                                                "sweep.json"};
+
+// Writes trials.csv, sweep.json and (complete runs) the summary files, all or none.
 void WriteOutputs(const nlohmann::json& meta, const std::vector<SweepAxis>& axes,
-                  const std::vector<Row>& rows, bool complete, const std::string& out_dir) {
-  std::filesystem::create_directories(out_dir);
-  const std::filesystem::path out(out_dir);
+                  const std::vector<Row>& rows, bool complete, OutputSet& files) {
+  const std::filesystem::path out = files.dir();
   const auto points = GridPoints(axes);
   const Experiment* experiment = FindExperiment(meta["experiment"].get<std::string>());
   if (experiment == nullptr) throw std::logic_error("sweep: unknown experiment");
-  WriteFileAtomically((out / "trials.csv").string(), RowsCsv(rows, axes, points, *experiment));
+  files.Write("trials.csv", RowsCsv(rows, axes, points, *experiment));
   std::vector<PointSummary> summaries;
   if (complete) {
     summaries = SummarizePoints(rows, static_cast<int>(points.size()));
@@ -146,16 +152,15 @@ void WriteOutputs(const nlohmann::json& meta, const std::vector<SweepAxis>& axes
           short_number(s.quantization_bound).c_str());
       md += cells;
     }
-    WriteFileAtomically((out / "sweep.csv").string(), csv);
-    WriteFileAtomically((out / "sweep.md").string(),
-                        "# " + meta["experiment"].get<std::string>() + " sweep\n\n" + md);
-    WriteImageAtomically(
-        (out / "sweep.png").string(),
-        RenderSweepPlot(
-            meta["experiment"].get<std::string>() + " sweep: the bias against " + axes[0].key,
-            QuantityOf(meta["experiment"].get<std::string>()), axes, points, summaries));
+    files.Write("sweep.csv", csv);
+    files.Write("sweep.md", "# " + meta["experiment"].get<std::string>() + " sweep\n\n" + md);
+    files.WriteImage("sweep.png", RenderSweepPlot(meta["experiment"].get<std::string>() +
+                                                      " sweep: the bias against " + axes[0].key,
+                                                  QuantityOf(meta["experiment"].get<std::string>()),
+                                                  axes, points, summaries));
   }
-  WriteFileAtomically((out / "sweep.json").string(), meta.dump(2) + "\n");
+  files.Write("sweep.json", meta.dump(2) + "\n");
+  files.Commit();
   // A point with no valid trial has no estimate: the sweep failed there.
   for (std::size_t p = 0; p < summaries.size(); ++p) {
     if (summaries[p].estimate.n > 0) continue;
@@ -184,6 +189,20 @@ nlohmann::json RunSweep(const SweepOptions& options, std::ostream& log) {
   if (experiment == nullptr) {
     throw InputError("--experiment", 0, "", "must be radius, separation or umbmark");
   }
+  // One value per key: a key varied twice, or varied and also --set, is a conflict to settle.
+  for (std::size_t a = 0; a < options.axes.size(); ++a) {
+    for (std::size_t b = 0; b < a; ++b) {
+      if (options.axes[a].key == options.axes[b].key) {
+        throw InputError("--vary", 0, options.axes[a].key, "is varied twice; give it one --vary");
+      }
+    }
+    for (const Override& o : options.overrides) {
+      if (o.key == options.axes[a].key) {
+        throw InputError("--vary", 0, o.key, "is also given by --set; give it one value source");
+      }
+    }
+  }
+  CheckSweepSize(options.axes, options.trials, options.shards);
   const auto points = GridPoints(options.axes);
   // Every grid point's setup, loaded (and checked) before any trial runs.
   std::vector<RunSetup> setups;
@@ -204,9 +223,14 @@ nlohmann::json RunSweep(const SweepOptions& options, std::ostream& log) {
       throw;
     }
   }
+  // The outputs' folder is checked (and made) before the trials run, not after.
+  OutputSet files(options.out_dir, kSweepOutputs, options.cancel);
   std::vector<int> items;
-  const int total = static_cast<int>(points.size()) * options.trials;
-  for (int w = options.shard; w < total; w += options.shards) items.push_back(w);
+  // Within the limits (CheckSweepSize) an int counts every item; computed in 64 bits all the same.
+  const std::int64_t total = static_cast<std::int64_t>(points.size()) * options.trials;
+  for (std::int64_t w = options.shard; w < total; w += options.shards) {
+    items.push_back(static_cast<int>(w));
+  }
   log << options.experiment << " sweep: " << points.size() << " points x " << options.trials
       << " trials"
       << (options.shards > 1
@@ -243,7 +267,7 @@ nlohmann::json RunSweep(const SweepOptions& options, std::ostream& log) {
   }
   meta["shard"] = options.shard;
   meta["rows"] = rows.size();
-  WriteOutputs(meta, options.axes, rows, options.shards == 1, options.out_dir);
+  WriteOutputs(meta, options.axes, rows, options.shards == 1, files);
   log << "wrote " << options.out_dir << "/"
       << (options.shards == 1
               ? "{trials.csv,sweep.csv,sweep.md,sweep.png,sweep.json}\n"
@@ -251,36 +275,114 @@ nlohmann::json RunSweep(const SweepOptions& options, std::ostream& log) {
   return meta;
 }
 
+namespace {
+
+// One shard's sweep.json, checked: parts are input, and every field the merge uses must be there
+// with its type and range.
+struct PartMeta {
+  nlohmann::json common;  // everything but shard and rows: the same in every part of one sweep
+  std::vector<SweepAxis> axes;
+  int trials = 0;
+  int shards = 0;
+  int shard = 0;
+};
+
+PartMeta ReadPartMeta(const std::string& path) {
+  base::RequireRegularInput(path, "sweep.json", base::kMaxTextInputBytes);
+  const std::string text = base::ReadInputFile(path, "sweep.json");
+  nlohmann::json part;
+  try {
+    part = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(path, 0, "", std::string("invalid JSON: ") + e.what());
+  }
+  PartMeta m;
+  const auto field = [&](const char* key) -> const nlohmann::json& {
+    if (!part.is_object() || !part.contains(key)) throw InputError(path, 0, key, "missing");
+    return part[key];
+  };
+  const auto whole = [&](const char* key, std::int64_t lo, std::int64_t hi) {
+    const nlohmann::json& v = field(key);
+    if (!v.is_number_integer() || v.get<std::int64_t>() < lo || v.get<std::int64_t>() > hi) {
+      throw InputError(path, 0, key,
+                       "expected a whole number in [" + std::to_string(lo) + ", " +
+                           std::to_string(hi) + "], got " + v.dump());
+    }
+    return static_cast<int>(v.get<std::int64_t>());
+  };
+  const nlohmann::json& experiment = field("experiment");
+  if (!experiment.is_string() || FindExperiment(experiment.get<std::string>()) == nullptr) {
+    throw InputError(path, 0, "experiment", "must be radius, separation or umbmark");
+  }
+  m.trials = whole("trials", 1, 1000000);
+  m.shards = whole("shards", 1, kMaxSweepTrials);
+  m.shard = whole("shard", 0, m.shards - 1);
+  const nlohmann::json& axes = field("axes");
+  if (!axes.is_array() || axes.empty())
+    throw InputError(path, 0, "axes", "expected a list of axes");
+  for (const nlohmann::json& a : axes) {
+    if (!a.is_object() || !a.contains("key") || !a["key"].is_string() || !a.contains("values") ||
+        !a["values"].is_array() || a["values"].empty()) {
+      throw InputError(path, 0, "axes", "each axis needs a key and a list of values");
+    }
+    SweepAxis axis{a["key"].get<std::string>(), {}};
+    for (const nlohmann::json& v : a["values"]) {
+      if (!v.is_string()) throw InputError(path, 0, "axes", "values must be strings");
+      axis.values.push_back(v.get<std::string>());
+    }
+    m.axes.push_back(std::move(axis));
+  }
+  try {
+    CheckSweepSize(m.axes, m.trials, m.shards);
+  } catch (const InputError& e) {
+    throw InputError(path, 0, "axes", e.message());
+  }
+  m.common = part;
+  m.common.erase("shard");
+  m.common.erase("rows");
+  return m;
+}
+
+// A whole number in [0, limit) from a trials.csv field.
+int ReadIndex(const std::string& text, int limit, const char* key, const std::string& file,
+              int line) {
+  const double v = ParseNumber(text, file, line);
+  if (!(v >= 0 && v < limit && v == std::floor(v))) {
+    throw InputError(file, line, key,
+                     "'" + text + "' is not a whole number in [0, " + std::to_string(limit) + ")");
+  }
+  return static_cast<int>(v);
+}
+
+}  // namespace
+
 nlohmann::json MergeSweep(const std::vector<std::string>& part_dirs, const std::string& out_dir,
                           std::ostream& log) {
   if (part_dirs.empty()) throw InputError("sweep merge", 0, "", "give the shards' folders");
-  nlohmann::json meta;
-  std::vector<SweepAxis> axes;
+  PartMeta first;
   std::vector<Row> rows;
   std::vector<int> shards_seen;
-  for (const std::string& dir : part_dirs) {
+  // Per item: the part (index into part_dirs) and trials.csv line that hold it; line 0: none yet.
+  std::vector<std::pair<int, int>> seen;
+  for (std::size_t part_index = 0; part_index < part_dirs.size(); ++part_index) {
+    const std::string& dir = part_dirs[part_index];
     const std::string meta_path = (std::filesystem::path(dir) / "sweep.json").string();
-    std::ifstream in(meta_path);
-    if (!in) throw InputError(meta_path, 0, "", "cannot open (is this a sweep folder?)");
-    nlohmann::json part;
-    try {
-      part = nlohmann::json::parse(in);
-    } catch (const nlohmann::json::exception& e) {
-      throw InputError(meta_path, 0, "", std::string("invalid JSON: ") + e.what());
+    std::error_code ec;
+    if (!std::filesystem::exists(meta_path, ec)) {
+      throw InputError(meta_path, 0, "", "cannot open (is this a sweep folder?)");
     }
-    nlohmann::json common = part;
-    common.erase("shard");
-    common.erase("rows");
-    if (meta.is_null()) {
-      meta = common;
-      for (const auto& a : part["axes"]) {
-        axes.push_back({a["key"].get<std::string>(), a["values"].get<std::vector<std::string>>()});
-      }
-    } else if (common != meta) {
+    const PartMeta part = ReadPartMeta(meta_path);
+    if (first.common.is_null()) {
+      first = part;
+      seen.assign(static_cast<std::size_t>(GridPointCount(first.axes)) * first.trials, {0, 0});
+    } else if (part.common != first.common) {
       throw InputError(meta_path, 0, "", "belongs to a different sweep than " + part_dirs.front());
     }
-    shards_seen.push_back(part["shard"].get<int>());
+    shards_seen.push_back(part.shard);
+    const std::size_t columns = first.axes.size() + 8;
+    const auto points = GridPoints(first.axes);
     const std::string csv_path = (std::filesystem::path(dir) / "trials.csv").string();
+    base::RequireRegularInput(csv_path, "trials.csv", std::numeric_limits<std::uint64_t>::max());
     std::ifstream csv(csv_path);
     if (!csv) throw InputError(csv_path, 0, "", "cannot open");
     std::string line;
@@ -291,15 +393,21 @@ nlohmann::json MergeSweep(const std::vector<std::string>& part_dirs, const std::
       std::vector<std::string> fields;
       std::stringstream split(line);
       for (std::string f; std::getline(split, f, ',');) fields.push_back(f);
-      if (line.back() == ',') fields.push_back("");
-      if (fields.size() != axes.size() + 8) {
-        throw InputError(csv_path, number, "",
-                         "expected " + std::to_string(axes.size() + 8) + " fields");
+      if (!line.empty() && line.back() == ',') fields.push_back("");
+      if (fields.size() != columns) {
+        throw InputError(csv_path, number, "", "expected " + std::to_string(columns) + " fields");
       }
       Row r;
-      r.point = static_cast<int>(ParseNumber(fields[0], csv_path, number));
-      const std::size_t k = 1 + axes.size();
-      r.trial = static_cast<int>(ParseNumber(fields[k], csv_path, number));
+      r.point = ReadIndex(fields[0], static_cast<int>(points.size()), "point", csv_path, number);
+      for (std::size_t a = 0; a < first.axes.size(); ++a) {
+        if (fields[1 + a] != points[r.point][a]) {
+          throw InputError(csv_path, number, first.axes[a].key,
+                           "'" + fields[1 + a] + "' is not point " + std::to_string(r.point) +
+                               "'s value '" + points[r.point][a] + "'");
+        }
+      }
+      const std::size_t k = 1 + first.axes.size();
+      r.trial = ReadIndex(fields[k], first.trials, "trial", csv_path, number);
       r.estimate = ParseNumber(fields[k + 1], csv_path, number);
       r.truth = ParseNumber(fields[k + 2], csv_path, number);
       r.prediction = ParseNumber(fields[k + 3], csv_path, number);
@@ -315,10 +423,33 @@ nlohmann::json MergeSweep(const std::vector<std::string>& part_dirs, const std::
         }
         at = plus + 1;
       }
+      if (!std::isfinite(r.truth)) {
+        throw InputError(csv_path, number, "truth", "must be a finite number");
+      }
+      if (r.incident.empty() && !std::isfinite(r.estimate)) {
+        throw InputError(csv_path, number, "estimate",
+                         "a valid trial (no incident) needs a finite estimate");
+      }
+      const std::int64_t item = static_cast<std::int64_t>(r.point) * first.trials + r.trial;
+      if (item % part.shards != part.shard) {
+        throw InputError(csv_path, number, "",
+                         "point " + std::to_string(r.point) + " trial " + std::to_string(r.trial) +
+                             " is not shard " + std::to_string(part.shard) + "'s work");
+      }
+      std::pair<int, int>& holder = seen[static_cast<std::size_t>(item)];
+      if (holder.second != 0) {
+        throw InputError(
+            csv_path, number, "",
+            "point " + std::to_string(r.point) + " trial " + std::to_string(r.trial) + " repeats " +
+                (std::filesystem::path(part_dirs[holder.first]) / "trials.csv").string() + ":" +
+                std::to_string(holder.second));
+      }
+      holder = {static_cast<int>(part_index), number};
       rows.push_back(r);
     }
+    if (csv.bad()) throw InputError(csv_path, number, "", "cannot read");
   }
-  const int shards = meta["shards"].get<int>();
+  const int shards = first.shards;
   std::sort(shards_seen.begin(), shards_seen.end());
   for (int k = 0; k < shards; ++k) {
     if (k >= static_cast<int>(shards_seen.size()) || shards_seen[k] != k) {
@@ -327,20 +458,26 @@ nlohmann::json MergeSweep(const std::vector<std::string>& part_dirs, const std::
                            " is missing or repeated");
     }
   }
+  if (shards_seen.size() != static_cast<std::size_t>(shards)) {
+    throw InputError("sweep merge", 0, "",
+                     std::to_string(shards_seen.size()) + " parts for a sweep of " +
+                         std::to_string(shards) + " shards");
+  }
   std::sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) {
     return a.point != b.point ? a.point < b.point : a.trial < b.trial;
   });
-  const int expected = static_cast<int>(GridPoints(axes).size()) * meta["trials"].get<int>();
-  if (static_cast<int>(rows.size()) != expected) {
+  if (rows.size() != seen.size()) {
     throw InputError("sweep merge", 0, "",
                      "the parts hold " + std::to_string(rows.size()) + " trials, the sweep has " +
-                         std::to_string(expected));
+                         std::to_string(seen.size()));
   }
+  nlohmann::json meta = first.common;
   meta["shards"] = 1;
   meta["shard"] = 0;
   meta["rows"] = rows.size();
   meta["merged_from_shards"] = shards;
-  WriteOutputs(meta, axes, rows, true, out_dir);
+  OutputSet files(out_dir, kSweepOutputs, nullptr);
+  WriteOutputs(meta, first.axes, rows, true, files);
   log << "merged " << part_dirs.size() << " shards (" << rows.size() << " trials) into " << out_dir
       << "\n";
   return meta;

@@ -24,8 +24,16 @@ std::string Resolve(const std::string& name_or_path, const std::string& subdir,
                     const std::string& what, const std::string& flag) {
   std::error_code ec;
   if (LooksLikePath(name_or_path)) {
-    if (!fs::is_regular_file(name_or_path, ec)) {
+    if (!fs::exists(name_or_path, ec)) {
       throw base::InputError(flag, 0, "", what + " file '" + name_or_path + "' does not exist");
+    }
+    if (!fs::is_regular_file(name_or_path, ec)) {
+      // A FIFO would block, a device never end: inputs are regular files.
+      throw base::InputError(flag, 0, "",
+                             "'" + name_or_path +
+                                 "' is not a regular file (a folder, pipe, "
+                                 "device or socket), so not a " +
+                                 what + " file");
     }
     return name_or_path;
   }

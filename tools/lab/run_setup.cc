@@ -1,6 +1,7 @@
 #include "tools/lab/run_setup.h"
 
 #include <filesystem>
+#include <limits>
 #include <sstream>
 
 #include "mapper/base/input_error.h"
@@ -87,6 +88,24 @@ auto LoadWithOverrides(const std::vector<Override>& overrides, bool robot, const
 
 }  // namespace
 
+std::optional<std::uint64_t> ParseSeed(const std::string& text) {
+  if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos) {
+    return std::nullopt;
+  }
+  std::uint64_t value = 0;
+  for (const char c : text) {
+    const auto digit = static_cast<std::uint64_t>(c - '0');
+    if (value > (std::numeric_limits<std::uint64_t>::max() - digit) / 10) return std::nullopt;
+    value = value * 10 + digit;
+  }
+  return value;
+}
+
+std::string SeedGrammarError(const std::string& text) {
+  return "a seed is a whole number from 0 to " +
+         std::to_string(std::numeric_limits<std::uint64_t>::max()) + ", got '" + text + "'";
+}
+
 bool IsMapperKey(const std::string& key) { return key.rfind("mapper.", 0) == 0; }
 
 Override ParseOverride(const std::string& text) {
@@ -112,14 +131,9 @@ RunSetup LoadRunSetup(const std::string& world, const std::string& robot,
   setup.seed = seed;
   for (const Override& o : overrides) {
     if (o.key == "seed") {
-      try {
-        const YamlValue value = YamlValue::LoadString(o.value, kFlag);
-        const std::int64_t parsed = value.Int();
-        if (parsed < 0) throw InputError(kFlag, 0, o.key, "must be >= 0");
-        setup.seed = static_cast<std::uint64_t>(parsed);
-      } catch (const InputError& e) {
-        throw InputError(kFlag, 0, o.key, e.message());
-      }
+      const std::optional<std::uint64_t> parsed = ParseSeed(o.value);
+      if (!parsed) throw InputError(kFlag, 0, o.key, SeedGrammarError(o.value));
+      setup.seed = *parsed;
       continue;
     }
     if (IsMapperKey(o.key)) {

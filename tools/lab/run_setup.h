@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,13 @@ struct Override {
 // Whether 'key' is one of the mapper's (mapper.preset, ...: tools/lab/scenario.h), which only a
 // mapping run takes; LoadRunSetup rejects them.
 bool IsMapperKey(const std::string& key);
+
+// The one grammar of a seed, for --seed, --set seed= and a scenario's seed: a whole number
+// from 0 to 2^64 - 1 in decimal digits (never a sign, a hex form or an exponent). Returns
+// std::nullopt for anything else.
+std::optional<std::uint64_t> ParseSeed(const std::string& text);
+// "a seed is a whole number from 0 to 18446744073709551615, got 'TEXT'"
+std::string SeedGrammarError(const std::string& text);
 
 // Parses "KEY=VALUE" as given to --set. Throws base::InputError naming --set.
 Override ParseOverride(const std::string& text);

@@ -5,12 +5,14 @@
 #include <cstdlib>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <vector>
 
 #include "mapper/base/input_error.h"
 #include "mapper/base/yaml_reader.h"
 #include "tools/lab/drive_script.h"
 #include "tools/lab/resolve.h"
+#include "tools/lab/run_setup.h"
 
 namespace odolab::tools {
 
@@ -41,9 +43,10 @@ Scenario LoadScenario(const std::string& name_or_path) {
   run.world = root["world"].String();
   if (root.Has("robot")) run.robot = root["robot"].String();
   if (root.Has("seed")) {
-    const std::int64_t seed = root["seed"].Int();
-    if (seed < 0) root["seed"].Fail("must be >= 0");
-    run.seed = static_cast<std::uint64_t>(seed);
+    const std::string text = root["seed"].String();
+    const std::optional<std::uint64_t> seed = ParseSeed(text);
+    if (!seed) root["seed"].Fail(SeedGrammarError(text));
+    run.seed = *seed;
   }
   if (root.Has("path") == root.Has("script")) {
     root.Fail("give exactly one of 'path' (waypoints) and 'script' (a drive script)");

@@ -1,6 +1,7 @@
 #include "tools/lab/sweep.h"
 
 #include <cmath>
+#include <limits>
 #include <mutex>
 #include <sstream>
 
@@ -24,6 +25,40 @@ SweepAxis ParseSweepAxis(const std::string& text) {
   }
   ParseOverride(axis.key + "=" + axis.values.front());  // rejects unknown keys now
   return axis;
+}
+
+std::int64_t GridPointCount(const std::vector<SweepAxis>& axes) {
+  std::int64_t count = 1;
+  for (const SweepAxis& axis : axes) {
+    const auto size = static_cast<std::int64_t>(axis.values.size());
+    count = (size == 0 || count <= std::numeric_limits<std::int64_t>::max() / size)
+                ? count * size
+                : std::numeric_limits<std::int64_t>::max();
+  }
+  return count;
+}
+
+void CheckSweepSize(const std::vector<SweepAxis>& axes, std::int64_t trials, std::int64_t shards) {
+  const std::int64_t points = GridPointCount(axes);
+  if (points > kMaxSweepPoints) {
+    throw base::InputError("--vary", 0, "",
+                           std::to_string(points) + " grid points; a sweep has at most " +
+                               std::to_string(kMaxSweepPoints));
+  }
+  if (trials < 1) throw base::InputError("--trials", 0, "", "must be at least 1");
+  if (trials > kMaxSweepTrials / points) {
+    throw base::InputError("--trials", 0, "",
+                           std::to_string(points) + " grid points x " + std::to_string(trials) +
+                               " trials = " + std::to_string(points * trials) +
+                               " trials; a sweep runs at most " + std::to_string(kMaxSweepTrials) +
+                               " in all");
+  }
+  if (shards > points * trials) {
+    throw base::InputError("--shard", 0, "",
+                           std::to_string(shards) + " shards for " +
+                               std::to_string(points * trials) +
+                               " trials; at most one shard per trial");
+  }
 }
 
 std::vector<std::vector<std::string>> GridPoints(const std::vector<SweepAxis>& axes) {

@@ -28,6 +28,19 @@ struct SweepAxis {
 // Parses "KEY=V1,V2,..." given to --vary. Throws base::InputError naming --vary.
 SweepAxis ParseSweepAxis(const std::string& text);
 
+// The sweep's size limits, as bad input before any grid point is loaded: at most
+// kMaxSweepPoints grid points and kMaxSweepTrials trials in all (10 M trials: a day on two
+// cores, 15 minutes on 100 shards; its rows take about 1 GB to merge).
+inline constexpr std::int64_t kMaxSweepPoints = 10'000;
+inline constexpr std::int64_t kMaxSweepTrials = 10'000'000;
+
+// The number of grid points of 'axes' (the product of their sizes, saturated: never overflows).
+std::int64_t GridPointCount(const std::vector<SweepAxis>& axes);
+
+// Throws base::InputError (naming --vary, --trials or --shard) unless 'axes' x 'trials' is within
+// the limits and 'shards' is at most the number of trials (a shard of no trials is a mistake).
+void CheckSweepSize(const std::vector<SweepAxis>& axes, std::int64_t trials, std::int64_t shards);
+
 // Returns the grid points: the cartesian product of the axes' values, the first axis varying
 // slowest.
 std::vector<std::vector<std::string>> GridPoints(const std::vector<SweepAxis>& axes);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "mapper/base/map_io.h"
+#include "mapper/base/silenced_stderr.h"
 
 namespace odolab::tools {
 
@@ -19,23 +20,17 @@ struct MapVideo::Writer {
 
 MapVideo::MapVideo(std::string path, int width, int height)
     : path_(std::move(path)),
-      temporary_(path_ + ".partial.mp4"),
       scale_(std::max(1, 800 / std::max(width, 1))),
       writer_(std::make_unique<Writer>()) {
   writer_->frame_size = cv::Size(width * scale_, height * scale_);
-  writer_->video.open(temporary_, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), 10.0,
+  writer_->video.open(path_, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), 10.0,
                       writer_->frame_size);
   if (!writer_->video.isOpened()) {
     throw std::runtime_error("cannot open a video writer for '" + path_ + "'");
   }
 }
 
-MapVideo::~MapVideo() {
-  if (finished_) return;
-  writer_->video.release();
-  std::error_code ec;
-  std::filesystem::remove(temporary_, ec);
-}
+MapVideo::~MapVideo() { writer_->video.release(); }
 
 void MapVideo::AddFrame(const base::OccupancyValues& map) {
   std::vector<std::uint8_t> pixels = base::MapPicture(map);
@@ -43,14 +38,27 @@ void MapVideo::AddFrame(const base::OccupancyValues& map) {
   cv::resize(grey, big, writer_->frame_size, 0, 0, cv::INTER_NEAREST);
   cv::cvtColor(big, colour, cv::COLOR_GRAY2BGR);
   writer_->video.write(colour);
+  ++frames_;
 }
 
-void MapVideo::Finish() {
+void MapVideo::Finish(const std::string& label) {
   writer_->video.release();
-  std::error_code ec;
-  std::filesystem::rename(temporary_, path_, ec);
-  if (ec) throw std::runtime_error("cannot rename the video to '" + path_ + "'");
-  finished_ = true;
+  if (frames_ == 0) return;  // a run without scans: nothing a player could check
+  // OpenCV's writer reports no write error: read the file back, as a player would.
+  cv::VideoCapture check;
+  {
+    const base::SilencedStderr quiet;  // FFmpeg's own "moov atom not found"
+    check.open(path_, cv::CAP_FFMPEG);
+  }
+  const double frames = check.isOpened() ? check.get(cv::CAP_PROP_FRAME_COUNT) : -1.0;
+  if (!check.isOpened() || static_cast<int>(frames) != frames_) {
+    throw std::runtime_error(
+        "cannot write '" + label + "': the video written does not play back (" +
+        (check.isOpened() ? std::to_string(static_cast<int>(frames)) + " of " +
+                                std::to_string(frames_) + " frames"
+                          : std::string("no playable MP4; is the disk full?")) +
+        ")");
+  }
 }
 
 }  // namespace odolab::tools

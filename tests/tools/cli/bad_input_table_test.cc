@@ -1,7 +1,9 @@
 // The README's table of bad inputs, run row by row: each command from the repository root with
-// $OUT a fresh folder, checking the exit status, the first line on stderr, and that a failed run
-// wrote nothing. The table is the test's data, so the docs cannot drift from the program.
+// $OUT a fresh folder and $FIFO a named pipe made for the row (outside $OUT), checking the exit
+// status, the first line on stderr, and that a failed run wrote nothing. The table is the
+// test's data, so the docs cannot drift from the program.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 
 #include <array>
@@ -75,10 +77,16 @@ TEST(BadInputTableTest, EveryRowGetsItsStatusAndMessageAndWritesNothing) {
   const auto dir = odolab::testing::FreshDir();
   int index = 0;
   for (const Row& row : rows) {
-    const std::filesystem::path out = dir / std::to_string(index++);
+    const std::filesystem::path out = dir / std::to_string(index);
+    const std::filesystem::path fifo = dir / ("fifo" + std::to_string(index++));
     std::filesystem::create_directories(out);
-    const std::string command = "cd '" + root.string() + "' && " + ODOLAB_TEST_BINARY + " " +
-                                ReplaceAll(row.command, "$OUT", out.string()) + " 2>&1 >/dev/null";
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    const auto substitute = [&](const std::string& text) {
+      return ReplaceAll(ReplaceAll(text, "$OUT", out.string()), "$FIFO", fifo.string());
+    };
+    // A run that opened the FIFO would block for ever: the timeout turns that into a failure.
+    const std::string command = "cd '" + root.string() + "' && timeout 60 " + ODOLAB_TEST_BINARY +
+                                " " + substitute(row.command) + " 2>&1 >/dev/null";
     FILE* pipe = popen(command.c_str(), "r");
     ASSERT_NE(pipe, nullptr);
     std::string err;
@@ -90,8 +98,7 @@ TEST(BadInputTableTest, EveryRowGetsItsStatusAndMessageAndWritesNothing) {
     const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     EXPECT_EQ(code, row.status) << row.input << ": " << row.command << "\n" << err;
     const std::string first_line = err.substr(0, err.find('\n'));
-    EXPECT_EQ(first_line, ReplaceAll(row.message, "$OUT", out.string()))
-        << row.input << ": " << row.command;
+    EXPECT_EQ(first_line, substitute(row.message)) << row.input << ": " << row.command;
     if (row.status != 0) {
       for (const auto& entry : std::filesystem::recursive_directory_iterator(out)) {
         EXPECT_FALSE(entry.is_regular_file()) << row.input << " wrote " << entry.path();

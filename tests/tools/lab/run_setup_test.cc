@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
+#include <limits>
+
 #include "mapper/base/input_error.h"
 
 namespace odolab::tools {
@@ -62,8 +65,12 @@ TEST(RunSetupTest, BadOverridesNameTheKey) {
   ExpectSetError({"floor.mu=abc"}, "floor.mu", "expected a number");
   ExpectSetError({"encoder.ticks_per_rev=0"}, "encoder.ticks_per_rev", "must lie in");
   ExpectSetError({"robot.nominal.wheel_radius=.nan"}, "robot.nominal.wheel_radius", "finite");
-  ExpectSetError({"seed=-3"}, "seed", "must be >= 0");
-  ExpectSetError({"seed=x"}, "seed", "expected an integer");
+  // One seed grammar everywhere (--seed, --set seed=, a scenario's seed): decimal digits only.
+  ExpectSetError({"seed=-3"}, "seed", "a seed is a whole number from 0 to 18446744073709551615");
+  ExpectSetError({"seed=x"}, "seed", "got 'x'");
+  ExpectSetError({"seed=0x10"}, "seed", "got '0x10'");
+  ExpectSetError({"seed=1e3"}, "seed", "got '1e3'");
+  ExpectSetError({"seed=18446744073709551616"}, "seed", "got '18446744073709551616'");
   ExpectSetError({"gravity=3"}, "gravity", "unknown key");
   ExpectSetError({"world.name=x"}, "world.name", "unknown key");
 }
@@ -73,6 +80,23 @@ TEST(RunSetupTest, MalformedOverridesAreRejectedWhenParsed) {
   EXPECT_THROW(ParseOverride("=3"), InputError);
   EXPECT_THROW(ParseOverride("floor.mu="), InputError);
   EXPECT_THROW(ParseOverride("colour=red"), InputError);
+}
+
+}  // namespace
+}  // namespace odolab::tools
+
+namespace odolab::tools {
+namespace {
+
+TEST(ParseSeedTest, DecimalDigitsFromZeroToTwoToTheSixtyFourMinusOne) {
+  EXPECT_EQ(ParseSeed("0"), 0u);
+  EXPECT_EQ(ParseSeed("007"), 7u);
+  EXPECT_EQ(ParseSeed("000000000000000000001"), 1u);
+  EXPECT_EQ(ParseSeed("18446744073709551615"), std::numeric_limits<std::uint64_t>::max());
+  for (const char* bad : {"", "-1", "+1", "0x10", "1e3", " 1", "1 ", "18446744073709551616",
+                          "99999999999999999999"}) {
+    EXPECT_FALSE(ParseSeed(bad).has_value()) << "'" << bad << "'";
+  }
 }
 
 }  // namespace

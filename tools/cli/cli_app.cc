@@ -1,0 +1,615 @@
+#include "tools/cli/cli_app.h"
+
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <cstdio>
+#include <functional>
+#include <iostream>
+#include <memory>
+#include <opencv2/core/utils/logger.hpp>
+#include <optional>
+#include <sstream>
+#include <string>
+
+#include "mapper/base/input_error.h"
+#include "mapper/base/input_file.h"
+#include "mapper/odometry.h"
+#include "tools/bench/bench.h"
+#include "tools/cli/calibrate.h"
+#include "tools/cli/demo.h"
+#include "tools/cli/drive.h"
+#include "tools/cli/flags.h"
+#include "tools/cli/interrupt.h"
+#include "tools/cli/map_command.h"
+#include "tools/cli/render_command.h"
+#include "tools/cli/replay.h"
+#include "tools/cli/scan_command.h"
+#include "tools/cli/score_command.h"
+#include "tools/cli/sweep.h"
+#include "tools/lab/calibration/experiment_registry.h"
+#include "tools/lab/run_setup.h"
+
+namespace {
+
+using odolab::base::InputError;
+using odolab::tools::Cancelled;
+using odolab::tools::IsCancelled;
+using odolab::tools::ProcessCancelToken;
+
+// A seed is a whole number from 0 to 2^64 - 1, never a negative one wrapped round: the one
+// grammar of --seed, --set seed= and a scenario's seed (tools/lab/run_setup.h).
+const CLI::Validator kSeedValidator(
+    [](std::string& text) -> std::string {
+      return odolab::tools::ParseSeed(text) ? std::string() : odolab::tools::SeedGrammarError(text);
+    },
+    "UINT64");
+
+// The odometry integrations (mapper/odometry.h), as --integration takes them.
+const std::vector<std::string> kIntegrationNames{"euler", "midpoint", "exact_arc"};
+
+constexpr int kExitFailure = 1;
+constexpr int kExitBadInput = 2;
+constexpr int kExitInterrupted = 130;  // 128 + SIGINT, as a shell reports a Ctrl-C
+
+// A command: its CLI11 subcommand and what runs when it was given (its flags already parsed).
+// 'prepare' turns the flags into the command's options and checks them (throwing
+// base::InputError); 'run' does the work. The flags fuzzer runs only 'prepare'.
+struct Command {
+  CLI::App* app;
+  std::function<void()> run;
+  std::function<void()> prepare = [] {};
+};
+
+// --seed and --set seed=: one seed, from one place.
+void RequireOneSeed(const CLI::Option* seed, const std::vector<std::string>& sets) {
+  if (seed == nullptr || seed->count() == 0) return;
+  for (const std::string& text : sets) {
+    if (text.rfind("seed=", 0) == 0) {
+      throw InputError("--set", 0, "seed", "conflicts with --seed; give the seed once");
+    }
+  }
+}
+
+// One --set per key: a key given twice would resolve silently to the last.
+void RequireDistinctSets(const std::vector<odolab::tools::Override>& overrides) {
+  for (std::size_t a = 0; a < overrides.size(); ++a) {
+    for (std::size_t b = 0; b < a; ++b) {
+      if (overrides[a].key == overrides[b].key) {
+        throw InputError("--set", 0, overrides[a].key, "is given twice; give it once");
+      }
+    }
+  }
+}
+
+Command AddDemo(CLI::App& app) {
+  struct Flags {
+    odolab::tools::DemoOptions demo;
+  };
+  const auto flags = std::make_shared<Flags>();
+  auto& [demo] = *flags;
+  CLI::App* demo_cmd = app.add_subcommand("demo", "the lab end to end on the shipped defaults");
+  demo_cmd->add_option("--out", demo.out_dir, "output folder")->capture_default_str();
+  demo_cmd->add_option("--seed", demo.seed, "run seed")
+      ->check(kSeedValidator)
+      ->capture_default_str();
+  return {demo_cmd,
+          [flags] {
+            auto& [demo] = *flags;
+            odolab::tools::RunDemo(demo, std::cerr);
+          },
+          [flags] {
+            auto& [demo] = *flags;
+            demo.cancel = odolab::tools::ProcessCancelToken();
+          }};
+}
+
+Command AddScan(CLI::App& app) {
+  struct Flags {
+    odolab::tools::ScanCommandOptions scan;
+  };
+  const auto flags = std::make_shared<Flags>();
+  auto& [scan] = *flags;
+  CLI::App* scan_cmd = app.add_subcommand("scan", "one LiDAR scan from a base_link pose");
+  scan_cmd->add_option("--world", scan.world, "world name or .yaml path")->required();
+  scan_cmd->add_option("--pose", scan.pose, "base_link pose X,Y,YAW (m, m, rad)")->required();
+  scan_cmd->add_option("--robot", scan.robot, "robot preset name or path")->capture_default_str();
+  CLI::Option* scan_seed = scan_cmd->add_option("--seed", scan.seed, "noise seed")
+                               ->check(kSeedValidator)
+                               ->capture_default_str();
+  scan_cmd->add_flag("--no-noise", scan.no_noise, "exact ranges");
+  scan_cmd->add_option("--no-return", scan.no_return, "no-return value: inf (default) or zero")
+      ->check(CLI::IsMember({"inf", "zero"}));
+  scan_cmd->add_flag("--json", scan.json, "print the scan as one JSON object");
+  scan_cmd->add_option("--set", scan.set, "override KEY=VALUE (e.g. lidar.noise=datasheet)");
+  return {scan_cmd,
+          [flags] {
+            auto& [scan] = *flags;
+            odolab::tools::RunScanCommand(scan, std::cout);
+          },
+          [flags, scan_seed] {
+            auto& [scan] = *flags;
+            RequireOneSeed(scan_seed, scan.set);
+            RequireDistinctSets(odolab::tools::ParseOverrides(scan.set));
+          }};
+}
+
+Command AddDrive(CLI::App& app) {
+  struct Flags {
+    odolab::tools::DriveOptions drive;
+    std::vector<std::string> drive_set;
+    std::string drive_integration = "midpoint";
+  };
+  const auto flags = std::make_shared<Flags>();
+  auto& [drive, drive_set, drive_integration] = *flags;
+  CLI::App* drive_cmd =
+      app.add_subcommand("drive", "run a drive script; record encoders, truth, scans");
+  drive_cmd->add_option("--world", drive.world, "world name or .yaml path")->required();
+  drive_cmd->add_option("--robot", drive.robot, "robot preset name or path")->capture_default_str();
+  drive_cmd->add_option("--script", drive.script, "drive script (.yaml)")->required();
+  drive_cmd->add_option("--out", drive.out_dir, "output folder")->required();
+  CLI::Option* drive_seed = drive_cmd->add_option("--seed", drive.seed, "run seed")
+                                ->check(kSeedValidator)
+                                ->capture_default_str();
+  drive_cmd->add_option("--set", drive_set, "override KEY=VALUE (e.g. floor.mu=0.1)");
+  drive_cmd->add_option("--dt", drive.dt_s, "physics step, s")
+      ->check(CLI::Range(1e-5, 0.02))
+      ->capture_default_str();
+  drive_cmd->add_option("--max-duration", drive.max_duration_s, "stop after this many simulated s")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  drive_cmd->add_option("--integration", drive_integration, "odometry.csv's integration")
+      ->check(CLI::IsMember(kIntegrationNames))
+      ->capture_default_str();
+  return {drive_cmd,
+          [flags] {
+            auto& [drive, drive_set, drive_integration] = *flags;
+            odolab::tools::RunDrive(drive, std::cerr);
+          },
+          [flags, drive_seed] {
+            auto& [drive, drive_set, drive_integration] = *flags;
+            RequireOneSeed(drive_seed, drive_set);
+            drive.overrides = odolab::tools::ParseOverrides(drive_set);
+            RequireDistinctSets(drive.overrides);
+            drive.integration = *odolab::mapper::ParseIntegration(drive_integration);
+            drive.cancel = odolab::tools::ProcessCancelToken();
+          }};
+}
+
+Command AddCalibrate(CLI::App& app) {
+  struct Flags {
+    odolab::tools::CalibrateOptions calibrate;
+    std::vector<std::string> calibrate_set;
+    std::string stop_by = "odometry";
+    std::string calibrate_integration;
+  };
+  const auto flags = std::make_shared<Flags>();
+  auto& [calibrate, calibrate_set, stop_by, calibrate_integration] = *flags;
+  CLI::App* calibrate_cmd = app.add_subcommand("calibrate", "the lab's calibration experiments");
+  calibrate_cmd->add_option("experiment", calibrate.experiment, "radius, separation or umbmark")
+      ->required()
+      ->check(CLI::IsMember(odolab::tools::ExperimentNames()));
+  calibrate_cmd->add_option("--world", calibrate.world, "world name or path")
+      ->capture_default_str();
+  calibrate_cmd->add_option("--robot", calibrate.robot, "robot preset name or path")
+      ->capture_default_str();
+  calibrate_cmd->add_option("--trials", calibrate.trials, "number of trials")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+  CLI::Option* calibrate_seed = calibrate_cmd->add_option("--seed", calibrate.seed, "run seed")
+                                    ->check(kSeedValidator)
+                                    ->capture_default_str();
+  calibrate_cmd->add_option("--set", calibrate_set, "override KEY=VALUE (e.g. floor.mu=0.05)");
+  calibrate_cmd->add_option("--jobs", calibrate.jobs, "threads (0: all cores)")
+      ->check(CLI::Range(0, 1024))
+      ->capture_default_str();
+  calibrate_cmd->add_flag("--json", calibrate.json, "print one JSON object");
+  calibrate_cmd->add_option("--distance", calibrate.radius.distance_m, "radius: straight run, m")
+      ->check(CLI::Range(0.1, 100.0))
+      ->capture_default_str();
+  calibrate_cmd->add_option("--speed", calibrate.radius.speed_mps, "radius: cruise speed, m/s")
+      ->check(CLI::Range(0.01, 0.3))
+      ->capture_default_str();
+  calibrate_cmd->add_option("--stop-by", stop_by, "radius: stop the run by odometry, truth or time")
+      ->check(CLI::IsMember({"odometry", "truth", "time"}))
+      ->capture_default_str();
+  calibrate_cmd
+      ->add_option("--tape-noise", calibrate.radius.tape_noise_m,
+                   "radius: tape measure standard deviation, m")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  calibrate_cmd
+      ->add_option("--pointer-noise", calibrate.separation.pointer_noise_rad,
+                   "separation: laser-pointer alignment standard deviation, rad")
+      ->check(CLI::Range(0.0, 0.1))
+      ->capture_default_str();
+  calibrate_cmd->add_option("--turns", calibrate.separation.turns, "separation: in-place turns")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
+  calibrate_cmd
+      ->add_option("--yaw-rate", calibrate.separation.yaw_rate_radps,
+                   "separation: turn rate, rad/s")
+      ->check(CLI::Range(0.05, 2.0))
+      ->capture_default_str();
+  calibrate_cmd
+      ->add_option("--start-jitter", calibrate.radius.variation.start_jitter_m,
+                   "start position jitter per trial, m")
+      ->check(CLI::Range(0.0, 1.0));
+  calibrate_cmd->add_option("--side", calibrate.umbmark.side_m, "umbmark: square side, m")
+      ->check(CLI::Range(0.5, 10.0))
+      ->capture_default_str();
+  calibrate_cmd
+      ->add_option("--iterations", calibrate.umbmark.iterations,
+                   "umbmark: correct-and-rerun rounds")
+      ->check(CLI::Range(0, 5))
+      ->capture_default_str();
+  calibrate_cmd->add_flag("--breakdown", calibrate.breakdown,
+                          "radius, separation: the estimate's variance by error source (runs "
+                          "the trials once more per source)");
+  calibrate_cmd->add_flag("--radius-from-estimate", calibrate.radius_from_estimate,
+                          "separation: use r from a radius experiment run first");
+  calibrate_cmd
+      ->add_option("--integration", calibrate_integration,
+                   "the robot's odometry (default: midpoint; umbmark: exact_arc)")
+      ->check(CLI::IsMember(kIntegrationNames));
+  return {calibrate_cmd,
+          [flags] {
+            auto& [calibrate, calibrate_set, stop_by, calibrate_integration] = *flags;
+            odolab::tools::RunCalibrate(calibrate, std::cout, std::cerr);
+          },
+          [flags, calibrate_seed] {
+            auto& [calibrate, calibrate_set, stop_by, calibrate_integration] = *flags;
+            RequireOneSeed(calibrate_seed, calibrate_set);
+            calibrate.overrides = odolab::tools::ParseOverrides(calibrate_set);
+            RequireDistinctSets(calibrate.overrides);
+            calibrate.radius.stop_by = stop_by == "truth"  ? odolab::tools::StopBy::kTruth
+                                       : stop_by == "time" ? odolab::tools::StopBy::kTime
+                                                           : odolab::tools::StopBy::kOdometry;
+            calibrate.separation.variation = calibrate.radius.variation;
+            if (!calibrate_integration.empty()) {
+              const auto integration = *odolab::mapper::ParseIntegration(calibrate_integration);
+              calibrate.radius.integration = integration;
+              calibrate.separation.integration = integration;
+              calibrate.umbmark.integration = integration;
+            }
+            calibrate.cancel = odolab::tools::ProcessCancelToken();
+          }};
+}
+
+// Returns `sweep merge`, then `sweep` (a parsed merge also marks its parent as given).
+std::vector<Command> AddSweep(CLI::App& app) {
+  struct Flags {
+    odolab::tools::SweepOptions sweep;
+    std::vector<std::string> sweep_vary;
+    std::vector<std::string> sweep_set;
+    std::string shard = "0/1";
+    std::string merge_out;
+    std::vector<std::string> merge_parts;
+  };
+  const auto flags = std::make_shared<Flags>();
+  auto& [sweep, sweep_vary, sweep_set, shard, merge_out, merge_parts] = *flags;
+  CLI::App* sweep_cmd = app.add_subcommand("sweep", "an experiment's bias across a parameter grid");
+  sweep_cmd->add_option("--experiment", sweep.experiment, "radius, separation or umbmark")
+      ->check(CLI::IsMember(odolab::tools::ExperimentNames()));
+  sweep_cmd->add_option("--vary", sweep_vary, "KEY=V1,V2,... (repeatable: a grid)");
+  sweep_cmd->add_option("--trials", sweep.trials, "trials per grid point")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+  sweep_cmd->add_option("--out", sweep.out_dir, "output folder");
+  sweep_cmd->add_option("--world", sweep.world, "world name or path")->capture_default_str();
+  sweep_cmd->add_option("--robot", sweep.robot, "robot preset name or path")->capture_default_str();
+  CLI::Option* sweep_seed = sweep_cmd->add_option("--seed", sweep.seed, "run seed")
+                                ->check(kSeedValidator)
+                                ->capture_default_str();
+  sweep_cmd->add_option("--set", sweep_set, "override KEY=VALUE for every grid point");
+  sweep_cmd->add_option("--jobs", sweep.jobs, "threads (0: all cores)")->check(CLI::Range(0, 1024));
+  sweep_cmd->add_option("--shard", shard, "run slice K of N (K/N, 0-based)")->capture_default_str();
+  CLI::App* merge_cmd = sweep_cmd->add_subcommand("merge", "join the shards of one sweep");
+  merge_cmd->add_option("--out", merge_out, "output folder")->required();
+  merge_cmd->add_option("parts", merge_parts, "the shards' output folders")->required();
+  return {{merge_cmd,
+           [flags] {
+             auto& [sweep, sweep_vary, sweep_set, shard, merge_out, merge_parts] = *flags;
+             odolab::tools::MergeSweep(merge_parts, merge_out, std::cerr);
+           }},
+          {sweep_cmd,
+           [flags] {
+             auto& [sweep, sweep_vary, sweep_set, shard, merge_out, merge_parts] = *flags;
+             odolab::tools::RunSweep(sweep, std::cerr);
+           },
+           [flags, sweep_seed] {
+             auto& [sweep, sweep_vary, sweep_set, shard, merge_out, merge_parts] = *flags;
+             RequireOneSeed(sweep_seed, sweep_set);
+             if (sweep.experiment.empty()) throw InputError("--experiment", 0, "", "is required");
+             if (sweep.out_dir.empty()) throw InputError("--out", 0, "", "is required");
+             for (const std::string& v : sweep_vary)
+               sweep.axes.push_back(odolab::tools::ParseSweepAxis(v));
+             sweep.overrides = odolab::tools::ParseOverrides(sweep_set);
+             RequireDistinctSets(sweep.overrides);
+             int k = -1, n = -1;
+             char slash = 0;
+             std::istringstream in(shard);
+             in >> k >> slash >> n;
+             if (!in || slash != '/' || !(in >> std::ws).eof() || n < 1 || k < 0 || k >= n) {
+               throw InputError("--shard", 0, "",
+                                "expected K/N with 0 <= K < N, got '" + shard + "'");
+             }
+             sweep.shard = k;
+             sweep.shards = n;
+             sweep.progress = ::isatty(2) != 0;
+             sweep.cancel = odolab::tools::ProcessCancelToken();
+           }}};
+}
+
+Command AddMap(CLI::App& app) {
+  struct Flags {
+    odolab::tools::MapCommandOptions map_options;
+    std::vector<std::string> map_set;
+    std::uint64_t map_seed = 0;
+    CLI::Option* map_seed_option = nullptr;
+    bool map_quiet = false;
+    std::string map_integration;
+  };
+  const auto flags = std::make_shared<Flags>();
+  auto& [map_options, map_set, map_seed, map_seed_option, map_quiet, map_integration] = *flags;
+  CLI::App* map_cmd = app.add_subcommand(
+      "map", "a scenario's mapping run (or a recording's): maps, pictures, metrics");
+  map_cmd->add_option("--scenario", map_options.scenario, "scenario name or .yaml path");
+  map_cmd->add_option("--from", map_options.from,
+                      "instead, map a recording folder (drive's files, or your own odometry.csv)");
+  map_cmd->add_option("--world", map_options.world,
+                      "with --from: the world (default: the folder's summary.json)");
+  map_cmd->add_option("--out", map_options.out_dir, "output folder")->required();
+  map_cmd->add_option("--set", map_set, "override KEY=VALUE (after the scenario's own)");
+  map_seed_option = map_cmd->add_option("--seed", map_seed, "run seed (default: the scenario's)")
+                        ->check(kSeedValidator);
+  map_cmd->add_option("--pose-source", map_options.pose_source, "odometry, truth or both")
+      ->check(CLI::IsMember({"odometry", "truth", "both"}));
+  map_cmd->add_flag("--video", map_options.video, "also DIR/map.mp4: the odometry map growing");
+  map_cmd->add_flag("--render-3d", map_options.render_3d,
+                    "also DIR/view.png: a 3D view (OSMesa) with the robot and its last scan");
+  map_cmd->add_flag("--quiet", map_quiet, "no progress or summary on stderr (errors only)");
+  map_cmd
+      ->add_option("--integration", map_integration,
+                   "the robot's odometry (default: the scenario's, else midpoint)")
+      ->check(CLI::IsMember(kIntegrationNames));
+  return {map_cmd,
+          [flags] {
+            auto& [map_options, map_set, map_seed, map_seed_option, map_quiet, map_integration] =
+                *flags;
+            std::ostringstream discarded;
+            odolab::tools::RunMapCommand(map_options, map_quiet ? discarded : std::cerr);
+          },
+          [flags] {
+            auto& [map_options, map_set, map_seed, map_seed_option, map_quiet, map_integration] =
+                *flags;
+            RequireOneSeed(map_seed_option, map_set);
+            map_options.overrides = odolab::tools::ParseOverrides(map_set);
+            RequireDistinctSets(map_options.overrides);
+            if (map_seed_option->count() > 0) map_options.seed = map_seed;
+            map_options.progress = !map_quiet && ::isatty(2) != 0;
+            if (!map_integration.empty()) {
+              map_options.integration = *odolab::mapper::ParseIntegration(map_integration);
+            }
+            map_options.cancel = odolab::tools::ProcessCancelToken();
+          }};
+}
+
+Command AddReplay(CLI::App& app) {
+  struct Flags {
+    odolab::tools::ReplayOptions replay;
+  };
+  const auto flags = std::make_shared<Flags>();
+  auto& [replay] = *flags;
+  CLI::App* replay_cmd = app.add_subcommand("replay", "map a real laser log (CARMEN)");
+  replay_cmd
+      ->add_option("--log", replay.log,
+                   "CARMEN log, plain or gzipped (FLASER, RLASER, ROBOTLASER1, ODOM, PARAM)")
+      ->required();
+  replay_cmd->add_option("--out", replay.out_dir, "output folder")->required();
+  replay_cmd->add_option("--resolution", replay.resolution_m, "cell size, m")
+      ->check(CLI::Range(0.005, 1.0))
+      ->capture_default_str();
+  replay_cmd->add_option("--preset", replay.preset, "mapper preset")
+      ->check(CLI::IsMember({"default", "lab"}))
+      ->capture_default_str();
+  replay_cmd
+      ->add_option("--usable-range", replay.usable_range_m,
+                   "readings beyond this count as no-returns, m")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  replay_cmd->add_flag("--clear-no-returns", replay.clear_no_returns,
+                       "let max-range readings clear free space up to the usable range");
+  replay_cmd->add_option("--max-range", replay.max_range_m,
+                         "FLASER/RLASER no-return range, m (default: the log's PARAM "
+                         "robot_front_laser_max, else 80)");
+  replay_cmd
+      ->add_option("--laser", replay.laser,
+                   "front laser lines to use when the log has both FLASER and ROBOTLASER1")
+      ->check(CLI::IsMember({"auto", "FLASER", "ROBOTLASER1"}))
+      ->capture_default_str();
+  replay_cmd
+      ->add_option("--poses", replay.poses,
+                   "log: the log's (corrected) laser poses; odometry: its raw wheel odometry")
+      ->check(CLI::IsMember({"log", "odometry"}))
+      ->capture_default_str();
+  return {replay_cmd,
+          [flags] {
+            auto& [replay] = *flags;
+            odolab::tools::RunReplay(replay, std::cerr);
+          },
+          [flags] {
+            auto& [replay] = *flags;
+            replay.cancel = odolab::tools::ProcessCancelToken();
+          }};
+}
+
+Command AddScore(CLI::App& app) {
+  const auto options = std::make_shared<odolab::tools::ScoreOptions>();
+  CLI::App* score_cmd =
+      app.add_subcommand("score", "score any map_server map against a world's ground truth");
+  score_cmd->add_option("--map", options->map, "map_server YAML (with its PGM or PNG)")->required();
+  score_cmd->add_option("--world", options->world, "world name or .yaml path")->required();
+  score_cmd->add_flag("--align", options->align,
+                      "first find the rigid transform that fits the map to the truth");
+  score_cmd->add_flag("--json", options->json, "the scores as JSON on stdout");
+  return {score_cmd, [options] { odolab::tools::RunScore(*options, std::cout, std::cerr); }};
+}
+
+Command AddRender(CLI::App& app) {
+  struct Flags {
+    odolab::tools::RenderCommandOptions render;
+  };
+  const auto flags = std::make_shared<Flags>();
+  auto& [render] = *flags;
+  CLI::App* render_cmd =
+      app.add_subcommand("render", "a top-down (or --3d perspective) picture of a world");
+  render_cmd->add_option("--world", render.world, "world name or .yaml path")->required();
+  render_cmd->add_option("--out", render.out, "output image (.png)")->required();
+  render_cmd->add_option("--robot", render.robot, "robot preset name or path")
+      ->capture_default_str();
+  CLI::Option* pose = render_cmd->add_option("--pose", render.pose,
+                                             "robot base_link pose X,Y,YAW (default: spawn)");
+  CLI::Option* scan =
+      render_cmd->add_flag("--scan", render.scan, "draw one LiDAR scan from the robot");
+  CLI::Option* three_d = render_cmd->add_flag(
+      "--3d", render.three_d, "a perspective view of the extruded world (OSMesa, off-screen)");
+  CLI::Option* seed = render_cmd->add_option("--seed", render.seed, "noise seed for --scan")
+                          ->check(kSeedValidator)
+                          ->capture_default_str();
+  CLI::Option* scale = render_cmd->add_option("--pixels-per-m", render.pixels_per_m, "scale")
+                           ->check(CLI::PositiveNumber)
+                           ->capture_default_str();
+  render_cmd
+      ->add_option("--truth", render.truth_resolution,
+                   "write the ground-truth raster at this cell size (m) instead")
+      ->check(CLI::PositiveNumber)
+      // The raster has no robot, scan or picture scale, and is not the 3D view: a flag it would
+      // ignore is a conflict to report, not to resolve silently.
+      ->excludes(three_d)
+      ->excludes(pose)
+      ->excludes(scan)
+      ->excludes(seed)
+      ->excludes(scale);
+  three_d->excludes(scale);
+  return {render_cmd,
+          [flags] {
+            auto& [render] = *flags;
+            odolab::tools::RunRenderCommand(render, std::cerr);
+          },
+          [flags] {
+            auto& [render] = *flags;
+            render.cancel = odolab::tools::ProcessCancelToken();
+          }};
+}
+
+Command AddBench(CLI::App& app) {
+  struct Flags {
+    odolab::tools::BenchOptions bench;
+    bool bench_json = false;
+    bool bench_markdown = false;
+  };
+  const auto flags = std::make_shared<Flags>();
+  auto& [bench, bench_json, bench_markdown] = *flags;
+  CLI::App* bench_cmd =
+      app.add_subcommand("bench", "measure the speed claims on this machine (about 30 s)");
+  bench_cmd->add_flag("--json", bench_json, "print the figures as JSON on stdout");
+  bench_cmd->add_flag("--markdown", bench_markdown, "print the README's table on stdout");
+  bench_cmd->add_option("--repetitions", bench.repetitions, "timed runs per figure (median)")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
+  bench_cmd->add_option("--scale", bench.scale, "scale every workload (1: full)")
+      ->check(CLI::Range(0.001, 100.0))
+      ->capture_default_str();
+  return {bench_cmd, [flags] {
+            auto& [bench, bench_json, bench_markdown] = *flags;
+            const odolab::tools::BenchResult result = odolab::tools::RunBench(bench, std::cerr);
+            if (bench_json) std::cout << odolab::tools::BenchToJson(result).dump(2) << "\n";
+            if (bench_markdown || !bench_json) std::cout << odolab::tools::BenchToMarkdown(result);
+          }};
+}
+
+}  // namespace
+
+namespace odolab::tools {
+
+int OdolabMain(int argc, const char* const* argv, bool run, std::ostream& err) {
+  // One message per bad input: ours (naming the file, line and key), not OpenCV's own as well.
+  cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
+  // Every argument goes on into messages and JSON outputs: it must be UTF-8, as they are.
+  for (int i = 1; i < argc; ++i) {
+    if (const auto bad = base::FindNonUtf8(argv[i])) {
+      err << "odolab: error: argument " << i << " '" << base::EscapeBytes(argv[i])
+          << "' is not UTF-8 (byte "
+          << base::EscapeBytes(std::string(1, static_cast<char>(bad->byte)))
+          << "): odolab's outputs are UTF-8 JSON\n";
+      return kExitBadInput;
+    }
+  }
+  CLI::App app{"odolab: a TurtleBot3 simulator with a LiDAR mapper and a calibration harness"};
+  app.require_subcommand(1);
+  std::vector<Command> commands = {AddDemo(app), AddScan(app), AddDrive(app), AddCalibrate(app)};
+  for (Command& c : AddSweep(app)) commands.push_back(std::move(c));
+  for (Command c : {AddMap(app), AddReplay(app), AddScore(app), AddRender(app), AddBench(app)}) {
+    commands.push_back(std::move(c));
+  }
+
+  // An unknown command gets a message naming it (CLI11 would only say one is required).
+  if (argc > 1 && argv[1][0] != '-') {
+    bool known = false;
+    std::string names;
+    for (const CLI::App* command : app.get_subcommands({})) {
+      known = known || command->get_name() == argv[1];
+      names += (names.empty() ? "" : ", ") + command->get_name();
+    }
+    if (!known) {
+      err << "odolab: error: unknown command '" << argv[1] << "' (commands: " << names << ")\n";
+      return kExitBadInput;
+    }
+  }
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return run ? app.exit(e) : 0;
+  } catch (const CLI::CallForAllHelp& e) {
+    return run ? app.exit(e) : 0;
+  } catch (const CLI::CallForVersion& e) {
+    return run ? app.exit(e) : 0;
+  } catch (const CLI::ParseError& e) {
+    err << "odolab: error: " << e.what() << "\n";
+    err << "Run with --help for usage.\n";
+    return kExitBadInput;
+  }
+
+  try {
+    for (const Command& command : commands) {
+      if (*command.app) {
+        command.prepare();
+        if (!run) return 0;
+        // A signal before the work began (even before main: the handler is installed first).
+        if (IsCancelled(ProcessCancelToken())) throw Cancelled("before the command started");
+        command.run();
+        if (IsCancelled(ProcessCancelToken())) throw Cancelled("as the command finished");
+        return 0;
+      }
+    }
+  } catch (const InputError& e) {
+    err << "odolab: error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const Cancelled& e) {
+    err << "odolab: interrupted " << e.what() << "; no partial file is left\n";
+    return kExitInterrupted;
+  } catch (const std::bad_alloc&) {
+    err << "odolab: failed: out of memory (the run needed more than this machine could give; no "
+           "partial file is left)\n";
+    return kExitFailure;
+  } catch (const std::exception& e) {
+    err << "odolab: failed: " << e.what() << "\n";
+    return kExitFailure;
+  }
+  return kExitFailure;
+}
+
+}  // namespace odolab::tools

@@ -1,0 +1,19 @@
+// odolab's command line as a function: flags in, library call, files out — no logic here, so
+// that main() and the flags fuzzer (tests/fuzz/cli_flags_fuzzer.cc) parse the same way.
+// Exit status: 0 success, 1 failure, 2 bad input (a file, a flag), 130 interrupted (SIGINT,
+// SIGTERM).
+#ifndef ODOLAB_TOOLS_CLI_CLI_APP_H_
+#define ODOLAB_TOOLS_CLI_CLI_APP_H_
+
+#include <ostream>
+
+namespace odolab::tools {
+
+// Parses 'argv' and, if 'run', runs the command; messages go to 'err' (a command's own log goes
+// to stderr, its results to stdout). Returns the exit status. With 'run' false only the flags
+// are parsed and checked (CLI11, then each command's flag conversion): the fuzzer's entry.
+int OdolabMain(int argc, const char* const* argv, bool run, std::ostream& err);
+
+}  // namespace odolab::tools
+
+#endif  // ODOLAB_TOOLS_CLI_CLI_APP_H_
