@@ -66,6 +66,8 @@ odolab_test(cli_tests odolab_cli
   tools/cli/cli_test.cc
   tools/cli/drive_test.cc
   tools/cli/map_command_test.cc
+  tools/cli/output_set_test.cc
+  tools/cli/hardening_test.cc
   tools/cli/replay_test.cc
   tools/cli/sweep_test.cc
 )

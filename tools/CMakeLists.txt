@@ -62,7 +62,6 @@ add_library(odolab_cli
   cli/demo.cc
   cli/drive.cc
   cli/flags.cc
-  cli/interrupt.cc
   cli/map_command.cc
   cli/metrics_json.cc
   cli/render_command.cc
@@ -87,6 +86,17 @@ add_custom_target(odolab_version
 add_dependencies(odolab_cli odolab_version)
 target_include_directories(odolab_cli PRIVATE ${PROJECT_BINARY_DIR}/generated)
 
+# The signal handler and the process's cancel token: the launcher's only code of odolab's own.
+add_library(odolab_interrupt STATIC cli/interrupt.cc)
+target_include_directories(odolab_interrupt PUBLIC ${PROJECT_SOURCE_DIR})
+
+# The program proper, a module the launcher loads once its signal handler is in place
+# (tools/cli/main.cc says why).
+add_library(odolab_app MODULE cli/app_entry.cc)
+target_link_libraries(odolab_app PRIVATE odolab_cli)
+set_target_properties(odolab_app PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
 add_executable(odolab cli/main.cc)
-target_link_libraries(odolab PRIVATE odolab_cli)
+target_link_libraries(odolab PRIVATE odolab_interrupt ${CMAKE_DL_LIBS})
+add_dependencies(odolab odolab_app)
 set_target_properties(odolab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

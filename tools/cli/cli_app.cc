@@ -21,7 +21,6 @@
 #include "tools/cli/demo.h"
 #include "tools/cli/drive.h"
 #include "tools/cli/flags.h"
-#include "tools/cli/interrupt.h"
 #include "tools/cli/map_command.h"
 #include "tools/cli/render_command.h"
 #include "tools/cli/replay.h"
@@ -34,9 +33,12 @@
 namespace {
 
 using odolab::base::InputError;
+
+// The token the process's signal handler cancels (tools/cli/interrupt.h), handed in by
+// OdolabMain; the commands pass it to every long library loop.
+odolab::tools::CancelToken* g_cancel = nullptr;
 using odolab::tools::Cancelled;
 using odolab::tools::IsCancelled;
-using odolab::tools::ProcessCancelToken;
 
 // A seed is a whole number from 0 to 2^64 - 1, never a negative one wrapped round: the one
 // grammar of --seed, --set seed= and a scenario's seed (tools/lab/run_setup.h).
@@ -101,7 +103,7 @@ Command AddDemo(CLI::App& app) {
           },
           [flags] {
             auto& [demo] = *flags;
-            demo.cancel = odolab::tools::ProcessCancelToken();
+            demo.cancel = g_cancel;
           }};
 }
 
@@ -173,7 +175,7 @@ Command AddDrive(CLI::App& app) {
             drive.overrides = odolab::tools::ParseOverrides(drive_set);
             RequireDistinctSets(drive.overrides);
             drive.integration = *odolab::mapper::ParseIntegration(drive_integration);
-            drive.cancel = odolab::tools::ProcessCancelToken();
+            drive.cancel = g_cancel;
           }};
 }
 
@@ -273,7 +275,7 @@ Command AddCalibrate(CLI::App& app) {
               calibrate.separation.integration = integration;
               calibrate.umbmark.integration = integration;
             }
-            calibrate.cancel = odolab::tools::ProcessCancelToken();
+            calibrate.cancel = g_cancel;
           }};
 }
 
@@ -338,7 +340,7 @@ std::vector<Command> AddSweep(CLI::App& app) {
              sweep.shard = k;
              sweep.shards = n;
              sweep.progress = ::isatty(2) != 0;
-             sweep.cancel = odolab::tools::ProcessCancelToken();
+             sweep.cancel = g_cancel;
            }}};
 }
 
@@ -392,7 +394,7 @@ Command AddMap(CLI::App& app) {
             if (!map_integration.empty()) {
               map_options.integration = *odolab::mapper::ParseIntegration(map_integration);
             }
-            map_options.cancel = odolab::tools::ProcessCancelToken();
+            map_options.cancel = g_cancel;
           }};
 }
 
@@ -441,7 +443,7 @@ Command AddReplay(CLI::App& app) {
           },
           [flags] {
             auto& [replay] = *flags;
-            replay.cancel = odolab::tools::ProcessCancelToken();
+            replay.cancel = g_cancel;
           }};
 }
 
@@ -500,7 +502,7 @@ Command AddRender(CLI::App& app) {
           },
           [flags] {
             auto& [render] = *flags;
-            render.cancel = odolab::tools::ProcessCancelToken();
+            render.cancel = g_cancel;
           }};
 }
 
@@ -534,7 +536,9 @@ Command AddBench(CLI::App& app) {
 
 namespace odolab::tools {
 
-int OdolabMain(int argc, const char* const* argv, bool run, std::ostream& err) {
+int OdolabMain(int argc, const char* const* argv, bool run, std::ostream& err,
+               CancelToken* cancel) {
+  g_cancel = cancel;
   // One message per bad input: ours (naming the file, line and key), not OpenCV's own as well.
   cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
   // Every argument goes on into messages and JSON outputs: it must be UTF-8, as they are.
@@ -589,9 +593,9 @@ int OdolabMain(int argc, const char* const* argv, bool run, std::ostream& err) {
         command.prepare();
         if (!run) return 0;
         // A signal before the work began (even before main: the handler is installed first).
-        if (IsCancelled(ProcessCancelToken())) throw Cancelled("before the command started");
+        if (IsCancelled(g_cancel)) throw Cancelled("before the command started");
         command.run();
-        if (IsCancelled(ProcessCancelToken())) throw Cancelled("as the command finished");
+        if (IsCancelled(g_cancel)) throw Cancelled("as the command finished");
         return 0;
       }
     }

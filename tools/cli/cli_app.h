@@ -7,13 +7,22 @@
 
 #include <ostream>
 
+#include "tools/lab/cancel.h"
+
 namespace odolab::tools {
 
 // Parses 'argv' and, if 'run', runs the command; messages go to 'err' (a command's own log goes
 // to stderr, its results to stdout). Returns the exit status. With 'run' false only the flags
 // are parsed and checked (CLI11, then each command's flag conversion): the fuzzer's entry.
-int OdolabMain(int argc, const char* const* argv, bool run, std::ostream& err);
+// 'cancel' is the token the signal handler cancels (nullptr: never).
+int OdolabMain(int argc, const char* const* argv, bool run, std::ostream& err, CancelToken* cancel);
 
 }  // namespace odolab::tools
+
+// The entry point of the odolab_app module, which the `odolab` launcher loads (tools/cli/main.cc):
+// OdolabMain with 'run' true and stderr.
+extern "C" int OdolabAppMain(int argc, const char* const* argv, odolab::tools::CancelToken* cancel);
+
+namespace odolab::tools {}  // namespace odolab::tools
 
 #endif  // ODOLAB_TOOLS_CLI_CLI_APP_H_

@@ -1,6 +1,7 @@
 #include "tools/cli/output_set.h"
 
 #include <fcntl.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -171,7 +172,17 @@ void OutputSet::Commit() {
       throw std::runtime_error("cannot write '" + Path(s.name).string() + "': it was not made");
     }
   }
-  // All written and checked: now into place, together.
+  // All written and checked: now into place, together. An exclusive lock on the folder keeps two
+  // runs committing into it at once from interleaving their files (each run's set lands whole;
+  // the later one wins).
+  const int dir_fd = ::open(dir_.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dir_fd >= 0) ::flock(dir_fd, LOCK_EX);
+  struct Unlock {
+    int fd;
+    ~Unlock() {
+      if (fd >= 0) ::close(fd);  // closing releases the lock
+    }
+  } unlock{dir_fd};
   for (const Staged& s : staged_) {
     if (std::rename(s.temporary.c_str(), Path(s.name).c_str()) != 0) {
       throw std::runtime_error("cannot rename '" + s.temporary.string() + "' to '" +

@@ -2,7 +2,8 @@
 // hidden per-process temporary name in its folder (".odolab.PID.N.NAME", so two runs into one
 // folder never share one), written and checked (every write, flush, fsync and close), and only
 // Commit() renames the whole set into place, after all were written and after a last look at the
-// cancel token. Files the command may write but this run did not (a map.mp4 of an earlier run
+// cancel token, under a lock on the folder so that two runs committing into it at once do not
+// interleave. Files the command may write but this run did not (a map.mp4 of an earlier run
 // with --video) are removed on Commit, so no stale file passes for this run's. Destroyed
 // uncommitted (an error, Ctrl-C), the set removes its temporaries and any folder it created.
 //

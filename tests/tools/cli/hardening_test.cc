@@ -1,0 +1,166 @@
+// The bad-input promise under attack (issue #14), through the real binary: a full disk, two runs
+// into one folder, stale files of an earlier run, a signal while the program is still loading.
+// The table of single bad inputs is the README's (bad_input_table_test.cc).
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "tests/temp_files.h"
+#include "tools/cli/render_command.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using odolab::testing::FreshDir;
+using odolab::testing::ReadAll;
+
+struct CliResult {
+  int status = -1;
+  std::string err;
+};
+
+// Runs `odolab ARGS` through sh (so that 'prefix' can set limits), capturing stderr.
+CliResult Odolab(const std::string& args, const std::string& prefix = "") {
+  const std::string command =
+      prefix + "exec " + std::string(ODOLAB_TEST_BINARY) + " " + args + " 2>&1 >/dev/null";
+  CliResult run;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return run;
+  std::array<char, 4096> buffer;
+  for (std::size_t n; (n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0;) {
+    run.err.append(buffer.data(), n);
+  }
+  const int status = pclose(pipe);
+  run.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return run;
+}
+
+// Every entry under 'dir', hidden temporaries included.
+std::vector<std::string> Entries(const fs::path& dir) {
+  std::vector<std::string> names;
+  std::error_code ec;
+  for (const auto& e : fs::recursive_directory_iterator(dir, ec)) {
+    names.push_back(e.path().lexically_relative(dir).string());
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+TEST(HardeningTest, AFullDiskLeavesNoUnplayableVideoAndNoOtherOutput) {
+  // `ulimit -f` makes a full disk for this run alone: writes past 200 kB fail.
+  const fs::path out = FreshDir() / "m";
+  const CliResult run = Odolab("map --scenario tour --video --quiet --out " + out.string(),
+                               "ulimit -f 200; trap '' XFSZ; ");
+  EXPECT_EQ(run.status, 1) << run.err;
+  EXPECT_NE(run.err.find("map.mp4"), std::string::npos) << run.err;
+  EXPECT_EQ(run.err.find("moov"), std::string::npos) << "one message, odolab's: " << run.err;
+  EXPECT_TRUE(Entries(out.parent_path()).empty()) << "whole or absent: nothing of the run";
+}
+
+TEST(HardeningTest, TwoVideoRunsIntoOneFolderLeaveOneWholeRun) {
+  const fs::path dir = FreshDir();
+  // The reference: each seed's run alone.
+  for (const char* seed : {"1", "2"}) {
+    ASSERT_EQ(Odolab(std::string("map --scenario tour --video --quiet --seed ") + seed + " --out " +
+                     (dir / seed).string())
+                  .status,
+              0);
+  }
+  const fs::path shared = dir / "shared";
+  const std::string a = "map --scenario tour --video --quiet --seed 1 --out " + shared.string();
+  const std::string b = "map --scenario tour --video --quiet --seed 2 --out " + shared.string();
+  const CliResult both = Odolab(a + " & " + ODOLAB_TEST_BINARY + " " + b + "; wait", "");
+  ASSERT_EQ(both.status, 0) << both.err;
+  const nlohmann::json metrics = nlohmann::json::parse(ReadAll(shared / "metrics.json"));
+  const std::string winner = std::to_string(metrics["config"]["seed"].get<std::uint64_t>());
+  ASSERT_TRUE(winner == "1" || winner == "2") << winner;
+  // Every file of the folder is the winner's: the video beside its own metrics.
+  for (const char* name : {"map.mp4", "map.pgm", "metrics.json", "compare.png"}) {
+    EXPECT_EQ(ReadAll(shared / name), ReadAll(dir / winner / name)) << name;
+  }
+  for (const std::string& name : Entries(shared)) {
+    EXPECT_NE(name.front(), '.') << "a temporary was left: " << name;
+  }
+}
+
+TEST(HardeningTest, AnEarlierRunsFilesDoNotPassForThisRunsOwn) {
+  const fs::path out = FreshDir() / "m";
+  ASSERT_EQ(
+      Odolab("map --scenario tour --video --pose-source both --quiet --out " + out.string()).status,
+      0);
+  ASSERT_TRUE(fs::exists(out / "map.mp4"));
+  ASSERT_TRUE(fs::exists(out / "map_true_poses.pgm"));
+  ASSERT_EQ(Odolab("map --scenario tour --quiet --out " + out.string()).status, 0);
+  EXPECT_FALSE(fs::exists(out / "map.mp4"));
+  for (const char* ext : {".pgm", ".yaml", ".png"}) {
+    EXPECT_FALSE(fs::exists(out / (std::string("map_true_poses") + ext))) << ext;
+  }
+  EXPECT_TRUE(fs::exists(out / "metrics.json"));
+  // A shard into a folder that held a complete sweep: its summaries go.
+  const fs::path sweep = FreshDir() / "s";
+  ASSERT_EQ(
+      Odolab("sweep --experiment radius --vary floor.mu=0.5 --trials 2 --out " + sweep.string())
+          .status,
+      0);
+  ASSERT_TRUE(fs::exists(sweep / "sweep.csv"));
+  ASSERT_EQ(Odolab("sweep --experiment radius --vary floor.mu=0.5 --trials 2 --shard 0/2 --out " +
+                   sweep.string())
+                .status,
+            0);
+  EXPECT_EQ(Entries(sweep), (std::vector<std::string>{"sweep.json", "trials.csv"}));
+}
+
+// A signal at any moment of a run, from the first milliseconds (the program still loading its
+// libraries) on, exits 130 with nothing written, never 143 from the default action.
+TEST(HardeningTest, ASignalWhileTheProgramLoadsExits130) {
+  const fs::path dir = FreshDir();
+  for (const int delay_ms : {20, 60, 150, 400}) {
+    const fs::path out = dir / std::to_string(delay_ms);
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      const int null = ::open("/dev/null", O_WRONLY);
+      ::dup2(null, 2);
+      const std::string out_text = out.string();
+      ::execl(ODOLAB_TEST_BINARY, ODOLAB_TEST_BINARY, "sweep", "--experiment", "radius", "--vary",
+              "floor.mu=0.5", "--trials", "50", "--out", out_text.c_str(),
+              static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+    ::usleep(delay_ms * 1000);
+    ::kill(pid, SIGTERM);
+    int status = 0;
+    ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+    EXPECT_TRUE(WIFEXITED(status))
+        << delay_ms << " ms: killed by signal " << (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+    if (WIFEXITED(status)) {
+      EXPECT_EQ(WEXITSTATUS(status), 130) << delay_ms << " ms";
+    }
+    EXPECT_TRUE(Entries(out).empty()) << delay_ms << " ms";
+  }
+}
+
+TEST(HardeningTest, RenderAnswersASignalBeforeItCommits) {
+  const fs::path out = FreshDir() / "w.png";
+  odolab::tools::CancelToken token;
+  token.Cancel();  // Ctrl-C while it drew
+  odolab::tools::RenderCommandOptions options;
+  options.world = "empty";
+  options.out = out.string();
+  options.cancel = &token;
+  std::ostringstream log;
+  EXPECT_THROW(odolab::tools::RunRenderCommand(options, log), odolab::tools::Cancelled);
+  EXPECT_FALSE(fs::exists(out));
+}
+
+}  // namespace
