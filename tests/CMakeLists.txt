@@ -32,6 +32,7 @@ odolab_test(sim_tests odolab_sim
   sim/world_spec_test.cc
 )
 odolab_test(base_tests odolab_base
+  mapper/base/input_file_test.cc
   mapper/base/map_io_test.cc
   mapper/base/messages_test.cc
   mapper/base/pose2_test.cc
@@ -41,6 +42,7 @@ odolab_test(mapper_tests odolab_mapper
   mapper/map_metrics_test.cc
   mapper/carmen_log_test.cc
   mapper/carmen_odometry_test.cc
+  mapper/grid_plan_test.cc
   mapper/odometry_test.cc
   mapper/ray_trace_test.cc
   mapper/scan_inserter_test.cc

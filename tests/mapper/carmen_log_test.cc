@@ -2,6 +2,7 @@
 #include "mapper/carmen_log.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <zlib.h>
 
 #include <cmath>
@@ -169,6 +170,46 @@ TEST(CarmenLogTest, GzippedLogsReadLikePlainOnesAndTruncationIsAnError) {
     EXPECT_NE(std::string(e.what()).find("cut.log.gz"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("gzip"), std::string::npos) << e.what();
   }
+}
+
+}  // namespace
+}  // namespace odolab::mapper
+
+namespace odolab::mapper {
+namespace {
+
+// Lines end in LF, CRLF or a lone CR (old Mac files): 20 scans are 20 scans in each, and a line
+// that holds more fields than its layout is an error, never silently cut.
+TEST(CarmenLogTest, EveryLineEndingReadsTheSameScansAndExtraFieldsAreAnError) {
+  const auto dir = odolab::testing::FreshDir();
+  std::vector<std::string> lines;
+  for (int i = 0; i < 20; ++i) {
+    lines.push_back("FLASER 3 1.0 2.0 3.0 " + std::to_string(i) + " 0 0 " + std::to_string(i) +
+                    " 0 0 " + std::to_string(i) + ".5 host 0.1");
+  }
+  for (const std::string& end : {std::string("\n"), std::string("\r\n"), std::string("\r")}) {
+    std::string text;
+    for (const std::string& line : lines) text += line + end;
+    const CarmenLog log =
+        ReadCarmenLog(odolab::testing::WriteFile(dir / "log.txt", text.substr(0, text.size() - 1)));
+    ASSERT_EQ(log.scans.size(), 20u) << "line end of " << end.size() << " bytes";
+    for (int i = 0; i < 20; ++i) {
+      EXPECT_EQ(log.scans[i].line, i + 1);
+      EXPECT_DOUBLE_EQ(log.scans[i].laser_pose.x_m, i);
+    }
+  }
+  const std::string extra = odolab::testing::WriteFile(dir / "extra.log", lines[0] + " 7\n");
+  try {
+    ReadCarmenLog(extra);
+    FAIL();
+  } catch (const base::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(":1: FLASER: expected at most 14 fields"),
+              std::string::npos)
+        << e.what();
+  }
+  // A FIFO would block: it is refused, not read.
+  ASSERT_EQ(::mkfifo((dir / "fifo").c_str(), 0600), 0);
+  EXPECT_THROW(ReadCarmenLog((dir / "fifo").string()), base::InputError);
 }
 
 }  // namespace

@@ -1,0 +1,44 @@
+// Tests for mapper/grid_plan.h: the grid a replay would allocate, sized in closed form first.
+#include "mapper/grid_plan.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+namespace odolab::mapper {
+namespace {
+
+TEST(GridPlanTest, TheGridCoversTheSpanAndItsMarginInWholeCells) {
+  // 10 m x 4 m plus 1 m each side, in 5 cm cells: 240 x 120 cells.
+  const GridPlan plan = PlanGrid(-2.0, 3.0, 8.0, 7.0, 0.05, 1.0);
+  EXPECT_TRUE(plan.fits);
+  EXPECT_EQ(plan.width_cells, 240);
+  EXPECT_EQ(plan.height_cells, 120);
+  EXPECT_DOUBLE_EQ(plan.origin.x_m, -3.0);
+  EXPECT_DOUBLE_EQ(plan.origin.y_m, 2.0);
+  EXPECT_DOUBLE_EQ(plan.bytes, 240.0 * 120.0 * kReplayBytesPerCell);
+  // A partial cell is a whole one.
+  EXPECT_EQ(PlanGrid(0, 0, 0.01, 0.01, 0.05, 0.0).width_cells, 1);
+}
+
+TEST(GridPlanTest, APlanPastTheMemoryLimitOrAnIntDoesNotFit) {
+  // 1.4 km at 5 cm: 28,040 cells a side, 10.3 GiB.
+  const GridPlan far = PlanGrid(0, 0, 1400, 1400, 0.05, 1.0);
+  EXPECT_FALSE(far.fits);
+  EXPECT_NEAR(far.bytes / (1ull << 30), 28040.0 * 28040.0 * kReplayBytesPerCell / (1ull << 30),
+              1e-9);
+  // Just within the limit: a square whose bytes are at most kMaxGridBytes.
+  const double side_cells = std::floor(std::sqrt(kMaxGridBytes / kReplayBytesPerCell));
+  EXPECT_TRUE(PlanGrid(0, 0, side_cells * 0.05, side_cells * 0.05, 0.05, 0.0).fits);
+  // Past what an int counts, or not finite at all.
+  EXPECT_FALSE(PlanGrid(0, 0, 1e20, 0, 0.05, 1.0).fits);
+  EXPECT_FALSE(PlanGrid(-1e308, 0, 1e308, 0, 0.05, 1.0).fits);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(PlanGrid(nan, 0, 1, 1, 0.05, 1.0).fits);
+  EXPECT_FALSE(PlanGrid(0, 0, 1, 1, 0.0, 1.0).fits);
+  EXPECT_FALSE(PlanGrid(5, 5, 1, 1, 0.05, 0.0).fits) << "an empty span";
+}
+
+}  // namespace
+}  // namespace odolab::mapper
