@@ -20,6 +20,9 @@ option(ODOLAB_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer
 option(ODOLAB_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ODOLAB_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(ODOLAB_FUZZ "Build the libFuzzer targets (clang; tests/fuzz)" OFF)
+# The fuzz targets (tests/fuzz/<target>_fuzzer.cc): the lab layer's inputs, and the CLI's own.
+set(ODOLAB_FUZZ_LAB_TARGETS world robot scenario drive_script carmen map_server set)
+set(ODOLAB_FUZZ_CLI_TARGETS cli_flags sweep_parts replay json_writers)
 option(ODOLAB_PORTABLE "Build without any x86 intrinsic (the same maps, bit for bit)" OFF)
 
 # -ffp-contract=off keeps float results identical across optimisation levels (as Box2D does):

@@ -7,8 +7,9 @@
 namespace odolab::mapper {
 
 GridPlan PlanGrid(double xmin, double ymin, double xmax, double ymax, double resolution_m,
-                  double margin_m) {
+                  double margin_m, double limit_bytes) {
   GridPlan plan;
+  plan.limit_bytes = limit_bytes;
   const double span_x = xmax - xmin + 2 * margin_m;
   const double span_y = ymax - ymin + 2 * margin_m;
   plan.origin = {xmin - margin_m, ymin - margin_m, 0.0};
@@ -28,7 +29,7 @@ std::string GridPlan::Describe(double resolution_m) const {
                 "a grid of %.0f x %.0f cells of %g m (%.4g x %.4g m), which would need %.3g GiB; "
                 "at most %.3g GiB",
                 width_cells, height_cells, resolution_m, width_cells * resolution_m,
-                height_cells * resolution_m, bytes / (1ull << 30), kMaxGridBytes / (1ull << 30));
+                height_cells * resolution_m, bytes / (1ull << 30), limit_bytes / (1ull << 30));
   return text;
 }
 

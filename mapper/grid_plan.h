@@ -23,16 +23,18 @@ struct GridPlan {
   double width_cells = 0;  // whole numbers (doubles, so that no size overflows)
   double height_cells = 0;
   double bytes = 0;   // width x height x kReplayBytesPerCell
-  bool fits = false;  // finite, within int cell counts and kMaxGridBytes
+  bool fits = false;  // finite, within int cell counts and limit_bytes
+  double limit_bytes = kMaxGridBytes;
   // "a grid of 28060 x 28080 cells of 0.05 m (1403 x 1404 m), which would need 10.3 GiB; at
   // most 2 GiB"
   std::string Describe(double resolution_m) const;
 };
 
 // The grid of 'resolution_m' cells over [xmin, xmax] x [ymin, ymax] grown by 'margin_m' on
-// every side. Any inputs (inf, NaN, xmin > xmax) give a plan; a plan that does not fit says so.
+// every side, within 'limit_bytes'. Any inputs (inf, NaN, xmin > xmax) give a plan; a plan that
+// does not fit says so.
 GridPlan PlanGrid(double xmin, double ymin, double xmax, double ymax, double resolution_m,
-                  double margin_m);
+                  double margin_m, double limit_bytes = kMaxGridBytes);
 
 }  // namespace odolab::mapper
 

@@ -95,9 +95,13 @@ set(shipped_world ${ODOLAB_WORLDS_DIR})
 set(shipped_robot ${ODOLAB_WORLDS_DIR}/robots)
 set(shipped_scenario ${ODOLAB_WORLDS_DIR}/scenarios)
 set(shipped_drive_script ${ODOLAB_WORLDS_DIR}/scripts)
-foreach(target world robot scenario drive_script carmen map_server set)
+foreach(target ${ODOLAB_FUZZ_LAB_TARGETS} ${ODOLAB_FUZZ_CLI_TARGETS})
   add_executable(${target}_fuzz_replay fuzz/${target}_fuzzer.cc fuzz/replay_main.cc)
-  target_link_libraries(${target}_fuzz_replay PRIVATE odolab_lab)
+  if(target IN_LIST ODOLAB_FUZZ_CLI_TARGETS)
+    target_link_libraries(${target}_fuzz_replay PRIVATE odolab_cli)
+  else()
+    target_link_libraries(${target}_fuzz_replay PRIVATE odolab_lab)
+  endif()
   add_test(NAME fuzz_inputs.${target}
     COMMAND ${target}_fuzz_replay ${shipped_${target}}
             ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${target}

@@ -100,7 +100,9 @@ case "$command" in
     # Seeds: the shipped files of each kind, tests/fuzz/corpus/<target>/ and the regressions.
     declare -A shipped=([world]=worlds [robot]=worlds/robots [scenario]=worlds/scenarios
       [drive_script]=worlds/scripts)
-    for target in world robot scenario drive_script carmen map_server set; do
+    # Every target the build made (CMakeLists.txt: ODOLAB_FUZZ_*_TARGETS).
+    for fuzzer in build-fuzz/fuzz/*_fuzzer; do
+      target=$(basename "$fuzzer" _fuzzer)
       # New inputs go to a scratch folder; the repo is only read. A crash leaves its input as
       # build-fuzz/crash-<target>-*: add it to tests/fuzz/regressions/<target>/.
       mkdir -p "$work/$target"

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "mapper/base/input_error.h"
+#include "mapper/base/input_file.h"
 
 namespace odolab::tools {
 namespace {
@@ -17,6 +18,7 @@ namespace fs = std::filesystem;
 
 // A t_s,x_m,y_m,yaw_rad file (the unit-less t,x,y,yaw header of older recordings too).
 std::vector<mapper::StampedPose> ReadPoses(const fs::path& path) {
+  base::RequireRegularInput(path.string(), "pose file", std::numeric_limits<std::uint64_t>::max());
   std::ifstream in(path);
   if (!in) throw base::InputError(path.string(), 0, "", "cannot open");
   std::string line;
@@ -63,6 +65,7 @@ double Number(const nlohmann::json& scan, const char* key, const fs::path& path,
 }
 
 std::vector<base::LaserScan> ReadScans(const fs::path& path) {
+  base::RequireRegularInput(path.string(), "scan file", std::numeric_limits<std::uint64_t>::max());
   std::ifstream in(path);
   if (!in) throw base::InputError(path.string(), 0, "", "cannot open");
   std::vector<base::LaserScan> scans;
@@ -120,6 +123,7 @@ Scenario ReadRecordingFolder(const std::string& dir, const std::string& world,
   MappingRunOptions& run = scenario.run;
   const fs::path summary_path = folder / "summary.json";
   if (fs::exists(summary_path, ec)) {
+    base::RequireRegularInput(summary_path.string(), "summary.json", base::kMaxTextInputBytes);
     std::ifstream in(summary_path);
     nlohmann::json summary;
     try {

@@ -189,7 +189,8 @@ nlohmann::json RunReplay(const ReplayOptions& options, std::ostream& log) {
   }
   const double res = options.resolution_m;
   // What the map will need, said before anything is allocated.
-  const mapper::GridPlan plan = mapper::PlanGrid(xmin, ymin, xmax, ymax, res, kMarginM);
+  const mapper::GridPlan plan =
+      mapper::PlanGrid(xmin, ymin, xmax, ymax, res, kMarginM, options.max_grid_bytes);
   if (!plan.fits) {
     throw base::InputError(options.log, 0, "",
                            "the laser poses and end points need " + plan.Describe(res) +

@@ -8,6 +8,7 @@
 #include <ostream>
 #include <string>
 
+#include "mapper/grid_plan.h"
 #include "tools/lab/cancel.h"
 
 namespace odolab::tools {
@@ -35,6 +36,9 @@ struct ReplayOptions {
   // the log's raw wheel odometry (mapper/carmen_odometry.h), so its drift shows in the map.
   std::string poses = "log";
   const CancelToken* cancel = nullptr;  // stops the replay before the next scan
+  // The most the map may need (mapper/grid_plan.h): a larger one is refused as bad input before
+  // anything is allocated.
+  double max_grid_bytes = mapper::kMaxGridBytes;
 };
 
 // Writes DIR/map.pgm + map.yaml (map_server), map.png (the lab's colours) and summary.json with
