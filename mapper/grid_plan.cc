@@ -19,7 +19,7 @@ GridPlan PlanGrid(double xmin, double ymin, double xmax, double ymax, double res
   const double most = std::numeric_limits<int>::max();
   plan.fits = std::isfinite(plan.origin.x_m) && std::isfinite(plan.origin.y_m) &&
               resolution_m > 0 && plan.width_cells >= 1 && plan.height_cells >= 1 &&
-              plan.width_cells <= most && plan.height_cells <= most && plan.bytes <= kMaxGridBytes;
+              plan.width_cells <= most && plan.height_cells <= most && plan.bytes <= limit_bytes;
   return plan;
 }
 

@@ -38,6 +38,11 @@ TEST(GridPlanTest, APlanPastTheMemoryLimitOrAnIntDoesNotFit) {
   EXPECT_FALSE(PlanGrid(nan, 0, 1, 1, 0.05, 1.0).fits);
   EXPECT_FALSE(PlanGrid(0, 0, 1, 1, 0.0, 1.0).fits);
   EXPECT_FALSE(PlanGrid(5, 5, 1, 1, 0.05, 0.0).fits) << "an empty span";
+  // A limit of the caller's (the replay fuzzer's 64 MiB): 2,000 x 2,000 cells fit, 3,000 do not.
+  const double limit = 64.0 * (1 << 20);
+  EXPECT_TRUE(PlanGrid(0, 0, 200, 200, 0.1, 0.0, limit).fits);
+  EXPECT_FALSE(PlanGrid(0, 0, 300, 300, 0.1, 0.0, limit).fits);
+  EXPECT_DOUBLE_EQ(PlanGrid(0, 0, 300, 300, 0.1, 0.0, limit).limit_bytes, limit);
 }
 
 }  // namespace
