@@ -8,6 +8,7 @@
 #include <functional>
 #include <iostream>
 #include <memory>
+#include <opencv2/core.hpp>
 #include <opencv2/core/utils/logger.hpp>
 #include <optional>
 #include <sstream>
@@ -53,7 +54,10 @@ const std::vector<std::string> kIntegrationNames{"euler", "midpoint", "exact_arc
 
 constexpr int kExitFailure = 1;
 constexpr int kExitBadInput = 2;
-constexpr int kExitInterrupted = 130;  // 128 + SIGINT, as a shell reports a Ctrl-C
+constexpr int kExitInterrupted = 130;
+constexpr const char* kOutOfMemory =
+    "odolab: failed: out of memory (the run needed more than this machine could give; no partial "
+    "file is left)\n";  // 128 + SIGINT, as a shell reports a Ctrl-C
 
 // A command: its CLI11 subcommand and what runs when it was given (its flags already parsed).
 // 'prepare' turns the flags into the command's options and checks them (throwing
@@ -606,8 +610,15 @@ int OdolabMain(int argc, const char* const* argv, bool run, std::ostream& err,
     err << "odolab: interrupted " << e.what() << "; no partial file is left\n";
     return kExitInterrupted;
   } catch (const std::bad_alloc&) {
-    err << "odolab: failed: out of memory (the run needed more than this machine could give; no "
-           "partial file is left)\n";
+    err << kOutOfMemory;
+    return kExitFailure;
+  } catch (const cv::Exception& e) {
+    // OpenCV's allocator reports its own failure (a picture of a large map).
+    if (e.code == cv::Error::StsNoMem) {
+      err << kOutOfMemory;
+    } else {
+      err << "odolab: failed: " << e.what() << "\n";
+    }
     return kExitFailure;
   } catch (const std::exception& e) {
     err << "odolab: failed: " << e.what() << "\n";

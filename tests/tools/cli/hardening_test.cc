@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "tests/temp_files.h"
+#include "tools/cli/cli_app.h"
 #include "tools/cli/render_command.h"
 
 namespace {
@@ -161,6 +162,43 @@ TEST(HardeningTest, RenderAnswersASignalBeforeItCommits) {
   std::ostringstream log;
   EXPECT_THROW(odolab::tools::RunRenderCommand(options, log), odolab::tools::Cancelled);
   EXPECT_FALSE(fs::exists(out));
+}
+
+// A signal before the command began (while the program loaded) or as it finished: exit 130.
+TEST(HardeningTest, ACancelledTokenBeforeTheCommandIsExit130AndNoFile) {
+  const fs::path out = FreshDir() / "w.png";
+  odolab::tools::CancelToken token;
+  token.Cancel();
+  const std::string out_text = out.string();
+  const char* argv[] = {"odolab", "render", "--world", "empty", "--out", out_text.c_str()};
+  std::ostringstream err;
+  EXPECT_EQ(odolab::tools::OdolabMain(6, argv, true, err, &token), 130);
+  EXPECT_EQ(err.str(), "odolab: interrupted before the command started; no partial file is left\n");
+  EXPECT_FALSE(fs::exists(out));
+}
+
+// Memory the machine cannot give is a clear failure (exit 1, one message), never std::bad_alloc
+// and an abort. `ulimit -v` caps the run's address space below what a 1.6 GiB map (allowed by
+// the 2 GiB limit) needs. (AddressSanitizer reserves terabytes of address space: not there.)
+TEST(HardeningTest, AFailedAllocationIsExit1WithOneMessage) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "AddressSanitizer cannot run under ulimit -v";
+#else
+  const fs::path dir = FreshDir();
+  // Two scans 500 m apart: a grid of about 10,040 x 10,040 cells of 0.05 m, 1.5 GiB in all.
+  odolab::testing::WriteFile(dir / "wide.log",
+                             "FLASER 3 1.0 1.0 1.0 0 0 0 0 0 0 1.0 host 1.0\n"
+                             "FLASER 3 1.0 1.0 1.0 500 500 0 500 500 0 2.0 host 2.0\n");
+  const CliResult run =
+      Odolab("replay --log " + (dir / "wide.log").string() + " --out " + (dir / "r").string(),
+             "ulimit -v 1500000; ");
+  EXPECT_EQ(run.status, 1) << run.err;
+  EXPECT_EQ(run.err.substr(0, run.err.find('\n')),
+            "odolab: failed: out of memory (the run needed more than this machine could give; no "
+            "partial file is left)")
+      << run.err;
+  EXPECT_FALSE(fs::exists(dir / "r" / "map.pgm"));
+#endif
 }
 
 }  // namespace

@@ -97,3 +97,62 @@ TEST(SweepTest, BadAxesAreRejected) {
 
 }  // namespace
 }  // namespace odolab::tools
+
+namespace odolab::tools {
+namespace {
+
+// The sizes the adversarial run found overflowing a 32-bit count: 4096 points x 524288 trials
+// (2^31 items, which wrapped to zero and wrote five files of zeros) is refused by its count,
+// computed without overflow.
+TEST(SweepTest, SizesPastTheLimitsAreRefusedByTheirTrueCount) {
+  std::vector<SweepAxis> axes(2);
+  for (SweepAxis& a : axes) {
+    a.key = "floor.mu";
+    for (int i = 0; i < 64; ++i) a.values.push_back(std::to_string(i + 1));
+  }
+  EXPECT_EQ(GridPointCount(axes), 4096);
+  try {
+    CheckSweepSize(axes, 524288, 1);
+    FAIL();
+  } catch (const base::InputError& e) {
+    EXPECT_EQ(e.message(),
+              "4096 grid points x 524288 trials = 2147483648 trials; a sweep runs at most "
+              "10000000 in all");
+  }
+  EXPECT_NO_THROW(CheckSweepSize(axes, 2441, 1));  // 9,998,336 trials
+  EXPECT_THROW(CheckSweepSize(axes, 2442, 1), base::InputError);
+  // More shards than trials; a grid past 10,000 points; a product that would overflow 64 bits.
+  EXPECT_THROW(CheckSweepSize(axes, 1, 4097), base::InputError);
+  EXPECT_NO_THROW(CheckSweepSize(axes, 1, 4096));
+  std::vector<SweepAxis> huge(11, axes[0]);  // 64^11 = 2^66 points
+  EXPECT_EQ(GridPointCount(huge), std::numeric_limits<std::int64_t>::max());
+  EXPECT_THROW(CheckSweepSize(huge, 1, 1), base::InputError);
+}
+
+// A part's row that is another shard's work is refused like a repeated one.
+TEST(SweepTest, APartsRowsMustBeItsOwnShardsWork) {
+  const auto dir = odolab::testing::FreshDir();
+  const std::filesystem::path part = dir / "part";
+  std::filesystem::create_directories(part);
+  const std::filesystem::path source = std::filesystem::path(ODOLAB_TEST_WORLDS_DIR).parent_path() /
+                                       "tests" / "bad_inputs" / "sweep_part_bad_point";
+  std::string meta = odolab::testing::ReadAll(source / "sweep.json");
+  // Shard 0 of 2 owns item 0 (point 0, trial 0); item 1 is shard 1's.
+  std::string csv = odolab::testing::ReadAll(source / "trials.csv");
+  csv.replace(csv.find("\n7,0.5,0,"), 9, "\n0,0.5,1,");
+  odolab::testing::WriteFile(part / "sweep.json", meta);
+  odolab::testing::WriteFile(part / "trials.csv", csv);
+  std::ostringstream log;
+  try {
+    MergeSweep({part.string()}, (dir / "merged").string(), log);
+    FAIL();
+  } catch (const base::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("point 0 trial 1 is not shard 0's work"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "merged"));
+}
+
+}  // namespace
+}  // namespace odolab::tools
