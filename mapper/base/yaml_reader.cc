@@ -93,7 +93,7 @@ std::vector<YamlValue> YamlValue::Elements() const {
 }
 
 std::vector<YamlValue> YamlValue::Elements(std::size_t at_most, std::string_view items) const {
-  if (node_.IsSequence() && node_.size() > at_most) {
+  if (node_.IsDefined() && node_.IsSequence() && node_.size() > at_most) {
     Fail(std::to_string(node_.size()) + " " + std::string(items) + "; at most " +
          std::to_string(at_most));
   }

@@ -46,5 +46,25 @@ TEST(YamlReaderTest, EmptyDocumentIsNotAMapping) {
   EXPECT_THROW(root.RequireMap({"a"}), InputError);
 }
 
+// A list with a limit: more elements than allowed fail before any is built, naming the count;
+// a missing list fails as a missing one (the world fuzzer's find: it used to throw YAML's own).
+TEST(YamlReaderTest, ElementsWithALimitCountFirstAndMissingIsMissing) {
+  const YamlValue root = YamlValue::LoadString("points: [[0, 0], [1, 0], [1, 1]]\n", "w.yaml");
+  EXPECT_EQ(root["points"].Elements(3, "points").size(), 3u);
+  try {
+    root["points"].Elements(2, "points");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "w.yaml:1: points: 3 points; at most 2");
+  }
+  try {
+    root["absent"].Elements(2, "points");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("absent: missing (expected a list)"), std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace odolab::base
