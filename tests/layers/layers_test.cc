@@ -25,13 +25,25 @@ const fs::path kRoot = ODOLAB_TEST_SOURCE_DIR;
 // The layer of a path from the repository root; "" for files outside the layers.
 std::string LayerOf(const std::string& path) {
   const std::pair<const char*, const char*> prefixes[] = {
-      {"mapper/base/", "base"},    {"sim/", "sim"},
-      {"mapper/", "mapper"},       {"tools/lab/", "lab"},
-      {"tools/render/", "render"}, {"tools/bench/", "bench"},
-      {"tools/cli/", "cli"},       {"tests/mapper/base/", "base"},
-      {"tests/sim/", "sim"},       {"tests/mapper/", "mapper"},
-      {"tests/tools/lab/", "lab"}, {"tests/tools/render/", "render"},
-      {"tests/tools/cli/", "cli"}, {"tests/bench/", "cli"},
+      {"mapper/base/", "base"},
+      {"sim/", "sim"},
+      {"mapper/", "mapper"},
+      {"tools/lab/", "lab"},
+      {"tools/render/", "render"},
+      {"tools/bench/", "bench"},
+      {"tools/cli/", "cli"},
+      {"tests/mapper/base/", "base"},
+      {"tests/sim/", "sim"},
+      {"tests/mapper/", "mapper"},
+      {"tests/tools/lab/", "lab"},
+      {"tests/tools/render/", "render"},
+      {"tests/tools/cli/", "cli"},
+      {"tests/bench/", "cli"},
+      // The fuzz targets of the CLI's own inputs link the CLI; the rest, the lab's.
+      {"tests/fuzz/cli_flags_fuzzer", "cli"},
+      {"tests/fuzz/sweep_parts_fuzzer", "cli"},
+      {"tests/fuzz/replay_fuzzer", "cli"},
+      {"tests/fuzz/json_writers_fuzzer", "cli"},
       {"tests/fuzz/", "lab"},
   };
   for (const auto& [prefix, layer] : prefixes) {
