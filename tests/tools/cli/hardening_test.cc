@@ -121,12 +121,33 @@ TEST(HardeningTest, AnEarlierRunsFilesDoNotPassForThisRunsOwn) {
   EXPECT_EQ(Entries(sweep), (std::vector<std::string>{"sweep.json", "trials.csv"}));
 }
 
-// A signal at any moment of a run, from the first milliseconds (the program still loading its
-// libraries) on, exits 130 with nothing written, never 143 from the default action.
+// Whether process 'pid' has a handler for 'signal_number' (the SigCgt mask of /proc/PID/status).
+bool CatchesSignal(pid_t pid, int signal_number) {
+  std::istringstream status(ReadAll("/proc/" + std::to_string(pid) + "/status"));
+  for (std::string line; std::getline(status, line);) {
+    if (line.rfind("SigCgt:", 0) == 0) {
+      const unsigned long long mask = std::stoull(line.substr(7), nullptr, 16);
+      return (mask >> (signal_number - 1)) & 1;
+    }
+  }
+  return false;
+}
+
+// Whether process 'pid' has mapped all of the program's libraries yet: OSMesa's LLVM, one of the
+// last (a dependency of a dependency of the program the launcher loads after its handler).
+bool LoadedTheProgram(pid_t pid) {
+  return ReadAll("/proc/" + std::to_string(pid) + "/maps").find("libLLVM") != std::string::npos;
+}
+
+// A signal at any moment of a run, from the first moment the launcher has its handler (before it
+// loads the program's 250 libraries) on, exits 130 with nothing written, never 143 from the
+// default action. The moment is observed, not guessed: the test waits for the handler to show in
+// /proc/PID/status, then signals at once or after a delay.
 TEST(HardeningTest, ASignalWhileTheProgramLoadsExits130) {
   const fs::path dir = FreshDir();
-  for (const int delay_ms : {20, 60, 150, 400}) {
-    const fs::path out = dir / std::to_string(delay_ms);
+  int while_loading = 0;
+  for (const int delay_ms : {0, 0, 0, 50, 150, 400}) {
+    const fs::path out = dir / std::to_string(while_loading) / std::to_string(delay_ms);
     const pid_t pid = ::fork();
     ASSERT_GE(pid, 0);
     if (pid == 0) {
@@ -138,7 +159,14 @@ TEST(HardeningTest, ASignalWhileTheProgramLoadsExits130) {
               static_cast<char*>(nullptr));
       ::_exit(127);
     }
+    bool ready = false;
+    for (int i = 0; i < 100000 && !ready; ++i) {
+      ready = CatchesSignal(pid, SIGTERM);
+      if (!ready) ::usleep(100);
+    }
+    ASSERT_TRUE(ready) << "the launcher never installed its handler";
     ::usleep(delay_ms * 1000);
+    while_loading += delay_ms == 0 && !LoadedTheProgram(pid);
     ::kill(pid, SIGTERM);
     int status = 0;
     ASSERT_EQ(::waitpid(pid, &status, 0), pid);
@@ -149,6 +177,9 @@ TEST(HardeningTest, ASignalWhileTheProgramLoadsExits130) {
     }
     EXPECT_TRUE(Entries(out).empty()) << delay_ms << " ms";
   }
+  // The handler comes before the program's libraries: a signal sent the moment it shows lands
+  // while they load.
+  EXPECT_GE(while_loading, 1);
 }
 
 TEST(HardeningTest, RenderAnswersASignalBeforeItCommits) {
