@@ -288,7 +288,6 @@ struct PartMeta {
 };
 
 PartMeta ReadPartMeta(const std::string& path) {
-  base::RequireRegularInput(path, "sweep.json", base::kMaxTextInputBytes);
   const std::string text = base::ReadInputFile(path, "sweep.json");
   nlohmann::json part;
   try {

@@ -28,7 +28,7 @@ TEST(InputFileTest, OnlyARegularFileOfBoundedSizeIsRead) {
   EXPECT_EQ(ReadInputFile(file, "world file"), "name: a\n");
   ASSERT_EQ(::mkfifo((dir / "fifo").c_str(), 0600), 0);
   for (const std::string& path : {(dir / "fifo").string(), std::string("/dev/zero"), dir.string(),
-                                 (dir / "absent").string()}) {
+                                  (dir / "absent").string()}) {
     EXPECT_THROW(ReadInputFile(path, "world file"), InputError) << path;
   }
   EXPECT_THROW(ReadInputFile(file, "world file", 4), InputError) << "8 bytes, at most 4";
@@ -59,9 +59,10 @@ TEST(InputFileTest, FindNonUtf8AgreesWithGlibcOnRandomBytes) {
   ASSERT_NE(std::setlocale(LC_CTYPE, "C.UTF-8"), nullptr);
   std::mt19937 rng(7);
   // Mostly UTF-8 pieces with some damage, so both answers occur often.
-  const std::vector<std::string> pieces = {"a", "\n", "\xc3\xa9", "\xe2\x82\xac", "\xf0\x9f\x98\x80",
-                                           "\xff", "\xc0\xaf", "\xed\xa0\x80", "\xf4\x90\x80\x80",
-                                           "\xe2\x82", "\x80", "\xc3"};
+  const std::vector<std::string> pieces = {
+      "a",    "\n",       "\xc3\xa9",     "\xe2\x82\xac",     "\xf0\x9f\x98\x80",
+      "\xff", "\xc0\xaf", "\xed\xa0\x80", "\xf4\x90\x80\x80", "\xe2\x82",
+      "\x80", "\xc3"};
   int bad = 0;
   for (int trial = 0; trial < 20000; ++trial) {
     std::string text;
