@@ -27,7 +27,10 @@ add_library(odolab_lab
   lab/scenario.cc
   lab/sweep.cc
 )
-target_compile_definitions(odolab_lab PRIVATE ODOLAB_WORLDS_DIR="${ODOLAB_WORLDS_DIR}")
+# Shipped worlds: the source tree's, else (an installed copy) PREFIX/share/odolab/worlds.
+include(GNUInstallDirs)
+target_compile_definitions(odolab_lab PRIVATE ODOLAB_WORLDS_DIR="${ODOLAB_WORLDS_DIR}"
+  ODOLAB_INSTALLED_WORLDS_DIR="${CMAKE_INSTALL_FULL_DATADIR}/odolab/worlds")
 target_link_libraries(odolab_lab PUBLIC odolab_sim odolab_mapper Threads::Threads)
 
 add_library(odolab_render

@@ -35,9 +35,6 @@ namespace {
 
 using odolab::base::InputError;
 
-// The token the process's signal handler cancels (tools/cli/interrupt.h), handed in by
-// OdolabMain; the commands pass it to every long library loop.
-odolab::tools::CancelToken* g_cancel = nullptr;
 using odolab::tools::Cancelled;
 using odolab::tools::IsCancelled;
 
@@ -61,11 +58,16 @@ constexpr const char* kOutOfMemory =
 
 // A command: its CLI11 subcommand and what runs when it was given (its flags already parsed).
 // 'prepare' turns the flags into the command's options and checks them (throwing
-// base::InputError); 'run' does the work. The flags fuzzer runs only 'prepare'.
+// base::InputError), handing the command the token that stops it (the signal handler's); 'run'
+// does the work. The flags fuzzer runs only 'prepare'. 'result', for the commands with a JSON
+// result, does the work as 'run' does but returns it (their log on the stream given) and prints
+// nothing: RunCommandForResult, the Python module's entry.
 struct Command {
   CLI::App* app;
   std::function<void()> run;
-  std::function<void()> prepare = [] {};
+  std::function<void(const odolab::tools::CancelToken*)> prepare =
+      [](const odolab::tools::CancelToken*) {};
+  std::function<nlohmann::json(std::ostream& log)> result = nullptr;
 };
 
 // --seed and --set seed=: one seed, from one place.
@@ -105,9 +107,9 @@ Command AddDemo(CLI::App& app) {
             auto& [demo] = *flags;
             odolab::tools::RunDemo(demo, std::cerr);
           },
-          [flags] {
+          [flags](const odolab::tools::CancelToken* cancel) {
             auto& [demo] = *flags;
-            demo.cancel = g_cancel;
+            demo.cancel = cancel;
           }};
 }
 
@@ -134,7 +136,7 @@ Command AddScan(CLI::App& app) {
             auto& [scan] = *flags;
             odolab::tools::RunScanCommand(scan, std::cout);
           },
-          [flags, scan_seed] {
+          [flags, scan_seed](const odolab::tools::CancelToken*) {
             auto& [scan] = *flags;
             RequireOneSeed(scan_seed, scan.set);
             RequireDistinctSets(odolab::tools::ParseOverrides(scan.set));
@@ -173,13 +175,13 @@ Command AddDrive(CLI::App& app) {
             auto& [drive, drive_set, drive_integration] = *flags;
             odolab::tools::RunDrive(drive, std::cerr);
           },
-          [flags, drive_seed] {
+          [flags, drive_seed](const odolab::tools::CancelToken* cancel) {
             auto& [drive, drive_set, drive_integration] = *flags;
             RequireOneSeed(drive_seed, drive_set);
             drive.overrides = odolab::tools::ParseOverrides(drive_set);
             RequireDistinctSets(drive.overrides);
             drive.integration = *odolab::mapper::ParseIntegration(drive_integration);
-            drive.cancel = g_cancel;
+            drive.cancel = cancel;
           }};
 }
 
@@ -264,7 +266,7 @@ Command AddCalibrate(CLI::App& app) {
             auto& [calibrate, calibrate_set, stop_by, calibrate_integration] = *flags;
             odolab::tools::RunCalibrate(calibrate, std::cout, std::cerr);
           },
-          [flags, calibrate_seed] {
+          [flags, calibrate_seed](const odolab::tools::CancelToken* cancel) {
             auto& [calibrate, calibrate_set, stop_by, calibrate_integration] = *flags;
             RequireOneSeed(calibrate_seed, calibrate_set);
             calibrate.overrides = odolab::tools::ParseOverrides(calibrate_set);
@@ -279,7 +281,11 @@ Command AddCalibrate(CLI::App& app) {
               calibrate.separation.integration = integration;
               calibrate.umbmark.integration = integration;
             }
-            calibrate.cancel = g_cancel;
+            calibrate.cancel = cancel;
+          },
+          [flags](std::ostream& log) {
+            std::ostringstream discarded;
+            return odolab::tools::RunCalibrate(flags->calibrate, discarded, log);
           }};
 }
 
@@ -318,13 +324,18 @@ std::vector<Command> AddSweep(CLI::App& app) {
            [flags] {
              auto& [sweep, sweep_vary, sweep_set, shard, merge_out, merge_parts] = *flags;
              odolab::tools::MergeSweep(merge_parts, merge_out, std::cerr);
+           },
+           [](const odolab::tools::CancelToken*) {},
+           [flags](std::ostream& log) {
+             auto& [sweep, sweep_vary, sweep_set, shard, merge_out, merge_parts] = *flags;
+             return odolab::tools::MergeSweep(merge_parts, merge_out, log);
            }},
           {sweep_cmd,
            [flags] {
              auto& [sweep, sweep_vary, sweep_set, shard, merge_out, merge_parts] = *flags;
              odolab::tools::RunSweep(sweep, std::cerr);
            },
-           [flags, sweep_seed] {
+           [flags, sweep_seed](const odolab::tools::CancelToken* cancel) {
              auto& [sweep, sweep_vary, sweep_set, shard, merge_out, merge_parts] = *flags;
              RequireOneSeed(sweep_seed, sweep_set);
              if (sweep.experiment.empty()) throw InputError("--experiment", 0, "", "is required");
@@ -344,7 +355,12 @@ std::vector<Command> AddSweep(CLI::App& app) {
              sweep.shard = k;
              sweep.shards = n;
              sweep.progress = ::isatty(2) != 0;
-             sweep.cancel = g_cancel;
+             sweep.cancel = cancel;
+           },
+           [flags](std::ostream& log) {
+             auto& [sweep, sweep_vary, sweep_set, shard, merge_out, merge_parts] = *flags;
+             sweep.progress = false;
+             return odolab::tools::RunSweep(sweep, log);
            }}};
 }
 
@@ -387,7 +403,7 @@ Command AddMap(CLI::App& app) {
             std::ostringstream discarded;
             odolab::tools::RunMapCommand(map_options, map_quiet ? discarded : std::cerr);
           },
-          [flags] {
+          [flags](const odolab::tools::CancelToken* cancel) {
             auto& [map_options, map_set, map_seed, map_seed_option, map_quiet, map_integration] =
                 *flags;
             RequireOneSeed(map_seed_option, map_set);
@@ -398,7 +414,7 @@ Command AddMap(CLI::App& app) {
             if (!map_integration.empty()) {
               map_options.integration = *odolab::mapper::ParseIntegration(map_integration);
             }
-            map_options.cancel = g_cancel;
+            map_options.cancel = cancel;
           }};
 }
 
@@ -445,9 +461,9 @@ Command AddReplay(CLI::App& app) {
             auto& [replay] = *flags;
             odolab::tools::RunReplay(replay, std::cerr);
           },
-          [flags] {
+          [flags](const odolab::tools::CancelToken* cancel) {
             auto& [replay] = *flags;
-            replay.cancel = g_cancel;
+            replay.cancel = cancel;
           }};
 }
 
@@ -460,7 +476,12 @@ Command AddScore(CLI::App& app) {
   score_cmd->add_flag("--align", options->align,
                       "first find the rigid transform that fits the map to the truth");
   score_cmd->add_flag("--json", options->json, "the scores as JSON on stdout");
-  return {score_cmd, [options] { odolab::tools::RunScore(*options, std::cout, std::cerr); }};
+  return {score_cmd, [options] { odolab::tools::RunScore(*options, std::cout, std::cerr); },
+          [](const odolab::tools::CancelToken*) {},
+          [options](std::ostream& log) {
+            std::ostringstream discarded;
+            return odolab::tools::RunScore(*options, discarded, log);
+          }};
 }
 
 Command AddRender(CLI::App& app) {
@@ -504,9 +525,9 @@ Command AddRender(CLI::App& app) {
             auto& [render] = *flags;
             odolab::tools::RunRenderCommand(render, std::cerr);
           },
-          [flags] {
+          [flags](const odolab::tools::CancelToken* cancel) {
             auto& [render] = *flags;
-            render.cancel = g_cancel;
+            render.cancel = cancel;
           }};
 }
 
@@ -536,13 +557,60 @@ Command AddBench(CLI::App& app) {
           }};
 }
 
+// Every command on one CLI11 app.
+struct CommandTable {
+  CLI::App app{"odolab: a TurtleBot3 simulator with a LiDAR mapper and a calibration harness"};
+  std::vector<Command> commands;
+};
+
+std::unique_ptr<CommandTable> MakeCommands() {
+  auto table = std::make_unique<CommandTable>();
+  CLI::App& app = table->app;
+  app.require_subcommand(1);
+  std::vector<Command>& commands = table->commands;
+  commands = {AddDemo(app), AddScan(app), AddDrive(app), AddCalibrate(app)};
+  for (Command& c : AddSweep(app)) commands.push_back(std::move(c));
+  for (Command c : {AddMap(app), AddReplay(app), AddScore(app), AddRender(app), AddBench(app)}) {
+    commands.push_back(std::move(c));
+  }
+  return table;
+}
+
 }  // namespace
 
 namespace odolab::tools {
 
+nlohmann::json RunCommandForResult(const std::vector<std::string>& args, std::ostream& log,
+                                   const CancelToken* cancel) {
+  const std::string name = args.empty() ? std::string("odolab") : args[0];
+  for (const std::string& arg : args) {
+    if (base::FindNonUtf8(arg)) {
+      throw InputError(name, 0, "", "argument '" + base::EscapeBytes(arg) + "' is not UTF-8");
+    }
+  }
+  const std::unique_ptr<CommandTable> table = MakeCommands();
+  std::vector<const char*> argv = {"odolab"};
+  for (const std::string& arg : args) argv.push_back(arg.c_str());
+  try {
+    table->app.parse(static_cast<int>(argv.size()), argv.data());
+  } catch (const CLI::ParseError& e) {
+    throw InputError(name, 0, "", e.what());
+  }
+  // The deepest command given (`sweep merge` before `sweep`, as the table lists them).
+  for (const Command& command : table->commands) {
+    if (!*command.app) continue;
+    if (!command.result) throw InputError(name, 0, "", "has no result to return");
+    command.prepare(cancel);
+    if (IsCancelled(cancel)) throw Cancelled("before the command started");
+    nlohmann::json result = command.result(log);
+    if (IsCancelled(cancel)) throw Cancelled("as the command finished");
+    return result;
+  }
+  throw InputError(name, 0, "", "is not a command");
+}
+
 int OdolabMain(int argc, const char* const* argv, bool run, std::ostream& err,
                CancelToken* cancel) {
-  g_cancel = cancel;
   // One message per bad input: ours (naming the file, line and key), not OpenCV's own as well.
   cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
   // Every argument goes on into messages and JSON outputs: it must be UTF-8, as they are.
@@ -555,13 +623,9 @@ int OdolabMain(int argc, const char* const* argv, bool run, std::ostream& err,
       return kExitBadInput;
     }
   }
-  CLI::App app{"odolab: a TurtleBot3 simulator with a LiDAR mapper and a calibration harness"};
-  app.require_subcommand(1);
-  std::vector<Command> commands = {AddDemo(app), AddScan(app), AddDrive(app), AddCalibrate(app)};
-  for (Command& c : AddSweep(app)) commands.push_back(std::move(c));
-  for (Command c : {AddMap(app), AddReplay(app), AddScore(app), AddRender(app), AddBench(app)}) {
-    commands.push_back(std::move(c));
-  }
+  const std::unique_ptr<CommandTable> table = MakeCommands();
+  CLI::App& app = table->app;
+  const std::vector<Command>& commands = table->commands;
 
   // An unknown command gets a message naming it (CLI11 would only say one is required).
   if (argc > 1 && argv[1][0] != '-') {
@@ -594,12 +658,12 @@ int OdolabMain(int argc, const char* const* argv, bool run, std::ostream& err,
   try {
     for (const Command& command : commands) {
       if (*command.app) {
-        command.prepare();
+        command.prepare(cancel);
         if (!run) return 0;
         // A signal before the work began (even before main: the handler is installed first).
-        if (IsCancelled(g_cancel)) throw Cancelled("before the command started");
+        if (IsCancelled(cancel)) throw Cancelled("before the command started");
         command.run();
-        if (IsCancelled(g_cancel)) throw Cancelled("as the command finished");
+        if (IsCancelled(cancel)) throw Cancelled("as the command finished");
         return 0;
       }
     }

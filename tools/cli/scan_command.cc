@@ -13,20 +13,24 @@
 
 namespace odolab::tools {
 
-void RunScanCommand(const ScanCommandOptions& flags, std::ostream& out) {
+ScanResult TakeScan(const ScanCommandOptions& flags, const base::Pose2& pose) {
   // --no-noise and --no-return are overrides of the preset's lidar section, after --set's.
   std::vector<Override> overrides = ParseOverrides(flags.set);
   if (flags.no_noise) overrides.push_back({"lidar.noise", "none"});
   if (!flags.no_return.empty()) overrides.push_back({"lidar.no_return", flags.no_return});
   const std::shared_ptr<const sim::Model> model = LoadModel(flags.world, flags.robot, overrides);
-  const base::Pose2 pose = ParsePose(flags.pose, "--pose");
   if (const std::optional<sim::Vec2> at = sim::FootprintOverlap(*model, pose)) {
     throw base::InputError("--pose", 0, "", sim::DescribeOverlap(pose, *at));
   }
   const sim::Lidar lidar(model->robot.lidar, *model->ray_caster);
   sim::Rng rng(flags.seed, "lidar");
-  const base::LaserScan scan = lidar.Scan(pose, 0.0, rng);
-  const base::Pose2 sensor = lidar.SensorPose(pose);
+  return {lidar.Scan(pose, 0.0, rng), lidar.SensorPose(pose)};
+}
+
+void RunScanCommand(const ScanCommandOptions& flags, std::ostream& out) {
+  const ScanResult taken = TakeScan(flags, ParsePose(flags.pose, "--pose"));
+  const base::LaserScan& scan = taken.scan;
+  const base::Pose2& sensor = taken.lidar_pose;
   if (flags.json) {
     out << ScanToJson(scan, sensor).dump() << "\n";
     return;

@@ -8,6 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "mapper/base/messages.h"
+#include "mapper/base/pose2.h"
+
 namespace odolab::tools {
 
 struct ScanCommandOptions {
@@ -20,6 +23,16 @@ struct ScanCommandOptions {
   std::string no_return;
   bool json = false;
 };
+
+// One scan and the LiDAR's true pose (base_scan in the world) when beam 0 fired.
+struct ScanResult {
+  base::LaserScan scan;
+  base::Pose2 lidar_pose;
+};
+
+// Takes the scan of 'flags' (its pose as a value, not flags.pose's text), as `odolab scan` and
+// the Python module's odolab.scan do. Throws base::InputError on bad input.
+ScanResult TakeScan(const ScanCommandOptions& flags, const base::Pose2& pose);
 
 // Writes the scan to 'out'. Throws base::InputError on bad input.
 void RunScanCommand(const ScanCommandOptions& flags, std::ostream& out);

@@ -14,14 +14,22 @@
 #include "tools/lab/resolve.h"
 
 namespace odolab::tools {
+namespace {
 
-nlohmann::json RunScore(const ScoreOptions& options, std::ostream& out, std::ostream& log) {
-  const base::OccupancyValues map = base::ReadMapServer(options.map);
-  const sim::WorldSpec world = sim::LoadWorldSpec(ResolveWorld(options.world));
+struct Scored {
+  nlohmann::json result;
+  mapper::MapMetrics metrics;
+  std::string world;
+  mapper::Alignment alignment;
+};
+
+Scored Score(const base::OccupancyValues& map, const std::string& name,
+             const std::string& world_name, bool align, std::ostream& log) {
+  const sim::WorldSpec world = sim::LoadWorldSpec(ResolveWorld(world_name));
   const sim::WorldGeometry geometry = sim::BuildWorldGeometry(world);
   if (const double cells = sim::RasterCellCount(geometry, map.resolution_m);
       cells > sim::kMaxRasterCells) {
-    throw base::InputError(options.map, 0, "resolution",
+    throw base::InputError(name, 0, "resolution",
                            std::to_string(map.resolution_m) + " m cells make " +
                                std::to_string(static_cast<long long>(cells)) +
                                " cells over this world; at most 25 M");
@@ -30,8 +38,8 @@ nlohmann::json RunScore(const ScoreOptions& options, std::ostream& out, std::ost
       sim::RasterizeWorld(geometry, map.resolution_m, {world.spawn.x_m, world.spawn.y_m}));
 
   mapper::Alignment alignment;
-  if (options.align) {
-    log << "aligning " << options.map << " to " << world.name << "\n";
+  if (align) {
+    log << "aligning " << name << " to " << world.name << "\n";
     alignment = mapper::AlignMap(map, truth);
   } else {
     alignment.mean_distance_m = mapper::AlignmentCost(map, {}, truth);
@@ -53,20 +61,36 @@ nlohmann::json RunScore(const ScoreOptions& options, std::ostream& out, std::ost
                   map.origin.y_m, map.origin.y_m + map.height * res, world.name.c_str(),
                   truth.origin.x_m, truth.origin.x_m + truth.width * truth.resolution_m,
                   truth.origin.y_m, truth.origin.y_m + truth.height * truth.resolution_m,
-                  options.align ? "" : "; --align finds the transform between them");
-    throw base::InputError(options.map, 0, "", text);
+                  align ? "" : "; --align finds the transform between them");
+    throw base::InputError(name, 0, "", text);
   }
   const mapper::MapMetrics metrics = mapper::CompareMaps(estimate, truth);
   nlohmann::json result = MetricsJson(metrics);
   const base::Pose2& t = alignment.transform;
-  result["map"] = options.map;
+  result["map"] = name;
   result["world"] = world.name;
   result["odolab_version"] = OdolabVersion();
   result["resolution_m"] = map.resolution_m;
   result["overlap_cells"] = overlap;
-  result["alignment"] = {{"searched", options.align},
+  result["alignment"] = {{"searched", align},
                          {"transform", {t.x_m, t.y_m, t.yaw_rad}},
                          {"mean_distance_m", alignment.mean_distance_m}};
+  return {std::move(result), metrics, world.name, alignment};
+}
+
+}  // namespace
+
+nlohmann::json ScoreMap(const base::OccupancyValues& map, const std::string& name,
+                        const std::string& world, bool align, std::ostream& log) {
+  return Score(map, name, world, align, log).result;
+}
+
+nlohmann::json RunScore(const ScoreOptions& options, std::ostream& out, std::ostream& log) {
+  const base::OccupancyValues map = base::ReadMapServer(options.map);
+  const Scored scored = Score(map, options.map, options.world, options.align, log);
+  const nlohmann::json& result = scored.result;
+  const mapper::MapMetrics& metrics = scored.metrics;
+  const base::Pose2& t = scored.alignment.transform;
   if (options.json) {
     out << result.dump(2) << "\n";
   } else {
@@ -74,7 +98,7 @@ nlohmann::json RunScore(const ScoreOptions& options, std::ostream& out, std::ost
     std::snprintf(line, sizeof line,
                   "%s against %s: occupied F1 (1 cell) %.4f (precision %.4f, recall %.4f), exact "
                   "F1 %.4f, coverage %.4f, free accuracy %.4f, chamfer %.4f m\n",
-                  options.map.c_str(), world.name.c_str(), metrics.occupied_tol1.f1,
+                  options.map.c_str(), scored.world.c_str(), metrics.occupied_tol1.f1,
                   metrics.occupied_tol1.precision, metrics.occupied_tol1.recall,
                   metrics.occupied.f1, metrics.coverage, metrics.free_accuracy, metrics.chamfer_m);
     out << line;
@@ -82,7 +106,7 @@ nlohmann::json RunScore(const ScoreOptions& options, std::ostream& out, std::ost
       std::snprintf(line, sizeof line,
                     "  aligned by (%.4f m, %.4f m, %.4f rad): the map's walls lie %.4f m (mean, "
                     "truncated at 0.5 m) from the truth's\n",
-                    t.x_m, t.y_m, t.yaw_rad, alignment.mean_distance_m);
+                    t.x_m, t.y_m, t.yaw_rad, scored.alignment.mean_distance_m);
       out << line;
     }
   }

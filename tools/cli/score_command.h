@@ -7,6 +7,8 @@
 #include <ostream>
 #include <string>
 
+#include "mapper/base/occupancy_values.h"
+
 namespace odolab::tools {
 
 struct ScoreOptions {
@@ -23,6 +25,10 @@ struct ScoreOptions {
 // of metrics.json}. Throws base::InputError on a bad map or world, and when the map does not
 // overlap the world.
 nlohmann::json RunScore(const ScoreOptions& options, std::ostream& out, std::ostream& log);
+
+// The same for a map in memory ('name' stands for its file in the result and in messages).
+nlohmann::json ScoreMap(const base::OccupancyValues& map, const std::string& name,
+                        const std::string& world, bool align, std::ostream& log);
 
 }  // namespace odolab::tools
 

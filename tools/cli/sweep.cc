@@ -88,15 +88,17 @@ std::string RowsCsv(const std::vector<Row>& rows, const std::vector<SweepAxis>& 
 const std::vector<std::string> kSweepOutputs = {"trials.csv", "sweep.csv", "sweep.md", "sweep.png",
                                                 "sweep.json"};
 
-// Writes trials.csv, sweep.json and (complete runs) the summary files, all or none.
-void WriteOutputs(const nlohmann::json& meta, const std::vector<SweepAxis>& axes,
-                  const std::vector<Row>& rows, bool complete, OutputSet& files) {
+// Writes trials.csv, sweep.json and (complete runs) the summary files, all or none. Returns
+// sweep.csv's rows as JSON objects (empty for a shard).
+nlohmann::json WriteOutputs(const nlohmann::json& meta, const std::vector<SweepAxis>& axes,
+                            const std::vector<Row>& rows, bool complete, OutputSet& files) {
   const std::filesystem::path out = files.dir();
   const auto points = GridPoints(axes);
   const Experiment* experiment = FindExperiment(meta["experiment"].get<std::string>());
   if (experiment == nullptr) throw std::logic_error("sweep: unknown experiment");
   files.Write("trials.csv", RowsCsv(rows, axes, points, *experiment));
   std::vector<PointSummary> summaries;
+  nlohmann::json point_rows = nlohmann::json::array();
   if (complete) {
     summaries = SummarizePoints(rows, static_cast<int>(points.size()));
     std::string csv = "point";
@@ -136,6 +138,22 @@ void WriteOutputs(const nlohmann::json& meta, const std::vector<SweepAxis>& axes
             Number(s.quantization_bound)}) {
         csv.append(",").append(field);
       }
+      // The same row as JSON (null for what the CSV leaves empty).
+      nlohmann::json values = nlohmann::json::object();
+      for (std::size_t a = 0; a < axes.size(); ++a) values[axes[a].key] = points[p][a];
+      const auto number = [](double v) {
+        return std::isnan(v) ? nlohmann::json() : nlohmann::json(v);
+      };
+      nlohmann::json row = {
+          {"point", p}, {"values", values}, {"trials", s.estimate.n}, {"failed", s.failed}};
+      const char* const columns[] = {"mean", "std", "ci95_lo", "ci95_hi", "truth", "bias"};
+      const double numbers[] = {s.estimate.mean,    s.estimate.stddev, s.estimate.ci95_lo,
+                                s.estimate.ci95_hi, s.truth,           bias};
+      for (int c = 0; c < 6; ++c) row[ColumnName(columns[c], *experiment)] = number(numbers[c]);
+      row["relative_bias"] = number(bias / s.truth);
+      row[ColumnName("predicted_bias", *experiment)] = number(predicted);
+      row[ColumnName("quantization_bound", *experiment)] = number(s.quantization_bound);
+      point_rows.push_back(std::move(row));
       csv.append("\n");
       const auto short_number = [](double v) {
         if (std::isnan(v)) return std::string("-");
@@ -176,6 +194,7 @@ void WriteOutputs(const nlohmann::json& meta, const std::vector<SweepAxis>& axes
                              ") has no valid trial (" + incident + "); " + out.string() +
                              " holds the sweep with that point's failed trials");
   }
+  return point_rows;
 }
 
 }  // namespace
@@ -267,11 +286,12 @@ nlohmann::json RunSweep(const SweepOptions& options, std::ostream& log) {
   }
   meta["shard"] = options.shard;
   meta["rows"] = rows.size();
-  WriteOutputs(meta, options.axes, rows, options.shards == 1, files);
+  nlohmann::json point_rows = WriteOutputs(meta, options.axes, rows, options.shards == 1, files);
   log << "wrote " << options.out_dir << "/"
       << (options.shards == 1
               ? "{trials.csv,sweep.csv,sweep.md,sweep.png,sweep.json}\n"
               : "{trials.csv,sweep.json} (merge the shards with `odolab sweep merge`)\n");
+  if (options.shards == 1) meta["points"] = std::move(point_rows);
   return meta;
 }
 
@@ -476,9 +496,10 @@ nlohmann::json MergeSweep(const std::vector<std::string>& part_dirs, const std::
   meta["rows"] = rows.size();
   meta["merged_from_shards"] = shards;
   OutputSet files(out_dir, kSweepOutputs, nullptr);
-  WriteOutputs(meta, first.axes, rows, true, files);
+  nlohmann::json points = WriteOutputs(meta, first.axes, rows, true, files);
   log << "merged " << part_dirs.size() << " shards (" << rows.size() << " trials) into " << out_dir
       << "\n";
+  meta["points"] = std::move(points);
   return meta;
 }
 

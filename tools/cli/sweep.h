@@ -34,12 +34,14 @@ struct SweepOptions {
 };
 
 // Runs this shard's work items; writes DIR/trials.csv and DIR/sweep.json, and, for a whole run
-// (one shard), the summary: DIR/sweep.csv, DIR/sweep.md, DIR/sweep.png. Returns sweep.json.
+// (one shard), the summary: DIR/sweep.csv, DIR/sweep.md, DIR/sweep.png. Returns sweep.json,
+// with (one shard) "points": sweep.csv's rows as objects ({"point", "values": {key: value},
+// "trials", "failed", "mean_m", ...; null for an empty cell}).
 nlohmann::json RunSweep(const SweepOptions& options, std::ostream& log);
 
 // Joins the parts written by the shards of one sweep into 'out_dir' (trials.csv, sweep.json and
 // the summary files), as if one run had written them. Throws base::InputError if the parts do
-// not belong together or leave trials out.
+// not belong together or leave trials out. Returns sweep.json with "points", as RunSweep.
 nlohmann::json MergeSweep(const std::vector<std::string>& part_dirs, const std::string& out_dir,
                           std::ostream& log);
 

@@ -53,6 +53,11 @@ std::string Resolve(const std::string& name_or_path, const std::string& subdir,
 
 std::string WorldsDir() {
   if (const char* env = std::getenv("ODOLAB_WORLDS"); env != nullptr && *env != '\0') return env;
+  std::error_code ec;
+  if (!fs::is_directory(ODOLAB_WORLDS_DIR, ec) &&
+      fs::is_directory(ODOLAB_INSTALLED_WORLDS_DIR, ec)) {
+    return ODOLAB_INSTALLED_WORLDS_DIR;
+  }
   return ODOLAB_WORLDS_DIR;
 }
 

@@ -8,7 +8,8 @@
 
 namespace odolab::tools {
 
-// Returns the folder of shipped data: $ODOLAB_WORLDS if set, else the source tree's worlds/.
+// Returns the folder of shipped data: $ODOLAB_WORLDS if set, else the source tree's worlds/, else
+// (the source tree gone: an installed copy) the installed PREFIX/share/odolab/worlds.
 std::string WorldsDir();
 
 // Returns the path of world 'name_or_path': a path (it contains '/' or ends in .yaml) as given,
