@@ -24,6 +24,11 @@ option(ODOLAB_FUZZ "Build the libFuzzer targets (clang; tests/fuzz)" OFF)
 set(ODOLAB_FUZZ_LAB_TARGETS world robot scenario drive_script carmen map_server set)
 set(ODOLAB_FUZZ_CLI_TARGETS cli_flags sweep_parts replay json_writers)
 option(ODOLAB_PORTABLE "Build without any x86 intrinsic (the same maps, bit for bit)" OFF)
+option(ODOLAB_PYTHON "Build the Python module (pybind11, numpy: build/python/)" ON)
+# The Python the module is for: Debian's, never a pyenv or virtualenv one found first on PATH.
+if(ODOLAB_PYTHON AND NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
 
 # -ffp-contract=off keeps float results identical across optimisation levels (as Box2D does):
 # no fused multiply-add unless we write one.
@@ -86,6 +91,15 @@ add_subdirectory(mapper/base)
 add_subdirectory(sim)
 add_subdirectory(mapper)
 add_subdirectory(tools)
+if(ODOLAB_PYTHON)
+  add_subdirectory(tools/python)
+endif()
+
+# `cmake --install build [--prefix P]`: the program, the shipped worlds and the Python module.
+include(GNUInstallDirs)
+install(TARGETS odolab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS odolab_app LIBRARY DESTINATION ${CMAKE_INSTALL_BINDIR})  # the launcher's module
+install(DIRECTORY worlds/ DESTINATION ${CMAKE_INSTALL_DATADIR}/odolab/worlds)
 
 if(ODOLAB_FUZZ)
   add_subdirectory(tests/fuzz)

@@ -108,6 +108,20 @@ foreach(target ${ODOLAB_FUZZ_LAB_TARGETS} ${ODOLAB_FUZZ_CLI_TARGETS})
             ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions/${target})
 endforeach()
 
+# The Python module's tests (pytest, Debian's python3-pytest): each file one ctest test, with the
+# module from build/python and the CLI it is compared with.
+if(ODOLAB_PYTHON)
+  foreach(file bindings examples bench)
+    add_test(NAME python.${file}
+      COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+              ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${file}.py
+      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(python.${file} PROPERTIES
+      ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;ODOLAB_BINARY=$<TARGET_FILE:odolab>;MPLBACKEND=Agg"
+      TIMEOUT 900)
+  endforeach()
+endif()
+
 # The layers, checked on the sources (README "Layout").
 add_executable(layers_tests layers/layers_test.cc)
 target_link_libraries(layers_tests PRIVATE GTest::gtest GTest::gtest_main)

@@ -40,3 +40,7 @@ tmp=$(mktemp -d)
 $odolab map --scenario house --render-3d --quiet --out "$tmp"
 cp "$tmp/view.png" $out/house_view_3d.png
 rm -rf "$tmp"
+# The Python tour's pictures (README "Python"), from the module beside the binary.
+python=(env PYTHONPATH="$(dirname "$odolab")/python" MPLBACKEND=Agg /usr/bin/python3)
+"${python[@]}" tools/python/examples/student_mapper.py --png $out/python_student_map.png
+"${python[@]}" tools/python/examples/sweep_plot.py --out $out/python_sweep_radius.png

@@ -22,6 +22,8 @@ PACKAGES=(
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-videoio-dev
   libosmesa6-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   zlib1g-dev libgtest-dev libbenchmark-dev
+  # The Python module and its tests and examples (README "Python").
+  python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib python3-skimage
 )
 JOBS=$(nproc 2>/dev/null || echo 2)
 
@@ -67,14 +69,15 @@ case "$command" in
   sanitize)
     install_missing
     build build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DODOLAB_SANITIZE=ON -DODOLAB_WERROR=ON \
-      -DODOLAB_BUILD_BENCHMARKS=OFF
+      -DODOLAB_BUILD_BENCHMARKS=OFF -DODOLAB_PYTHON=OFF
     ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
       LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp" \
       ctest --test-dir build-asan --output-on-failure -j "$JOBS" --label-exclude soak "$@"
     ;;
   portable)
     install_missing
-    build build-portable -DODOLAB_PORTABLE=ON -DODOLAB_WERROR=ON -DODOLAB_BUILD_BENCHMARKS=OFF
+    build build-portable -DODOLAB_PORTABLE=ON -DODOLAB_WERROR=ON -DODOLAB_BUILD_BENCHMARKS=OFF \
+      -DODOLAB_PYTHON=OFF
     ctest --test-dir build-portable --output-on-failure -j "$JOBS" --label-exclude soak "$@"
     ;;
   bench)
@@ -92,7 +95,7 @@ case "$command" in
     PACKAGES+=(clang libclang-rt-14-dev)
     install_missing
     CC=clang CXX=clang++ build build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DODOLAB_FUZZ=ON \
-      -DODOLAB_BUILD_TESTS=OFF -DODOLAB_BUILD_BENCHMARKS=OFF
+      -DODOLAB_BUILD_TESTS=OFF -DODOLAB_BUILD_BENCHMARKS=OFF -DODOLAB_PYTHON=OFF
     seconds=${ODOLAB_FUZZ_SECONDS:-60}
     repo=$PWD
     work=$(mktemp -d)

@@ -2,6 +2,7 @@
 // every file goes to its own layer or one below it, and the include graph has no cycle.
 //
 //   base (mapper/base)  <-  sim, mapper  <-  tools/lab  <-  tools/render, tools/bench  <- tools/cli
+//   <- tools/python (the Python module)
 //
 // sim/ and mapper/ never include each other. Tests may include what the layer they test may,
 // plus the tests' own helpers.
@@ -32,6 +33,7 @@ std::string LayerOf(const std::string& path) {
       {"tools/render/", "render"},
       {"tools/bench/", "bench"},
       {"tools/cli/", "cli"},
+      {"tools/python/", "python"},
       {"tests/mapper/base/", "base"},
       {"tests/sim/", "sim"},
       {"tests/mapper/", "mapper"},
@@ -61,6 +63,7 @@ const std::map<std::string, std::set<std::string>> kAllowed = {
     {"render", {"base", "sim", "mapper", "lab", "render"}},
     {"bench", {"base", "sim", "mapper", "lab", "bench"}},
     {"cli", {"base", "sim", "mapper", "lab", "render", "bench", "cli"}},
+    {"python", {"base", "sim", "mapper", "lab", "render", "bench", "cli", "python"}},
 };
 
 struct Source {
