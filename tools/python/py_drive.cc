@@ -139,7 +139,7 @@ void BindDrive(py::module_& m) {
 
   m.def(
       "drive",
-      [](const std::string& world, const py::handle& script, const std::string& robot,
+      [](const std::string& world, const py::object& script, const std::string& robot,
          std::uint64_t seed, const py::dict& overrides, double dt, double max_duration) {
         tools::DriveOptions options;
         options.world = world;

@@ -201,7 +201,7 @@ void BindMapper(py::module_& m) {
            py::arg("origin") = py::none(), py::arg("obstacle_side") = "before_hit")
       .def(
           "insert",
-          [](PyMapper& mapper, const PyLaserScan& scan, const py::handle& lidar_pose,
+          [](PyMapper& mapper, const PyLaserScan& scan, const py::object& lidar_pose,
              const py::object& lidar_pose_end) {
             const base::Pose2 pose = ToPose(lidar_pose, "lidar_pose");
             std::optional<base::Pose2> end;
@@ -272,7 +272,7 @@ void BindMapper(py::module_& m) {
 
   m.def(
       "score",
-      [](const py::handle& map, const std::string& world, bool align, const py::object& resolution,
+      [](const py::object& map, const std::string& world, bool align, const py::object& resolution,
          const py::object& origin) {
         std::string name;
         const base::OccupancyValues values = MapFromPython(map, resolution, origin, name);

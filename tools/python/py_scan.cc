@@ -59,7 +59,8 @@ void BindScan(py::module_& m) {
            py::arg("angle_increment") = 2.0 * M_PI / 360.0, py::arg("range_min") = 0.12,
            py::arg("range_max") = 3.5, py::arg("time_increment") = 0.0, py::arg("scan_time") = 0.0,
            py::arg("stamp") = 0.0,
-           "A scan from your own ranges (m), e.g. a real robot's; the defaults are the LDS-01's.")
+           "A scan from your own ranges (m), e.g. a real robot's; the defaults are the LDS-01's. "
+           "Ranges are kept as float32, as sensor_msgs/LaserScan holds them.")
       .def_property_readonly(
           "ranges", [](const PyLaserScan& s) { return Ranges(s.scan); },
           "ranges (m), numpy float64; NaN for no return")
@@ -110,7 +111,7 @@ void BindScan(py::module_& m) {
 
   m.def(
       "scan",
-      [](const std::string& world, const py::handle& pose, const std::string& robot,
+      [](const std::string& world, const py::object& pose, const std::string& robot,
          std::uint64_t seed, bool noise, const py::dict& overrides,
          const std::optional<std::string>& no_return) {
         tools::ScanCommandOptions options;
