@@ -52,6 +52,7 @@ odolab_test(lab_tests odolab_lab
   tools/lab/controllers_test.cc
   tools/lab/experiment_registry_test.cc
   tools/lab/mapping_run_test.cc
+  tools/lab/recorded_runs_test.cc
   tools/lab/run_setup_test.cc
   tools/lab/shipped_worlds_test.cc
 )
@@ -111,7 +112,7 @@ endforeach()
 # The Python module's tests (pytest, Debian's python3-pytest): each file one ctest test, with the
 # module from build/python and the CLI it is compared with.
 if(ODOLAB_PYTHON)
-  foreach(file bindings examples bench)
+  foreach(file bindings examples bench bag ros_play)
     add_test(NAME python.${file}
       COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
               ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${file}.py

@@ -9,6 +9,7 @@ find_package(Threads REQUIRED)
 add_library(odolab_lab
   lab/calibration/experiment_registry.cc
   lab/calibration/experiments.cc
+  lab/calibration/recorded_runs.cc
   lab/calibration/statistics.cc
   lab/calibration/umbmark.cc
   lab/calibration/variance_breakdown.cc
@@ -17,6 +18,7 @@ add_library(odolab_lab
   lab/control/sequence.cc
   lab/control/twist_schedule.cc
   lab/control/waypoint_follower.cc
+  lab/drive_record.cc
   lab/drive_script.cc
   lab/mapping_run.cc
   lab/recording_map.cc
@@ -60,7 +62,9 @@ endif()
 
 add_library(odolab_cli
   cli/output_set.cc
+  cli/bag_command.cc
   cli/calibrate.cc
+  cli/calibrate_bag.cc
   cli/cli_app.cc
   cli/demo.cc
   cli/drive.cc
@@ -79,6 +83,10 @@ add_library(odolab_cli
 target_link_libraries(odolab_cli
   PUBLIC odolab_lab odolab_render odolab_bench opencv::core nlohmann_json::nlohmann_json
   PRIVATE opencv::imgproc opencv::imgcodecs opencv::videoio CLI11::CLI11)
+if(ODOLAB_HAVE_ROS)
+  target_link_libraries(odolab_cli PRIVATE odolab_ros)
+  target_compile_definitions(odolab_cli PRIVATE ODOLAB_HAVE_ROS)
+endif()
 # odolab's version (git describe) for every JSON output, regenerated at each build.
 set(ODOLAB_VERSION_HEADER ${PROJECT_BINARY_DIR}/generated/odolab_version.h)
 add_custom_target(odolab_version

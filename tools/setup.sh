@@ -24,6 +24,12 @@ PACKAGES=(
   zlib1g-dev libgtest-dev libbenchmark-dev
   # The Python module and its tests and examples (README "Python").
   python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib python3-skimage
+  # ROS 1 (README "ROS 1"): bags through librosbag, the messages, gencpp for SensorState, and
+  # what the tests read bags and tf with. odolab builds without them (the ROS parts off).
+  librosbag-dev libstd-msgs-dev libsensor-msgs-dev libnav-msgs-dev libgeometry-msgs-dev
+  libtf2-msgs-dev libros-rosgraph-msgs-dev python3-gencpp ros-std-msgs
+  python3-rosbag python3-genmsg python3-genpy python3-rospy python3-tf2-ros python3-sensor-msgs
+  python3-nav-msgs python3-geometry-msgs python3-tf2-msgs python3-rosgraph-msgs ros-core
 )
 JOBS=$(nproc 2>/dev/null || echo 2)
 
@@ -69,7 +75,7 @@ case "$command" in
   sanitize)
     install_missing
     build build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DODOLAB_SANITIZE=ON -DODOLAB_WERROR=ON \
-      -DODOLAB_BUILD_BENCHMARKS=OFF -DODOLAB_PYTHON=OFF
+      -DODOLAB_BUILD_BENCHMARKS=OFF -DODOLAB_PYTHON=OFF -DODOLAB_ROS=OFF
     ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
       LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp" \
       ctest --test-dir build-asan --output-on-failure -j "$JOBS" --label-exclude soak "$@"
@@ -77,7 +83,7 @@ case "$command" in
   portable)
     install_missing
     build build-portable -DODOLAB_PORTABLE=ON -DODOLAB_WERROR=ON -DODOLAB_BUILD_BENCHMARKS=OFF \
-      -DODOLAB_PYTHON=OFF
+      -DODOLAB_PYTHON=OFF -DODOLAB_ROS=OFF
     ctest --test-dir build-portable --output-on-failure -j "$JOBS" --label-exclude soak "$@"
     ;;
   bench)
@@ -95,7 +101,7 @@ case "$command" in
     PACKAGES+=(clang libclang-rt-14-dev)
     install_missing
     CC=clang CXX=clang++ build build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DODOLAB_FUZZ=ON \
-      -DODOLAB_BUILD_TESTS=OFF -DODOLAB_BUILD_BENCHMARKS=OFF -DODOLAB_PYTHON=OFF
+      -DODOLAB_BUILD_TESTS=OFF -DODOLAB_BUILD_BENCHMARKS=OFF -DODOLAB_PYTHON=OFF -DODOLAB_ROS=OFF
     seconds=${ODOLAB_FUZZ_SECONDS:-60}
     repo=$PWD
     work=$(mktemp -d)

@@ -2,7 +2,7 @@
 // every file goes to its own layer or one below it, and the include graph has no cycle.
 //
 //   base (mapper/base)  <-  sim, mapper  <-  tools/lab  <-  tools/render, tools/bench  <- tools/cli
-//   <- tools/python (the Python module)
+//   <- tools/python (the Python module); tools/ros (ROS 1 bags) sits on tools/lab, under tools/cli
 //
 // sim/ and mapper/ never include each other. Tests may include what the layer they test may,
 // plus the tests' own helpers.
@@ -32,6 +32,7 @@ std::string LayerOf(const std::string& path) {
       {"tools/lab/", "lab"},
       {"tools/render/", "render"},
       {"tools/bench/", "bench"},
+      {"tools/ros/", "ros"},
       {"tools/cli/", "cli"},
       {"tools/python/", "python"},
       {"tests/mapper/base/", "base"},
@@ -62,8 +63,9 @@ const std::map<std::string, std::set<std::string>> kAllowed = {
     {"lab", {"base", "sim", "mapper", "lab"}},
     {"render", {"base", "sim", "mapper", "lab", "render"}},
     {"bench", {"base", "sim", "mapper", "lab", "bench"}},
-    {"cli", {"base", "sim", "mapper", "lab", "render", "bench", "cli"}},
-    {"python", {"base", "sim", "mapper", "lab", "render", "bench", "cli", "python"}},
+    {"ros", {"base", "sim", "mapper", "lab", "ros"}},
+    {"cli", {"base", "sim", "mapper", "lab", "render", "bench", "ros", "cli"}},
+    {"python", {"base", "sim", "mapper", "lab", "render", "bench", "ros", "cli", "python"}},
 };
 
 struct Source {

@@ -190,6 +190,7 @@ nlohmann::json UmbmarkJson(const UmbmarkResult& result, const UmbmarkOptions& op
 }
 
 nlohmann::json RunCalibrate(const CalibrateOptions& options, std::ostream& out, std::ostream& log) {
+  if (!options.from_bag.empty()) return CalibrateFromBag(options, out, log);
   if (options.trials < 1 || options.trials > 1000000) {
     throw base::InputError("--trials", 0, "", "must lie in [1, 1000000]");
   }

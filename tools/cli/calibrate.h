@@ -31,6 +31,12 @@ struct CalibrateOptions {
   UmbmarkOptions umbmark;
   bool radius_from_estimate = false;  // separation: r from a radius experiment run first
   bool breakdown = false;             // radius, separation: the variance by error source
+  // radius, separation: the lab's arithmetic on a ROS 1 bag instead of simulated trials
+  // (tools/lab/calibration/recorded_runs.h): radius.distance_m or separation.turns as measured.
+  std::string from_bag;
+  std::string sensor_topic = "/sensor_state";
+  std::string cmd_topic = "/cmd_vel";
+  bool until_rest = false;  // a run ends when the wheels are at rest, not at the zero cmd_vel
   const CancelToken* cancel = nullptr;
 };
 
@@ -40,6 +46,13 @@ nlohmann::json UmbmarkJson(const UmbmarkResult& result, const UmbmarkOptions& op
                            std::uint64_t seed);
 
 nlohmann::json BreakdownJson(const VarianceBreakdown& breakdown);
+
+// The lab's arithmetic on options.from_bag's runs (README "ROS 1"): {"experiment", "source":
+// "bag", "bag", "runs": [{"start_s", "end_s", "left_ticks", "right_ticks", "sensor_states",
+// "longest_gap_s", "estimate_m"}], "estimate_m" (their mean), ...}. Throws base::InputError for
+// a bag without such runs, std::runtime_error when odolab was built without ROS 1.
+nlohmann::json CalibrateFromBag(const CalibrateOptions& options, std::ostream& out,
+                                std::ostream& log);
 
 // Runs the experiment; writes the JSON object or the table to 'out', progress to 'log'.
 // Returns the JSON object either way. Throws base::InputError on bad input.

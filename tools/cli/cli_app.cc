@@ -18,6 +18,7 @@
 #include "mapper/base/input_file.h"
 #include "mapper/odometry.h"
 #include "tools/bench/bench.h"
+#include "tools/cli/bag_command.h"
 #include "tools/cli/calibrate.h"
 #include "tools/cli/demo.h"
 #include "tools/cli/drive.h"
@@ -185,6 +186,57 @@ Command AddDrive(CLI::App& app) {
           }};
 }
 
+Command AddBag(CLI::App& app) {
+  struct Flags {
+    odolab::tools::BagCommandOptions bag;
+    std::vector<std::string> bag_set;
+  };
+  const auto flags = std::make_shared<Flags>();
+  auto& [bag, bag_set] = *flags;
+  CLI::App* bag_cmd = app.add_subcommand(
+      "bag", "run a drive script; write a ROS 1 bag with the robot's and Gazebo's topics");
+  bag_cmd->add_option("--world", bag.drive.world, "world name or .yaml path")->required();
+  bag_cmd->add_option("--robot", bag.drive.robot, "robot preset name or path")
+      ->capture_default_str();
+  bag_cmd->add_option("--script", bag.drive.script, "drive script (.yaml)")->required();
+  bag_cmd->add_option("--out", bag.out, "the bag (FILE.bag)")->required();
+  CLI::Option* bag_seed = bag_cmd->add_option("--seed", bag.drive.seed, "run seed")
+                              ->check(kSeedValidator)
+                              ->capture_default_str();
+  bag_cmd->add_option("--set", bag_set, "override KEY=VALUE (e.g. floor.mu=0.1)");
+  bag_cmd->add_option("--dt", bag.drive.dt_s, "physics step, s")
+      ->check(CLI::Range(1e-5, 0.02))
+      ->capture_default_str();
+  bag_cmd
+      ->add_option("--max-duration", bag.drive.max_duration_s, "stop after this many simulated s")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  bag_cmd
+      ->add_option("--no-return", bag.no_return,
+                   "/scan's no-return value: inf (Gazebo) or zero (the real LDS-01 driver)")
+      ->check(CLI::IsMember({"inf", "zero"}));
+  bag_cmd
+      ->add_option("--jitter", bag.jitter_s,
+                   "stamp each /sensor_state (and its /odom, /tf) up to this many s late")
+      ->check(CLI::Range(0.0, 10.0))
+      ->capture_default_str();
+  bag_cmd->add_option("--drop-rate", bag.drop_rate, "drop this fraction of /sensor_state messages")
+      ->check(CLI::Range(0.0, 0.99))
+      ->capture_default_str();
+  return {bag_cmd,
+          [flags] {
+            auto& [bag, bag_set] = *flags;
+            odolab::tools::RunBagCommand(bag, std::cerr);
+          },
+          [flags, bag_seed](const odolab::tools::CancelToken* cancel) {
+            auto& [bag, bag_set] = *flags;
+            RequireOneSeed(bag_seed, bag_set);
+            bag.drive.overrides = odolab::tools::ParseOverrides(bag_set);
+            RequireDistinctSets(bag.drive.overrides);
+            bag.drive.cancel = cancel;
+          }};
+}
+
 Command AddCalibrate(CLI::App& app) {
   struct Flags {
     odolab::tools::CalibrateOptions calibrate;
@@ -261,12 +313,26 @@ Command AddCalibrate(CLI::App& app) {
       ->add_option("--integration", calibrate_integration,
                    "the robot's odometry (default: midpoint; umbmark: exact_arc)")
       ->check(CLI::IsMember(kIntegrationNames));
+  calibrate_cmd->add_option("--from-bag", calibrate.from_bag,
+                            "radius, separation: the lab's arithmetic on a ROS 1 bag's runs "
+                            "(with --distance or --turns as measured)");
+  calibrate_cmd
+      ->add_option("--sensor-topic", calibrate.sensor_topic,
+                   "with --from-bag: the turtlebot3_msgs/SensorState topic")
+      ->capture_default_str();
+  calibrate_cmd->add_flag("--until-rest", calibrate.until_rest,
+                          "with --from-bag: end each run when the wheels are at rest, not at the "
+                          "zero cmd_vel (as the lab's nodes do)");
+  calibrate_cmd
+      ->add_option("--cmd-topic", calibrate.cmd_topic,
+                   "with --from-bag: the geometry_msgs/Twist topic the runs start and stop on")
+      ->capture_default_str();
   return {calibrate_cmd,
           [flags] {
             auto& [calibrate, calibrate_set, stop_by, calibrate_integration] = *flags;
             odolab::tools::RunCalibrate(calibrate, std::cout, std::cerr);
           },
-          [flags, calibrate_seed](const odolab::tools::CancelToken* cancel) {
+          [flags, calibrate_seed, calibrate_cmd](const odolab::tools::CancelToken* cancel) {
             auto& [calibrate, calibrate_set, stop_by, calibrate_integration] = *flags;
             RequireOneSeed(calibrate_seed, calibrate_set);
             calibrate.overrides = odolab::tools::ParseOverrides(calibrate_set);
@@ -282,6 +348,30 @@ Command AddCalibrate(CLI::App& app) {
               calibrate.umbmark.integration = integration;
             }
             calibrate.cancel = cancel;
+            if (!calibrate.from_bag.empty()) {
+              // A recording is measured, not simulated: the protocol's measurement is required
+              // and the simulation's flags are conflicts.
+              const char* measured =
+                  calibrate.experiment == "separation" ? "--turns" : "--distance";
+              if (calibrate.experiment != "umbmark" &&
+                  calibrate_cmd->get_option(measured)->count() == 0) {
+                throw InputError(measured, 0, "",
+                                 std::string("with --from-bag, give ") +
+                                     (calibrate.experiment == "separation"
+                                          ? "the whole turns the robot made"
+                                          : "the distance the robot drove, m, by the tape"));
+              }
+              for (const char* name :
+                   {"--world", "--trials", "--seed", "--jobs", "--speed", "--stop-by",
+                    "--tape-noise", "--pointer-noise", "--yaw-rate", "--start-jitter", "--side",
+                    "--iterations", "--breakdown", "--radius-from-estimate", "--integration"}) {
+                if (calibrate_cmd->get_option(name)->count() > 0) {
+                  throw InputError(
+                      "--from-bag", 0, "",
+                      std::string("excludes ") + name + ": a recording is measured, not simulated");
+                }
+              }
+            }
           },
           [flags](std::ostream& log) {
             std::ostringstream discarded;
@@ -568,7 +658,7 @@ std::unique_ptr<CommandTable> MakeCommands() {
   CLI::App& app = table->app;
   app.require_subcommand(1);
   std::vector<Command>& commands = table->commands;
-  commands = {AddDemo(app), AddScan(app), AddDrive(app), AddCalibrate(app)};
+  commands = {AddDemo(app), AddScan(app), AddDrive(app), AddBag(app), AddCalibrate(app)};
   for (Command& c : AddSweep(app)) commands.push_back(std::move(c));
   for (Command c : {AddMap(app), AddReplay(app), AddScore(app), AddRender(app), AddBench(app)}) {
     commands.push_back(std::move(c));

@@ -11,58 +11,10 @@
 #include <utility>
 #include <vector>
 
-#include "mapper/base/messages.h"
-#include "mapper/odometry.h"
-#include "sim/robot_spec.h"
-#include "sim/sim_options.h"
-#include "sim/truth_sensor.h"
 #include "tools/cli/output_set.h"
-#include "tools/lab/cancel.h"
-#include "tools/lab/run_loop.h"
-#include "tools/lab/run_setup.h"
+#include "tools/lab/drive_record.h"
 
 namespace odolab::tools {
-
-struct DriveOptions {
-  std::string world = "turtlebot3_world";
-  std::string robot = "waffle_pi";
-  std::string script;       // a drive script's name or path, or else:
-  std::string script_text;  // its YAML text (the Python module's list of steps), named in
-  std::string script_label = "script";  // messages as this
-  std::string out_dir;
-  std::uint64_t seed = 1;
-  std::vector<Override> overrides;
-  double dt_s = 0.005;
-  mapper::Integration integration = mapper::Integration::kMidpoint;  // odometry.csv's
-  double max_duration_s = 3600.0;
-  const CancelToken* cancel = nullptr;
-};
-
-// One LiDAR revolution of a drive, with the truth the robot never has.
-struct RecordedScan {
-  base::LaserScan scan;
-  base::Pose2 true_base_pose;   // base_link when beam 0 fired
-  base::Pose2 true_lidar_pose;  // base_scan then
-};
-
-// Everything a drive recorded, in time order: what `odolab drive` writes and the Python
-// module's odolab.drive returns.
-struct DriveRecord {
-  RunSetup setup;
-  std::vector<Override> overrides;
-  double dt_s = 0.0;
-  std::vector<base::EncoderSample> encoders;
-  std::vector<sim::TruthSample> truth;
-  std::vector<OdometrySample> odometry;
-  std::vector<RecordedScan> scans;
-  RunResult result;
-  std::int64_t contact_steps = 0;
-};
-
-// Runs options.script (options.out_dir unused); calls 'ready', if given, once the inputs are
-// loaded and checked, before the simulation starts (the CLI checks its output folder there).
-// Throws base::InputError on bad input and Cancelled when options.cancel is cancelled.
-DriveRecord RecordDrive(const DriveOptions& options, const std::function<void()>& ready = {});
 
 // The files of 'record' (see README "odolab drive") as their bytes, by name: encoders.csv
 // (t_s,left_ticks,right_ticks), truth.csv and odometry.csv (t_s,x_m,y_m,yaw_rad), scans.jsonl (one
@@ -76,11 +28,6 @@ nlohmann::json DriveSummaryJson(const DriveRecord& record);
 
 // The names DriveFiles returns, in its order.
 const std::vector<std::string>& DriveFileNames();
-
-// Throws base::InputError naming 'flag' if a physics step of 'dt_s' would span two ticks of the
-// robot's fastest clock (the encoder, the LiDAR or the control loop), which the step samples.
-void RequirePhysicsStep(const sim::RobotSpec& robot, const sim::SimOptions& options,
-                        const std::string& flag);
 
 // Records the drive and writes its files into out_dir, all or none (tools/cli/output_set.h).
 // Throws base::InputError on bad input, std::runtime_error when the robot got stuck (after

@@ -80,6 +80,7 @@ RunResult RunController(sim::Simulator& sim, Controller& controller, mapper::Odo
   const std::int64_t left0 = odometry.left_ticks();
   const std::int64_t right0 = odometry.right_ticks();
   base::Twist command = controller.Command({sim.time_s(), odometry.pose(), sim.pose()});
+  sinks.Deliver(CommandSample{sim.time_s(), command});
   RunIncidents& incidents = result.incidents;
   const std::int64_t contacts0 = sim.contact_steps();
   // The window of commanded motion in which the robot must make progress.
@@ -114,6 +115,7 @@ RunResult RunController(sim::Simulator& sim, Controller& controller, mapper::Odo
     if (encoder != nullptr) {
       const sim::TruthSample* truth = events.Get<sim::TruthSample>();
       command = controller.Command({encoder->stamp_s, estimate, truth->pose});
+      sinks.Deliver(CommandSample{encoder->stamp_s, command});
       // Progress: the window restarts whenever the robot has moved, or is not asked to.
       const base::Pose2 now = sim.pose();
       const bool moving = std::abs(command.linear_mps) >= kStuckMinSpeedMps ||

@@ -26,8 +26,15 @@ struct OdometrySample {
   base::Pose2 pose;
 };
 
+// A command the control loop latched (a message of the run loop's, as a cmd_vel): the first at
+// the start, then one after each encoder sample.
+struct CommandSample {
+  double stamp_s = 0.0;
+  base::Twist twist;
+};
+
 // Subscribe with On<base::EncoderSample>, On<sim::TruthSample>, On<sim::LidarRevolution>,
-// On<OdometrySample>, or any other sensor's message type.
+// On<OdometrySample>, On<CommandSample>, or any other sensor's message type.
 using RunSinks = sim::Subscribers;
 
 // Commanded to move, the robot made no progress: less than kStuckProgressM and kStuckTurnRad in
