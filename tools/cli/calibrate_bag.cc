@@ -35,10 +35,12 @@ nlohmann::json CalibrateFromBag(const CalibrateOptions& options, std::ostream& o
   } catch (const ros1::BagInputError& e) {
     throw base::InputError("--from-bag", 0, "", e.what());
   }
-  std::vector<TickMessage> ticks;
+  std::vector<base::EncoderSample> ticks;
   for (const auto& s : topics.sensor_state) ticks.push_back({s.receive_s, s.left, s.right});
-  std::vector<CommandMessage> commands;
-  for (const auto& c : topics.cmd_vel) commands.push_back({c.receive_s, c.linear_x, c.angular_z});
+  std::vector<CommandSample> commands;
+  for (const auto& c : topics.cmd_vel) {
+    commands.push_back({c.receive_s, {c.linear_x, c.angular_z}});
+  }
   const RunMotion motion = radius ? RunMotion::kStraight : RunMotion::kTurn;
   const std::vector<RecordedRun> runs = FindRuns(
       ticks, commands, motion, options.until_rest ? RunEnd::kWheelsAtRest : RunEnd::kZeroCommand);

@@ -58,7 +58,6 @@ void SetScript(const py::handle& script, tools::DriveOptions& options) {
   }
   text += "\n]}\n";
   options.script_text = text;
-  options.script_label = "script";
 }
 
 const char* const kRecordingDoc = R"(What a drive recorded, as `odolab drive` writes it.

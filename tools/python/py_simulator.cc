@@ -76,7 +76,6 @@ class PySimulator {
 
   const sim::Simulator& sim() const { return sim_; }
   const tools::RunSetup& setup() const { return setup_; }
-  const base::Twist& command() const { return command_; }
   nlohmann::json Config() const {
     return tools::RunConfigJson(setup_.world, setup_.robot, overrides_, setup_.seed, options_.dt_s);
   }

@@ -13,9 +13,9 @@ namespace {
 
 // Ticks at 30 Hz from t = 0 for 'seconds', both wheels at 'rate' ticks per message during
 // [move_from, move_to), starting at 'start' (which may be near the int32 limit).
-std::vector<TickMessage> Ticks(double seconds, double move_from, double move_to, int rate,
-                               std::int32_t start, int turn = 1) {
-  std::vector<TickMessage> ticks;
+std::vector<base::EncoderSample> Ticks(double seconds, double move_from, double move_to, int rate,
+                                       std::int32_t start, int turn = 1) {
+  std::vector<base::EncoderSample> ticks;
   std::uint32_t left = static_cast<std::uint32_t>(start), right = left;
   for (int i = 0; i * (1.0 / 30) < seconds; ++i) {
     const double t = i / 30.0;
@@ -31,8 +31,11 @@ std::vector<TickMessage> Ticks(double seconds, double move_from, double move_to,
 TEST(RecordedRunsTest, ARunIsFromTheFirstCommandToTheZeroOneAndCountsEveryStep) {
   // Moving 100 ticks per message from t = 1.0 to 3.0 (60 messages): 6000 ticks per wheel.
   const auto ticks = Ticks(5.0, 1.0, 3.0, 100, 0);
-  const std::vector<CommandMessage> commands = {
-      {0.5, 0.0, 0.0}, {0.95, 0.1, 0.0}, {2.0, 0.1, 0.0}, {3.05, 0.0, 0.0}, {4.0, 0.0, 0.0}};
+  const std::vector<CommandSample> commands = {{0.5, {0.0, 0.0}},
+                                               {0.95, {0.1, 0.0}},
+                                               {2.0, {0.1, 0.0}},
+                                               {3.05, {0.0, 0.0}},
+                                               {4.0, {0.0, 0.0}}};
   const auto runs = FindRuns(ticks, commands, RunMotion::kStraight);
   ASSERT_EQ(runs.size(), 1u);
   EXPECT_DOUBLE_EQ(runs[0].start_s, 0.95);
@@ -47,7 +50,7 @@ TEST(RecordedRunsTest, ARunIsFromTheFirstCommandToTheZeroOneAndCountsEveryStep) 
 }
 
 TEST(RecordedRunsTest, CountersThatWrapAndStartAnywhereGiveTheSameRun) {
-  const std::vector<CommandMessage> commands = {{0.95, 0.1, 0.0}, {3.05, 0.0, 0.0}};
+  const std::vector<CommandSample> commands = {{0.95, {0.1, 0.0}}, {3.05, {0.0, 0.0}}};
   const auto plain = FindRuns(Ticks(5.0, 1.0, 3.0, 100, 0), commands, RunMotion::kStraight);
   const auto wrapping =
       FindRuns(Ticks(5.0, 1.0, 3.0, 100, std::numeric_limits<std::int32_t>::max() - 2500), commands,
@@ -60,11 +63,11 @@ TEST(RecordedRunsTest, CountersThatWrapAndStartAnywhereGiveTheSameRun) {
 TEST(RecordedRunsTest, DroppedMessagesMergeStepsAndShowAsAGap) {
   auto ticks = Ticks(5.0, 1.0, 3.0, 100, 13922);
   // Drop every message in [1.5, 2.5): the one after the gap carries their ticks.
-  std::vector<TickMessage> kept;
-  for (const TickMessage& m : ticks) {
-    if (m.t_s < 1.5 || m.t_s >= 2.5) kept.push_back(m);
+  std::vector<base::EncoderSample> kept;
+  for (const base::EncoderSample& m : ticks) {
+    if (m.stamp_s < 1.5 || m.stamp_s >= 2.5) kept.push_back(m);
   }
-  const std::vector<CommandMessage> commands = {{0.95, 0.1, 0.0}, {3.05, 0.0, 0.0}};
+  const std::vector<CommandSample> commands = {{0.95, {0.1, 0.0}}, {3.05, {0.0, 0.0}}};
   const auto runs = FindRuns(kept, commands, RunMotion::kStraight);
   ASSERT_EQ(runs.size(), 1u);
   EXPECT_EQ(runs[0].left_ticks, 6000);
@@ -74,7 +77,7 @@ TEST(RecordedRunsTest, DroppedMessagesMergeStepsAndShowAsAGap) {
 TEST(RecordedRunsTest, TicksAfterTheZeroCommandCountOnlyUntilRest) {
   // Still rolling for a second after the zero command (as the course's own bag).
   const auto ticks = Ticks(6.0, 1.0, 4.0, 100, 0);
-  const std::vector<CommandMessage> commands = {{0.95, 0.1, 0.0}, {3.05, 0.0, 0.0}};
+  const std::vector<CommandSample> commands = {{0.95, {0.1, 0.0}}, {3.05, {0.0, 0.0}}};
   const auto lab = FindRuns(ticks, commands, RunMotion::kStraight);
   const auto rest = FindRuns(ticks, commands, RunMotion::kStraight, RunEnd::kWheelsAtRest);
   ASSERT_EQ(lab.size(), 1u);
@@ -89,13 +92,16 @@ TEST(RecordedRunsTest, TurnsGiveTheSeparationAndRunsAreSeparate) {
   auto ticks = Ticks(8.0, 1.0, 2.0, 100, 0, -1);
   const auto second = Ticks(8.0, 5.0, 6.0, 100, 0, -1);
   for (std::size_t i = 0; i < ticks.size(); ++i) {
-    if (ticks[i].t_s >= 4.0) {  // the second run continues from the first's counts
-      ticks[i].left = ticks[i].left + second[i].left;
-      ticks[i].right = ticks[i].right + second[i].right;
+    if (ticks[i].stamp_s >= 4.0) {  // the second run continues from the first's counts
+      ticks[i].left_ticks = ticks[i].left_ticks + second[i].left_ticks;
+      ticks[i].right_ticks = ticks[i].right_ticks + second[i].right_ticks;
     }
   }
-  const std::vector<CommandMessage> commands = {
-      {0.95, 0.0, 0.5}, {2.05, 0.0, 0.0}, {4.95, 0.0, 0.5}, {6.05, 0.0, 0.0}, {7.0, 0.0, 0.5}};
+  const std::vector<CommandSample> commands = {{0.95, {0.0, 0.5}},
+                                               {2.05, {0.0, 0.0}},
+                                               {4.95, {0.0, 0.5}},
+                                               {6.05, {0.0, 0.0}},
+                                               {7.0, {0.0, 0.5}}};
   const auto runs = FindRuns(ticks, commands, RunMotion::kTurn);
   ASSERT_EQ(runs.size(), 2u);  // the third is still commanded at the end: left out
   for (const RecordedRun& run : runs) {

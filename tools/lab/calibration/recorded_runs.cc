@@ -12,27 +12,26 @@ std::int64_t Step(std::int32_t from, std::int32_t to) {
                                    static_cast<std::uint32_t>(from));
 }
 
-bool Commands(const CommandMessage& c, RunMotion motion) {
-  return motion == RunMotion::kStraight ? c.linear_mps != 0.0 : c.angular_radps != 0.0;
+bool Commands(const CommandSample& c, RunMotion motion) {
+  return motion == RunMotion::kStraight ? c.twist.linear_mps != 0.0 : c.twist.angular_radps != 0.0;
 }
 
 }  // namespace
 
-std::vector<RecordedRun> FindRuns(const std::vector<TickMessage>& ticks,
-                                  const std::vector<CommandMessage>& commands, RunMotion motion,
+std::vector<RecordedRun> FindRuns(const std::vector<base::EncoderSample>& ticks,
+                                  const std::vector<CommandSample>& commands, RunMotion motion,
                                   RunEnd end) {
   // The runs' time spans first, from the commands alone.
   std::vector<RecordedRun> runs;
   bool running = false;
-  for (const CommandMessage& c : commands) {
+  for (const CommandSample& c : commands) {
     if (!running && Commands(c, motion)) {
       running = true;
       runs.push_back({});
-      runs.back().start_s = c.t_s;
-    } else if (running &&
-               (motion == RunMotion::kStraight ? c.linear_mps == 0.0 : c.angular_radps == 0.0)) {
+      runs.back().start_s = c.stamp_s;
+    } else if (running && !Commands(c, motion)) {  // exactly zero
       running = false;
-      runs.back().end_s = c.t_s;
+      runs.back().end_s = c.stamp_s;
     }
   }
   if (running) runs.pop_back();
@@ -43,10 +42,12 @@ std::vector<RecordedRun> FindRuns(const std::vector<TickMessage>& ticks,
       const double limit = r + 1 < runs.size() ? runs[r + 1].start_s : INFINITY;
       double at_rest = runs[r].end_s;
       for (std::size_t i = 1; i < ticks.size(); ++i) {
-        if (ticks[i].t_s <= runs[r].end_s) continue;
-        if (ticks[i].t_s >= limit) break;
-        at_rest = ticks[i].t_s;
-        if (ticks[i].left == ticks[i - 1].left && ticks[i].right == ticks[i - 1].right) break;
+        if (ticks[i].stamp_s <= runs[r].end_s) continue;
+        if (ticks[i].stamp_s >= limit) break;
+        at_rest = ticks[i].stamp_s;
+        if (ticks[i].left_ticks == ticks[i - 1].left_ticks &&
+            ticks[i].right_ticks == ticks[i - 1].right_ticks)
+          break;
       }
       runs[r].end_s = at_rest;
     }
@@ -55,15 +56,15 @@ std::vector<RecordedRun> FindRuns(const std::vector<TickMessage>& ticks,
   std::size_t r = 0;
   double last_t = 0.0;
   for (std::size_t i = 1; i < ticks.size() && r < runs.size(); ++i) {
-    const double t = ticks[i].t_s;
+    const double t = ticks[i].stamp_s;
     while (r < runs.size() && t > runs[r].end_s) {
       ++r;
       last_t = 0.0;
     }
     if (r == runs.size() || t < runs[r].start_s) continue;
     RecordedRun& run = runs[r];
-    run.left_ticks += Step(ticks[i - 1].left, ticks[i].left);
-    run.right_ticks += Step(ticks[i - 1].right, ticks[i].right);
+    run.left_ticks += Step(ticks[i - 1].left_ticks, ticks[i].left_ticks);
+    run.right_ticks += Step(ticks[i - 1].right_ticks, ticks[i].right_ticks);
     if (run.messages > 0) run.longest_gap_s = std::max(run.longest_gap_s, t - last_t);
     ++run.messages;
     last_t = t;

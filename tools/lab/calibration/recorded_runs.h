@@ -13,19 +13,13 @@
 #include <cstdint>
 #include <vector>
 
+#include "mapper/base/messages.h"
+#include "tools/lab/run_loop.h"
+
 namespace odolab::tools {
 
-// A message as the node received it: 't_s' its arrival (the bag's time), in order.
-struct TickMessage {
-  double t_s = 0.0;
-  std::int32_t left = 0;
-  std::int32_t right = 0;
-};
-struct CommandMessage {
-  double t_s = 0.0;
-  double linear_mps = 0.0;
-  double angular_radps = 0.0;
-};
+// The recording's /sensor_state and /cmd_vel messages as the node received them, in order: each
+// stamp_s is the message's arrival (the bag's time), not its header stamp.
 
 enum class RunMotion { kStraight, kTurn };
 
@@ -45,8 +39,8 @@ enum class RunEnd { kZeroCommand, kWheelsAtRest };
 
 // The runs of 'motion' in the recording, in order. A run still commanded at the end of the
 // recording is left out (the node never computed it).
-std::vector<RecordedRun> FindRuns(const std::vector<TickMessage>& ticks,
-                                  const std::vector<CommandMessage>& commands, RunMotion motion,
+std::vector<RecordedRun> FindRuns(const std::vector<base::EncoderSample>& ticks,
+                                  const std::vector<CommandSample>& commands, RunMotion motion,
                                   RunEnd end = RunEnd::kZeroCommand);
 
 // r = 2 x / (dphi_r + dphi_l), dphi = ticks * 2 pi / ticks_per_rev.
