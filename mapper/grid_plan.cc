@@ -10,11 +10,13 @@ GridPlan PlanGrid(double xmin, double ymin, double xmax, double ymax, double res
                   double margin_m, double limit_bytes) {
   GridPlan plan;
   plan.limit_bytes = limit_bytes;
-  const double span_x = xmax - xmin + 2 * margin_m;
-  const double span_y = ymax - ymin + 2 * margin_m;
-  plan.origin = {xmin - margin_m, ymin - margin_m, 0.0};
-  plan.width_cells = std::ceil(span_x / resolution_m);
-  plan.height_cells = std::ceil(span_y / resolution_m);
+  // Cell edges on whole multiples of the resolution: the grid lines up with the frame's origin
+  // (and with a ground truth rasterised from it), whatever the span.
+  const auto cells = [&](double span) { return std::ceil(span / resolution_m - 1e-9); };
+  plan.origin = {std::floor((xmin - margin_m) / resolution_m + 1e-9) * resolution_m,
+                 std::floor((ymin - margin_m) / resolution_m + 1e-9) * resolution_m, 0.0};
+  plan.width_cells = cells(xmax + margin_m - plan.origin.x_m);
+  plan.height_cells = cells(ymax + margin_m - plan.origin.y_m);
   plan.bytes = plan.width_cells * plan.height_cells * kReplayBytesPerCell;
   const double most = std::numeric_limits<int>::max();
   plan.fits = std::isfinite(plan.origin.x_m) && std::isfinite(plan.origin.y_m) &&

@@ -31,8 +31,8 @@ struct GridPlan {
 };
 
 // The grid of 'resolution_m' cells over [xmin, xmax] x [ymin, ymax] grown by 'margin_m' on
-// every side, within 'limit_bytes'. Any inputs (inf, NaN, xmin > xmax) give a plan; a plan that
-// does not fit says so.
+// every side, its cell edges on whole multiples of the resolution, within 'limit_bytes'. Any inputs
+// (inf, NaN, xmin > xmax) give a plan; a plan that does not fit says so.
 GridPlan PlanGrid(double xmin, double ymin, double xmax, double ymax, double resolution_m,
                   double margin_m, double limit_bytes = kMaxGridBytes);
 

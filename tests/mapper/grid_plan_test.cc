@@ -22,6 +22,18 @@ TEST(GridPlanTest, TheGridCoversTheSpanAndItsMarginInWholeCells) {
   EXPECT_EQ(PlanGrid(0, 0, 0.01, 0.01, 0.05, 0.0).width_cells, 1);
 }
 
+TEST(GridPlanTest, CellEdgesFallOnWholeMultiplesOfTheResolution) {
+  // From -3.954 m less a 1 m margin the grid starts at the edge below -4.954 m, -5.00 m, and
+  // still covers 2.013 m + 1 m: 3.013 - (-5.00) = 8.013 m, 161 cells of 5 cm.
+  const GridPlan plan = PlanGrid(-3.954, -0.26, 2.013, 0.26, 0.05, 1.0);
+  EXPECT_NEAR(plan.origin.x_m, -5.00, 1e-12);
+  EXPECT_NEAR(plan.origin.y_m, -1.30, 1e-12);
+  EXPECT_EQ(plan.width_cells, 161);
+  EXPECT_EQ(plan.height_cells, 52);  // -1.30 .. 1.30 (0.26 + 1 m = 1.26 m, to the edge above)
+  EXPECT_LE(plan.origin.x_m, -4.954);
+  EXPECT_GE(plan.origin.x_m + plan.width_cells * 0.05, 3.013);
+}
+
 TEST(GridPlanTest, APlanPastTheMemoryLimitOrAnIntDoesNotFit) {
   // 1.4 km at 5 cm: 28,040 cells a side, 10.3 GiB.
   const GridPlan far = PlanGrid(0, 0, 1400, 1400, 0.05, 1.0);
