@@ -74,6 +74,10 @@ odolab_test(cli_tests odolab_cli
   tools/cli/replay_test.cc
   tools/cli/sweep_test.cc
 )
+# The ROS layer without a ROS graph (when the ROS 1 parts are built).
+if(ODOLAB_HAVE_ROS)
+  odolab_test(ros_tests odolab_ros tools/ros/live_robot_test.cc)
+endif()
 target_link_libraries(cli_tests PRIVATE opencv::imgcodecs opencv::videoio)
 target_link_libraries(mapper_tests PRIVATE ZLIB::ZLIB)  # writes gzipped logs
 add_dependencies(cli_tests odolab)
@@ -112,7 +116,7 @@ endforeach()
 # The Python module's tests (pytest, Debian's python3-pytest): each file one ctest test, with the
 # module from build/python and the CLI it is compared with.
 if(ODOLAB_PYTHON)
-  foreach(file bindings examples bench bag ros_play)
+  foreach(file bindings examples bench bag replay_bag ros_play ros_live)
     add_test(NAME python.${file}
       COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
               ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${file}.py

@@ -63,6 +63,7 @@ endif()
 add_library(odolab_cli
   cli/output_set.cc
   cli/bag_command.cc
+  cli/ros_command.cc
   cli/calibrate.cc
   cli/calibrate_bag.cc
   cli/cli_app.cc

@@ -24,12 +24,13 @@ PACKAGES=(
   zlib1g-dev libgtest-dev libbenchmark-dev
   # The Python module and its tests and examples (README "Python").
   python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib python3-skimage
-  # ROS 1 (README "ROS 1"): bags through librosbag, the messages, gencpp for SensorState, and
-  # what the tests read bags and tf with. odolab builds without them (the ROS parts off).
-  librosbag-dev libstd-msgs-dev libsensor-msgs-dev libnav-msgs-dev libgeometry-msgs-dev
+  # ROS 1 (README "ROS 1"): bags through librosbag, the live node through roscpp, the messages,
+  # gencpp for SensorState, and what the tests read bags and tf and run nodes with. odolab builds
+  # without them (the ROS parts off).
+  librosbag-dev libroscpp-dev libstd-msgs-dev libsensor-msgs-dev libnav-msgs-dev libgeometry-msgs-dev
   libtf2-msgs-dev libros-rosgraph-msgs-dev python3-gencpp ros-std-msgs
   python3-rosbag python3-genmsg python3-genpy python3-rospy python3-tf2-ros python3-sensor-msgs
-  python3-nav-msgs python3-geometry-msgs python3-tf2-msgs python3-rosgraph-msgs ros-core
+  python3-nav-msgs python3-geometry-msgs python3-tf2-msgs python3-rosgraph-msgs python3-std-msgs ros-core
 )
 JOBS=$(nproc 2>/dev/null || echo 2)
 

@@ -17,17 +17,6 @@ SENSOR_STATE_MD5 = "7250c1dc0b61c4190e78f528f599285f"  # turtlebot3_msgs/SensorS
 
 
 @pytest.fixture(scope="module")
-def have_ros(odolab_binary, tmp_path_factory):
-    out = tmp_path_factory.mktemp("probe") / "x.bag"
-    result = subprocess.run([odolab_binary, "bag", "--world", "empty", "--script", "lab_loop",
-                             "--max-duration", "0.1", "--out", out], capture_output=True,
-                            text=True)
-    if "without ROS 1" in result.stderr:
-        pytest.skip("this odolab was built without ROS 1: " + result.stderr.strip())
-    assert result.returncode == 0, result.stderr
-
-
-@pytest.fixture(scope="module")
 def lab_loop(have_ros, cli, tmp_path_factory):
     """The same run as a bag and as drive's files."""
     folder = tmp_path_factory.mktemp("bag")
@@ -150,10 +139,11 @@ def test_tf_chain_is_complete_at_every_scan_stamp(lab_loop):
     summary = json.loads((lab_loop / "drive" / "summary.json").read_text())
     mx, my, _ = summary["lidar_mount"]
     checked = 0
-    for scan, _ in messages(lab_loop / "run.bag", "/scan"):
+    scans = messages(lab_loop / "run.bag", "/scan")
+    # ROS reads time 0 as "no time": the run's first instant is stamped 1 ns.
+    assert scans[0][0].header.stamp == rospy.Time(0, 1)
+    for scan, _ in scans:
         stamp = scan.header.stamp
-        if stamp.to_sec() == 0.0:
-            continue  # time 0 means "the latest" to tf
         tf = buffer.lookup_transform_core("odom", "base_scan", stamp)
         assert tf.transform.translation.z == pytest.approx(0.010 + 0.122)
         at = odom.get(round(stamp.to_sec(), 6))
@@ -165,7 +155,7 @@ def test_tf_chain_is_complete_at_every_scan_stamp(lab_loop):
             checked += 1
         else:
             checked += 1
-    assert checked == len(messages(lab_loop / "run.bag", "/scan")) - 1
+    assert checked == len(scans)
 
 
 def test_cmd_vel_is_exactly_zero_when_a_step_stops(lab_loop):

@@ -6,11 +6,10 @@
 #include <stdexcept>
 
 #include "mapper/base/input_error.h"
-#include "sim/ground_truth_raster.h"
-#include "sim/world_geometry.h"
 #include "tools/cli/output_set.h"
 #ifdef ODOLAB_HAVE_ROS
 #include "tools/ros/bag_writer.h"
+#include "tools/ros/firmware_topics.h"
 #endif
 
 namespace odolab::tools {
@@ -21,6 +20,13 @@ bool HaveRos() {
 #else
   return false;
 #endif
+}
+
+std::runtime_error WithoutRos(const std::string& what) {
+  return std::runtime_error(what +
+                            ": this odolab was built without ROS 1 (Debian's librosbag-dev, "
+                            "libroscpp-dev and the message packages; `bash tools/setup.sh test` "
+                            "installs them and builds with them)");
 }
 
 void RunBagCommand(const BagCommandOptions& options, std::ostream& log) {
@@ -37,9 +43,7 @@ void RunBagCommand(const BagCommandOptions& options, std::ostream& log) {
   }
 #ifndef ODOLAB_HAVE_ROS
   (void)log;
-  throw std::runtime_error(
-      "bag: this odolab was built without ROS 1 (Debian's librosbag-dev and the message "
-      "packages; `bash tools/setup.sh test` installs them and builds with them)");
+  throw WithoutRos("bag");
 #else
   DriveOptions drive = options.drive;
   if (!options.no_return.empty()) drive.overrides.push_back({"lidar.no_return", options.no_return});
@@ -50,13 +54,12 @@ void RunBagCommand(const BagCommandOptions& options, std::ostream& log) {
   const DriveRecord record = RecordDrive(drive, [&] {
     files = std::make_unique<OutputSet>(dir, std::vector<std::string>{name}, drive.cancel);
   });
-  const sim::WorldGeometry geometry = sim::BuildWorldGeometry(record.setup.world);
-  const base::OccupancyValues truth = sim::RasterValues(sim::RasterizeWorld(
-      geometry, 0.05, {record.setup.world.spawn.x_m, record.setup.world.spawn.y_m}));
+  const base::OccupancyValues truth = TruthGrid(record.setup.world);
   BagOptions bag;
   bag.jitter_s = options.jitter_s;
   bag.drop_rate = options.drop_rate;
   bag.seed = record.setup.seed;
+  bag.odom = options.odom == "gazebo" ? OdomSource::kGazebo : OdomSource::kFirmware;
   const BagSummary summary = WriteBag(record, truth, bag, files->StagePath(name));
   files->Commit();
   char line[256];

@@ -4,6 +4,7 @@
 #define ODOLAB_TOOLS_CLI_BAG_COMMAND_H_
 
 #include <ostream>
+#include <stdexcept>
 #include <string>
 
 #include "tools/lab/drive_record.h"
@@ -16,10 +17,15 @@ struct BagCommandOptions {
   std::string no_return;  // inf (Gazebo's) or zero (the real LDS-01 driver's); empty: the preset's
   double jitter_s = 0.0;
   double drop_rate = 0.0;
+  std::string odom = "firmware";  // /odom: firmware (wheel odometry) or gazebo (the true pose)
 };
 
 // Whether this odolab was built with the ROS 1 parts.
 bool HaveRos();
+
+// The failure of 'what' ("bag", "replay --bag") in an odolab built without them: what to
+// install, as a std::runtime_error (exit 1).
+std::runtime_error WithoutRos(const std::string& what);
 
 // Records the drive and writes the bag, whole or not at all. Throws base::InputError on bad
 // input, std::runtime_error when odolab was built without ROS 1 or the bag cannot be written.

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "mapper/base/input_error.h"
+#include "tools/cli/bag_command.h"
 #include "tools/cli/calibrate.h"
 #include "tools/cli/run_config.h"
 #include "tools/lab/calibration/recorded_runs.h"
@@ -25,9 +26,7 @@ nlohmann::json CalibrateFromBag(const CalibrateOptions& options, std::ostream& o
   (void)out;
   (void)log;
   (void)setup;
-  throw std::runtime_error(
-      "calibrate --from-bag: this odolab was built without ROS 1 (Debian's librosbag-dev and the "
-      "message packages; `bash tools/setup.sh test` installs them and builds with them)");
+  throw WithoutRos("calibrate --from-bag");
 #else
   ros1::CalibrationTopics topics;
   try {

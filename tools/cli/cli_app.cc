@@ -26,6 +26,7 @@
 #include "tools/cli/map_command.h"
 #include "tools/cli/render_command.h"
 #include "tools/cli/replay.h"
+#include "tools/cli/ros_command.h"
 #include "tools/cli/scan_command.h"
 #include "tools/cli/score_command.h"
 #include "tools/cli/sweep.h"
@@ -223,6 +224,12 @@ Command AddBag(CLI::App& app) {
   bag_cmd->add_option("--drop-rate", bag.drop_rate, "drop this fraction of /sensor_state messages")
       ->check(CLI::Range(0.0, 0.99))
       ->capture_default_str();
+  bag_cmd
+      ->add_option("--odom", bag.odom,
+                   "/odom and tf odom -> base_footprint: firmware (the wheel odometry, from the "
+                   "origin) or gazebo (the true pose in the world, as Gazebo's TurtleBot3)")
+      ->check(CLI::IsMember({"firmware", "gazebo"}))
+      ->capture_default_str();
   return {bag_cmd,
           [flags] {
             auto& [bag, bag_set] = *flags;
@@ -234,6 +241,65 @@ Command AddBag(CLI::App& app) {
             bag.drive.overrides = odolab::tools::ParseOverrides(bag_set);
             RequireDistinctSets(bag.drive.overrides);
             bag.drive.cancel = cancel;
+          }};
+}
+
+Command AddRos(CLI::App& app) {
+  struct Flags {
+    odolab::tools::RosCommandOptions ros;
+    std::vector<std::string> ros_set;
+  };
+  const auto flags = std::make_shared<Flags>();
+  auto& [ros, ros_set] = *flags;
+  CLI::App* ros_cmd = app.add_subcommand(
+      "ros",
+      "be the robot on a ROS 1 graph: cmd_vel and reset in, the robot's and Gazebo's "
+      "topics out, in simulated time");
+  ros_cmd->add_option("--world", ros.world, "world name or .yaml path")->required();
+  ros_cmd->add_option("--robot", ros.robot, "robot preset name or path")->capture_default_str();
+  CLI::Option* ros_seed = ros_cmd->add_option("--seed", ros.seed, "run seed")
+                              ->check(kSeedValidator)
+                              ->capture_default_str();
+  ros_cmd->add_option("--set", ros_set, "override KEY=VALUE (e.g. floor.mu=0.1)");
+  ros_cmd->add_option("--dt", ros.dt_s, "physics step, s")
+      ->check(CLI::Range(1e-5, 0.02))
+      ->capture_default_str();
+  CLI::Option* rate = ros_cmd->add_option("--rate", ros.rate, "times real time")
+                          ->check(CLI::Range(1e-3, 1e4))
+                          ->capture_default_str();
+  ros_cmd
+      ->add_flag("--as-fast-as-possible", ros.as_fast_as_possible,
+                 "as fast as the machine can (nodes follow /clock)")
+      ->excludes(rate);
+  ros_cmd
+      ->add_option("--max-duration", ros.max_duration_s,
+                   "stop after this many simulated s (default: until stopped)")
+      ->check(CLI::PositiveNumber);
+  ros_cmd
+      ->add_option("--no-return", ros.no_return,
+                   "/scan's no-return value: inf (Gazebo) or zero (the real LDS-01 driver)")
+      ->check(CLI::IsMember({"inf", "zero"}));
+  ros_cmd
+      ->add_option("--jitter", ros.jitter_s,
+                   "stamp each /sensor_state (and its /odom, /tf) up to this many s late")
+      ->check(CLI::Range(0.0, 10.0))
+      ->capture_default_str();
+  ros_cmd->add_option("--drop-rate", ros.drop_rate, "drop this fraction of /sensor_state messages")
+      ->check(CLI::Range(0.0, 0.99))
+      ->capture_default_str();
+  ros_cmd
+      ->add_option("--odom", ros.odom,
+                   "/odom and tf odom -> base_footprint: firmware (the wheel odometry, from the "
+                   "origin) or gazebo (the true pose in the world, as Gazebo's TurtleBot3)")
+      ->check(CLI::IsMember({"firmware", "gazebo"}))
+      ->capture_default_str();
+  return {ros_cmd, [flags] { odolab::tools::RunRosCommand(flags->ros, std::cerr); },
+          [flags, ros_seed](const odolab::tools::CancelToken* cancel) {
+            auto& [ros, ros_set] = *flags;
+            RequireOneSeed(ros_seed, ros_set);
+            ros.overrides = odolab::tools::ParseOverrides(ros_set);
+            RequireDistinctSets(ros.overrides);
+            ros.cancel = cancel;
           }};
 }
 
@@ -511,14 +577,19 @@ Command AddMap(CLI::App& app) {
 Command AddReplay(CLI::App& app) {
   struct Flags {
     odolab::tools::ReplayOptions replay;
+    std::vector<std::string> replay_set;
   };
   const auto flags = std::make_shared<Flags>();
-  auto& [replay] = *flags;
-  CLI::App* replay_cmd = app.add_subcommand("replay", "map a real laser log (CARMEN)");
+  auto& [replay, replay_set] = *flags;
+  CLI::App* replay_cmd =
+      app.add_subcommand("replay", "map a real laser log (CARMEN) or a ROS 1 bag's /scan");
+  CLI::Option* log = replay_cmd->add_option(
+      "--log", replay.log,
+      "CARMEN log, plain or gzipped (FLASER, RLASER, ROBOTLASER1, ODOM, PARAM)");
   replay_cmd
-      ->add_option("--log", replay.log,
-                   "CARMEN log, plain or gzipped (FLASER, RLASER, ROBOTLASER1, ODOM, PARAM)")
-      ->required();
+      ->add_option("--bag", replay.bag,
+                   "instead, a ROS 1 bag: /scan at the robot's odometry (--poses)")
+      ->excludes(log);
   replay_cmd->add_option("--out", replay.out_dir, "output folder")->required();
   replay_cmd->add_option("--resolution", replay.resolution_m, "cell size, m")
       ->check(CLI::Range(0.005, 1.0))
@@ -543,16 +614,32 @@ Command AddReplay(CLI::App& app) {
       ->capture_default_str();
   replay_cmd
       ->add_option("--poses", replay.poses,
-                   "log: the log's (corrected) laser poses; odometry: its raw wheel odometry")
-      ->check(CLI::IsMember({"log", "odometry"}))
+                   "a log's: log (its corrected laser poses, the default) or odometry (its raw "
+                   "wheel odometry); a bag's: sensor_state (wheel odometry from the encoder "
+                   "counters, the default), odom or tf")
+      ->check(CLI::IsMember({"log", "odometry", "sensor_state", "odom", "tf"}));
+  replay_cmd
+      ->add_option("--robot", replay.robot,
+                   "with --bag: the robot preset whose nominal wheels and LiDAR mount apply")
+      ->capture_default_str();
+  replay_cmd->add_option("--set", replay_set,
+                         "with --bag: override a robot KEY=VALUE (robot.nominal.wheel_radius=..)");
+  replay_cmd->add_option("--scan-topic", replay.scan_topic, "with --bag: sensor_msgs/LaserScan")
+      ->capture_default_str();
+  replay_cmd
+      ->add_option("--sensor-topic", replay.sensor_topic, "with --bag: turtlebot3_msgs/SensorState")
+      ->capture_default_str();
+  replay_cmd->add_option("--odom-topic", replay.odom_topic, "with --bag: nav_msgs/Odometry")
       ->capture_default_str();
   return {replay_cmd,
           [flags] {
-            auto& [replay] = *flags;
+            auto& [replay, replay_set] = *flags;
             odolab::tools::RunReplay(replay, std::cerr);
           },
           [flags](const odolab::tools::CancelToken* cancel) {
-            auto& [replay] = *flags;
+            auto& [replay, replay_set] = *flags;
+            replay.overrides = odolab::tools::ParseOverrides(replay_set);
+            RequireDistinctSets(replay.overrides);
             replay.cancel = cancel;
           }};
 }
@@ -561,7 +648,21 @@ Command AddScore(CLI::App& app) {
   const auto options = std::make_shared<odolab::tools::ScoreOptions>();
   CLI::App* score_cmd =
       app.add_subcommand("score", "score any map_server map against a world's ground truth");
-  score_cmd->add_option("--map", options->map, "map_server YAML (with its PGM or PNG)")->required();
+  score_cmd
+      ->add_option("--map", options->map,
+                   "map_server YAML (with its PGM or PNG), or a ROS 1 bag with the map on "
+                   "--map-topic")
+      ->required();
+  score_cmd
+      ->add_option("--map-topic", options->map_topic,
+                   "with a bag: the nav_msgs/OccupancyGrid topic (its last message)")
+      ->capture_default_str();
+  score_cmd
+      ->add_option("--frame", options->frame,
+                   "world: the map is in the world's frame; odom: in the odom frame of a run "
+                   "from the world's spawn (a ROS node's map on the firmware's /odom)")
+      ->check(CLI::IsMember({"world", "odom"}))
+      ->capture_default_str();
   score_cmd->add_option("--world", options->world, "world name or .yaml path")->required();
   score_cmd->add_flag("--align", options->align,
                       "first find the rigid transform that fits the map to the truth");
@@ -658,7 +759,8 @@ std::unique_ptr<CommandTable> MakeCommands() {
   CLI::App& app = table->app;
   app.require_subcommand(1);
   std::vector<Command>& commands = table->commands;
-  commands = {AddDemo(app), AddScan(app), AddDrive(app), AddBag(app), AddCalibrate(app)};
+  commands = {AddDemo(app), AddScan(app), AddDrive(app),
+              AddBag(app),  AddRos(app),  AddCalibrate(app)};
   for (Command& c : AddSweep(app)) commands.push_back(std::move(c));
   for (Command c : {AddMap(app), AddReplay(app), AddScore(app), AddRender(app), AddBench(app)}) {
     commands.push_back(std::move(c));

@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <limits>
 #include <map>
 #include <opencv2/core.hpp>
+#include <sstream>
 #include <stdexcept>
 
 #include "mapper/base/input_error.h"
@@ -15,10 +17,15 @@
 #include "mapper/grid_plan.h"
 #include "mapper/occupancy_grid.h"
 #include "mapper/scan_inserter.h"
+#include "tools/cli/bag_command.h"
 #include "tools/cli/output_set.h"
 #include "tools/cli/run_config.h"
 #include "tools/lab/cancel.h"
+#include "tools/lab/run_loop.h"
 #include "tools/render/map_figures.h"
+#ifdef ODOLAB_HAVE_ROS
+#include "tools/ros/bag_scans.h"
+#endif
 
 namespace odolab::tools {
 namespace {
@@ -30,16 +37,28 @@ struct EndPoint {
   double x, y;
 };
 
-// Calls visit(end point) for every hit of 'scan' from 'laser', with readings past 'usable' cut.
+// Calls visit(end point) for every hit of 'scan' from 'laser' (each beam from its own pose
+// between 'laser' and 'laser_end' when given, as the inserter de-skews).
 template <typename Visit>
-void ForEachHit(const base::LaserScan& scan, const base::Pose2& laser, const Visit& visit) {
+void ForEachHit(const base::LaserScan& scan, const base::Pose2& laser,
+                const std::optional<base::Pose2>& laser_end, const Visit& visit) {
+  const double last = static_cast<double>(scan.ranges_m.size()) - 1.0;
   for (std::size_t i = 0; i < scan.ranges_m.size(); ++i) {
     const float r = scan.ranges_m[i];
     if (!base::IsReturn(r, scan)) continue;
-    const double angle = laser.yaw_rad + scan.angle_min_rad + i * scan.angle_increment_rad;
-    visit(EndPoint{laser.x_m + r * std::cos(angle), laser.y_m + r * std::sin(angle)});
+    const base::Pose2 from =
+        laser_end && last > 0.0 ? base::Interpolate(laser, *laser_end, i / last) : laser;
+    const double angle = from.yaw_rad + scan.angle_min_rad + i * scan.angle_increment_rad;
+    visit(EndPoint{from.x_m + r * std::cos(angle), from.y_m + r * std::sin(angle)});
   }
 }
+
+// A scan where the mapper puts it: base_scan in the map frame at its first beam (and its last).
+struct Placed {
+  base::LaserScan scan;
+  base::Pose2 pose;
+  std::optional<base::Pose2> pose_end;
+};
 
 // The map-frame extent [xmin, ymin, xmax, ymax] of the occupied cells between the given
 // quantiles of their x and of their y (0 and 1: all of them; all zero if there are none).
@@ -91,6 +110,204 @@ std::string PickFrontLaser(const ReplayOptions& options, std::vector<mapper::Car
   return keep;
 }
 
+// Maps 'scans' (cut to the usable range first) and writes the outputs; 'summary' holds the
+// source's own keys, 'notes' its lines for the log.
+nlohmann::json MapPlaced(std::vector<Placed>& scans, const ReplayOptions& options,
+                         const mapper::ScanInserterOptions& inserter_options,
+                         const std::string& source, nlohmann::json summary,
+                         const std::vector<std::string>& notes, std::ostream& log) {
+  // Cut every scan to the usable range: a reading beyond it becomes a no-return that clears up
+  // to it; a true no-return clears only if asked, and is skipped otherwise.
+  for (Placed& s : scans) {
+    const float usable = static_cast<float>(std::min(s.scan.range_max_m, options.usable_range_m));
+    for (float& r : s.scan.ranges_m) {
+      if (!std::isfinite(r)) {
+        r = options.clear_no_returns ? r : std::numeric_limits<float>::quiet_NaN();
+      } else if (r >= usable) {
+        r = std::numeric_limits<float>::infinity();
+      }
+    }
+    s.scan.range_max_m = usable;
+  }
+
+  // The grid covers every laser pose and end point.
+  double xmin = 1e300, ymin = 1e300, xmax = -1e300, ymax = -1e300;
+  const auto extend = [&](double x, double y) {
+    xmin = std::min(xmin, x);
+    ymin = std::min(ymin, y);
+    xmax = std::max(xmax, x);
+    ymax = std::max(ymax, y);
+  };
+  for (const Placed& s : scans) {
+    extend(s.pose.x_m, s.pose.y_m);
+    if (s.pose_end) extend(s.pose_end->x_m, s.pose_end->y_m);
+    ForEachHit(s.scan, s.pose, s.pose_end, [&](const EndPoint& p) { extend(p.x, p.y); });
+  }
+  const double res = options.resolution_m;
+  // What the map will need, said before anything is allocated.
+  const mapper::GridPlan plan =
+      mapper::PlanGrid(xmin, ymin, xmax, ymax, res, kMarginM, options.max_grid_bytes);
+  if (!plan.fits) {
+    throw base::InputError(source, 0, "",
+                           "the laser poses and end points need " + plan.Describe(res) +
+                               " (use coarser --resolution, or check the log's poses)");
+  }
+  const base::Pose2 origin = plan.origin;
+  const int width = static_cast<int>(plan.width_cells);
+  const int height = static_cast<int>(plan.height_cells);
+  OutputSet files(options.out_dir, {"map.pgm", "map.yaml", "map.png", "summary.json"},
+                  options.cancel);
+  mapper::OccupancyGrid grid(width, height, res, origin, inserter_options.min_log_odds,
+                             inserter_options.max_log_odds);
+  mapper::ScanInserter inserter(inserter_options);
+  for (std::size_t i = 0; i < scans.size(); ++i) {
+    if (IsCancelled(options.cancel)) {
+      throw Cancelled("at scan " + std::to_string(i) + " of " + std::to_string(scans.size()) +
+                      " of " + source);
+    }
+    const Placed& s = scans[i];
+    inserter.Insert(s.scan, s.pose, grid, s.pose_end ? &*s.pose_end : nullptr);
+  }
+  const base::OccupancyValues values = grid.ToValues();
+
+  // Hit consistency: do the end points land on occupied cells of the final map?
+  std::int64_t hits = 0, exact = 0, within_one = 0;
+  for (const Placed& s : scans) {
+    ForEachHit(s.scan, s.pose, s.pose_end, [&](const EndPoint& p) {
+      double gx, gy;
+      grid.ToGrid(p.x, p.y, gx, gy);
+      const int ix = static_cast<int>(std::floor(gx));
+      const int iy = static_cast<int>(std::floor(gy));
+      ++hits;
+      bool on = false, near = false;
+      for (int dy = -1; dy <= 1; ++dy) {
+        for (int dx = -1; dx <= 1; ++dx) {
+          if (!grid.Contains(ix + dx, iy + dy)) continue;
+          const bool occupied = base::IsOccupied(values.at(ix + dx, iy + dy));
+          near = near || occupied;
+          if (dx == 0 && dy == 0) on = occupied;
+        }
+      }
+      exact += on;
+      within_one += near;
+    });
+  }
+
+  const std::filesystem::path out(options.out_dir);
+  files.Write("map.pgm", base::EncodeMapServerPgm(values));
+  files.Write("map.yaml", base::MapServerYaml(values, "map.pgm"));
+  files.WriteImage("map.png", MapImage(values));
+  summary["odolab_version"] = OdolabVersion();
+  summary["preset"] = options.preset;
+  summary["scans"] = scans.size();
+  summary["resolution_m"] = res;
+  summary["size_cells"] = {width, height};
+  summary["bounds_m"] = OccupiedExtent(grid, values, 0.0, 1.0);
+  summary["bounds_m_1_to_99_percent"] = OccupiedExtent(grid, values, 0.01, 0.99);
+  summary["grid_bounds_m"] = {origin.x_m, origin.y_m, origin.x_m + width * res,
+                              origin.y_m + height * res};
+  summary["hits"] = hits;
+  summary["hit_consistency"] = hits > 0 ? static_cast<double>(exact) / hits : 0.0;
+  summary["hit_consistency_tol1"] = hits > 0 ? static_cast<double>(within_one) / hits : 0.0;
+  summary["cell_updates"] = inserter.cell_updates();
+  files.Write("summary.json", summary.dump(2) + "\n");
+  files.Commit();
+  for (const std::string& note : notes) log << note << "\n";
+  log << "replayed " << scans.size() << " scans into " << width << " x " << height << " cells of "
+      << res << " m; hit consistency " << summary["hit_consistency"].get<double>()
+      << " (within one cell " << summary["hit_consistency_tol1"].get<double>() << ")\n"
+      << "wrote " << out.string() << "/{map.pgm,map.yaml,map.png,summary.json}\n";
+  return summary;
+}
+
+// A bag's scans at the chosen poses (tools/ros/bag_scans.h).
+nlohmann::json ReplayBag(const ReplayOptions& options,
+                         const mapper::ScanInserterOptions& inserter_options, std::ostream& log) {
+  const std::string poses = options.poses.empty() ? "sensor_state" : options.poses;
+  if (poses != "sensor_state" && poses != "odom" && poses != "tf") {
+    throw base::InputError("--poses", 0, "",
+                           "a bag's poses are sensor_state, odom or tf (log and odometry are a "
+                           "CARMEN log's), got '" +
+                               poses + "'");
+  }
+  for (const Override& o : options.overrides) {
+    if (o.key == "seed" || o.key.rfind("floor.", 0) == 0) {
+      throw base::InputError("--set", 0, o.key,
+                             "a replay takes the robot's keys only (robot., encoder., lidar.)");
+    }
+  }
+  // The robot (nominal wheels, encoder, LiDAR mount) through the run loader: the empty world
+  // stands in, which the robot's keys never touch.
+  const sim::RobotSpec robot = LoadRunSetup("empty", options.robot, options.overrides, 1).robot;
+#ifndef ODOLAB_HAVE_ROS
+  (void)robot;
+  (void)inserter_options;
+  (void)log;
+  throw WithoutRos("replay --bag");
+#else
+  BagScansOptions read;
+  read.scan_topic = options.scan_topic;
+  read.sensor_topic = options.sensor_topic;
+  read.odom_topic = options.odom_topic;
+  read.poses = poses == "odom" ? BagPoses::kOdom
+               : poses == "tf" ? BagPoses::kTf
+                               : BagPoses::kSensorState;
+  read.odometry = NominalOdometry(robot, mapper::Integration::kMidpoint);
+  read.mount = robot.lidar.mount;
+  BagScans bag = ReadBagScans(options.bag, read);
+  if (bag.scans.empty()) {
+    throw base::InputError(options.bag, 0, options.scan_topic,
+                           "no scan within the poses' time span (" +
+                               std::to_string(bag.scans_outside) + " outside it)");
+  }
+  std::vector<Placed> placed;
+  placed.reserve(bag.scans.size());
+  for (BagScan& s : bag.scans) placed.push_back({std::move(s.scan), s.pose, s.pose_end});
+  nlohmann::json overrides = nlohmann::json::object();
+  for (const Override& o : options.overrides) overrides[o.key] = o.value;
+  nlohmann::json summary = {
+      {"bag", options.bag},
+      {"options",
+       {{"resolution_m", options.resolution_m},
+        {"preset", options.preset},
+        {"usable_range_m", options.usable_range_m},
+        {"clear_no_returns", options.clear_no_returns},
+        {"poses", poses},
+        {"robot", options.robot},
+        {"set", overrides},
+        {"scan_topic", options.scan_topic},
+        {"sensor_topic", options.sensor_topic},
+        {"odom_topic", options.odom_topic}}},
+      {"poses", poses},
+      {"pose_samples", bag.pose_samples},
+      {"pose_samples_out_of_order", bag.out_of_order},
+      {"pose_span_s", {bag.start_s, bag.end_s}},
+      {"scans_outside_pose_span", bag.scans_outside},
+      {"final_pose", {bag.final_pose.x_m, bag.final_pose.y_m, bag.final_pose.yaw_rad}},
+      {"lidar_mount", {bag.mount.x_m, bag.mount.y_m, bag.mount.yaw_rad}},
+      {"lidar_mount_source", bag.mount_source},
+  };
+  if (poses == "sensor_state") {
+    summary["odometry"] = {{"wheel_radius_left_m", read.odometry.wheel_radius_left_m},
+                           {"wheel_radius_right_m", read.odometry.wheel_radius_right_m},
+                           {"wheel_separation_m", read.odometry.wheel_separation_m},
+                           {"ticks_per_rev", read.odometry.ticks_per_rev},
+                           {"integration", "midpoint"}};
+  }
+  std::vector<std::string> notes;
+  char note[200];
+  std::snprintf(note, sizeof note, "at %s (%lld pose samples over %.2f s); base_scan from %s",
+                poses.c_str(), static_cast<long long>(bag.pose_samples), bag.end_s - bag.start_s,
+                bag.mount_source.c_str());
+  notes.push_back(note);
+  if (bag.scans_outside > 0) {
+    notes.push_back("left out " + std::to_string(bag.scans_outside) +
+                    " scans outside the poses' time span");
+  }
+  return MapPlaced(placed, options, inserter_options, options.bag, std::move(summary), notes, log);
+#endif
+}
+
 }  // namespace
 
 nlohmann::json RunReplay(const ReplayOptions& options, std::ostream& log) {
@@ -101,8 +318,20 @@ nlohmann::json RunReplay(const ReplayOptions& options, std::ostream& log) {
   } catch (const std::invalid_argument& e) {
     throw base::InputError("--preset", 0, "", e.what());
   }
-  if (options.poses != "log" && options.poses != "odometry") {
-    throw base::InputError("--poses", 0, "", "must be log or odometry");
+  if (options.log.empty() == options.bag.empty()) {
+    throw base::InputError(options.log.empty() ? "--log" : "--bag", 0, "",
+                           "give one of --log FILE (a CARMEN log) or --bag FILE.bag (ROS 1)");
+  }
+  if (!options.bag.empty()) return ReplayBag(options, inserter_options, log);
+  const std::string poses = options.poses.empty() ? "log" : options.poses;
+  if (poses != "log" && poses != "odometry") {
+    throw base::InputError("--poses", 0, "",
+                           "a log's poses are log or odometry (sensor_state, odom and tf are a "
+                           "bag's), got '" +
+                               poses + "'");
+  }
+  if (!options.overrides.empty()) {
+    throw base::InputError("--set", 0, "", "applies to a bag's wheel odometry (--bag) only");
   }
   mapper::CarmenOptions carmen_options;
   if (options.max_range_m) {
@@ -128,7 +357,7 @@ nlohmann::json RunReplay(const ReplayOptions& options, std::ostream& log) {
                            {"source", carmen.rear_max_range.source}};
   }
   nlohmann::json odometry_json;
-  if (options.poses == "odometry") {
+  if (poses == "odometry") {
     const std::optional<mapper::CarmenOdometryTrack> track =
         mapper::CarmenRawOdometry(carmen, carmen.scans);
     if (!track) {
@@ -161,87 +390,12 @@ nlohmann::json RunReplay(const ReplayOptions& options, std::ostream& log) {
       carmen.scans[i].laser_pose = track->laser_poses[i];
     }
   }
-  // Cut every scan to the usable range: a reading beyond it becomes a no-return that clears up
-  // to it; a true no-return clears only if asked, and is skipped otherwise.
+  std::vector<Placed> placed;
+  placed.reserve(carmen.scans.size());
   for (mapper::CarmenScan& s : carmen.scans) {
-    const float usable = static_cast<float>(std::min(s.scan.range_max_m, options.usable_range_m));
-    for (float& r : s.scan.ranges_m) {
-      if (!std::isfinite(r)) {
-        r = options.clear_no_returns ? r : std::numeric_limits<float>::quiet_NaN();
-      } else if (r >= usable) {
-        r = std::numeric_limits<float>::infinity();
-      }
-    }
-    s.scan.range_max_m = usable;
+    placed.push_back({std::move(s.scan), s.laser_pose, std::nullopt});
   }
-
-  // The grid covers every laser pose and end point.
-  double xmin = 1e300, ymin = 1e300, xmax = -1e300, ymax = -1e300;
-  const auto extend = [&](double x, double y) {
-    xmin = std::min(xmin, x);
-    ymin = std::min(ymin, y);
-    xmax = std::max(xmax, x);
-    ymax = std::max(ymax, y);
-  };
-  for (const mapper::CarmenScan& s : carmen.scans) {
-    extend(s.laser_pose.x_m, s.laser_pose.y_m);
-    ForEachHit(s.scan, s.laser_pose, [&](const EndPoint& p) { extend(p.x, p.y); });
-  }
-  const double res = options.resolution_m;
-  // What the map will need, said before anything is allocated.
-  const mapper::GridPlan plan =
-      mapper::PlanGrid(xmin, ymin, xmax, ymax, res, kMarginM, options.max_grid_bytes);
-  if (!plan.fits) {
-    throw base::InputError(options.log, 0, "",
-                           "the laser poses and end points need " + plan.Describe(res) +
-                               " (use coarser --resolution, or check the log's poses)");
-  }
-  const base::Pose2 origin = plan.origin;
-  const int width = static_cast<int>(plan.width_cells);
-  const int height = static_cast<int>(plan.height_cells);
-  OutputSet files(options.out_dir, {"map.pgm", "map.yaml", "map.png", "summary.json"},
-                  options.cancel);
-  mapper::OccupancyGrid grid(width, height, res, origin, inserter_options.min_log_odds,
-                             inserter_options.max_log_odds);
-  mapper::ScanInserter inserter(inserter_options);
-  for (std::size_t i = 0; i < carmen.scans.size(); ++i) {
-    if (IsCancelled(options.cancel)) {
-      throw Cancelled("at scan " + std::to_string(i) + " of " +
-                      std::to_string(carmen.scans.size()) + " of " + options.log);
-    }
-    inserter.Insert(carmen.scans[i].scan, carmen.scans[i].laser_pose, grid);
-  }
-  const base::OccupancyValues values = grid.ToValues();
-
-  // Hit consistency: do the end points land on occupied cells of the final map?
-  std::int64_t hits = 0, exact = 0, within_one = 0;
-  for (const mapper::CarmenScan& s : carmen.scans) {
-    ForEachHit(s.scan, s.laser_pose, [&](const EndPoint& p) {
-      double gx, gy;
-      grid.ToGrid(p.x, p.y, gx, gy);
-      const int ix = static_cast<int>(std::floor(gx));
-      const int iy = static_cast<int>(std::floor(gy));
-      ++hits;
-      bool on = false, near = false;
-      for (int dy = -1; dy <= 1; ++dy) {
-        for (int dx = -1; dx <= 1; ++dx) {
-          if (!grid.Contains(ix + dx, iy + dy)) continue;
-          const bool occupied = base::IsOccupied(values.at(ix + dx, iy + dy));
-          near = near || occupied;
-          if (dx == 0 && dy == 0) on = occupied;
-        }
-      }
-      exact += on;
-      within_one += near;
-    });
-  }
-
-  const std::filesystem::path out(options.out_dir);
-  files.Write("map.pgm", base::EncodeMapServerPgm(values));
-  files.Write("map.yaml", base::MapServerYaml(values, "map.pgm"));
-  files.WriteImage("map.png", MapImage(values));
   nlohmann::json summary = {
-      {"odolab_version", OdolabVersion()},
       {"log", options.log},
       {"options",
        {{"resolution_m", options.resolution_m},
@@ -250,46 +404,35 @@ nlohmann::json RunReplay(const ReplayOptions& options, std::ostream& log) {
         {"clear_no_returns", options.clear_no_returns},
         {"max_range_m", options.max_range_m ? nlohmann::json(*options.max_range_m) : nullptr},
         {"laser", options.laser},
-        {"poses", options.poses}}},
-      {"preset", options.preset},
-      {"scans", carmen.scans.size()},
+        {"poses", poses}}},
       {"laser_streams", stream_counts},
       {"laser_stream", front},
       {"max_range", max_range},
-      {"poses", options.poses},
+      {"poses", poses},
       {"odometry_lines", carmen.odometry.size()},
-      {"resolution_m", res},
-      {"size_cells", {width, height}},
-      {"bounds_m", OccupiedExtent(grid, values, 0.0, 1.0)},
-      {"bounds_m_1_to_99_percent", OccupiedExtent(grid, values, 0.01, 0.99)},
-      {"grid_bounds_m",
-       {origin.x_m, origin.y_m, origin.x_m + width * res, origin.y_m + height * res}},
-      {"hits", hits},
-      {"hit_consistency", hits > 0 ? static_cast<double>(exact) / hits : 0.0},
-      {"hit_consistency_tol1", hits > 0 ? static_cast<double>(within_one) / hits : 0.0},
-      {"cell_updates", inserter.cell_updates()},
   };
-  if (options.poses == "odometry") summary["odometry_drift"] = odometry_json;
-  files.Write("summary.json", summary.dump(2) + "\n");
-  files.Commit();
+  if (poses == "odometry") summary["odometry_drift"] = odometry_json;
+  std::vector<std::string> notes;
   if (stream_counts.count("FLASER") && stream_counts.count("ROBOTLASER1")) {
-    log << "the log records the front laser twice (" << stream_counts["FLASER"] << " FLASER, "
-        << stream_counts["ROBOTLASER1"] << " ROBOTLASER1 lines): used " << front << "\n";
+    notes.push_back("the log records the front laser twice (" +
+                    std::to_string(stream_counts["FLASER"]) + " FLASER, " +
+                    std::to_string(stream_counts["ROBOTLASER1"]) + " ROBOTLASER1 lines): used " +
+                    front);
   }
   if (front == "FLASER") {
-    log << "FLASER no-returns at " << carmen.front_max_range.m << " m ("
-        << carmen.front_max_range.source << ")\n";
+    std::ostringstream note;
+    note << "FLASER no-returns at " << carmen.front_max_range.m << " m ("
+         << carmen.front_max_range.source << ")";
+    notes.push_back(note.str());
   }
-  if (options.poses == "odometry") {
-    log << "at the raw odometry (" << odometry_json["source"].get<std::string>()
-        << "): drift from the log's poses " << odometry_json["rmse_m"].get<double>() << " m RMS, "
-        << odometry_json["final_m"].get<double>() << " m at the end\n";
+  if (poses == "odometry") {
+    std::ostringstream note;
+    note << "at the raw odometry (" << odometry_json["source"].get<std::string>()
+         << "): drift from the log's poses " << odometry_json["rmse_m"].get<double>() << " m RMS, "
+         << odometry_json["final_m"].get<double>() << " m at the end";
+    notes.push_back(note.str());
   }
-  log << "replayed " << carmen.scans.size() << " scans into " << width << " x " << height
-      << " cells of " << res << " m; hit consistency " << summary["hit_consistency"].get<double>()
-      << " (within one cell " << summary["hit_consistency_tol1"].get<double>() << ")\n"
-      << "wrote " << out.string() << "/{map.pgm,map.yaml,map.png,summary.json}\n";
-  return summary;
+  return MapPlaced(placed, options, inserter_options, options.log, std::move(summary), notes, log);
 }
 
 }  // namespace odolab::tools

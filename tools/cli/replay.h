@@ -1,5 +1,6 @@
 // `odolab replay`: an occupancy map from a real laser log (CARMEN, plain or gzipped), scans
-// placed at the log's laser poses or at its raw odometry.
+// placed at the log's laser poses or at its raw odometry; or from a ROS 1 bag (a TurtleBot3's
+// /scan at the odometry of its /sensor_state, /odom or tf: tools/ros/bag_scans.h).
 #ifndef ODOLAB_TOOLS_CLI_REPLAY_H_
 #define ODOLAB_TOOLS_CLI_REPLAY_H_
 
@@ -10,11 +11,13 @@
 
 #include "mapper/grid_plan.h"
 #include "tools/lab/cancel.h"
+#include "tools/lab/run_setup.h"
 
 namespace odolab::tools {
 
 struct ReplayOptions {
-  std::string log;
+  std::string log;  // a CARMEN log, or:
+  std::string bag;  // a ROS 1 bag
   std::string out_dir;
   double resolution_m = 0.05;
   std::string preset = "default";  // default | lab
@@ -32,9 +35,18 @@ struct ReplayOptions {
   // lines for the same scans): "auto" (ROBOTLASER1, which carries its own beam geometry and
   // maximum range), "FLASER" or "ROBOTLASER1". RLASER lines (the rear laser) are always used.
   std::string laser = "auto";
-  // "log": the laser poses the log gives (corrected, in the published data sets); "odometry":
-  // the log's raw wheel odometry (mapper/carmen_odometry.h), so its drift shows in the map.
-  std::string poses = "log";
+  // A log's: "log": the laser poses the log gives (corrected, in the published data sets);
+  // "odometry": the log's raw wheel odometry (mapper/carmen_odometry.h), so its drift shows in
+  // the map. A bag's: "sensor_state" (wheel odometry from the counters, with the robot preset's
+  // nominal wheels and --set), "odom" or "tf". Empty: "log" or "sensor_state".
+  std::string poses;
+  // A bag's: the robot preset (its nominal wheels, encoder and LiDAR mount) with overrides, and
+  // the topics.
+  std::string robot = "waffle_pi";
+  std::vector<Override> overrides;
+  std::string scan_topic = "/scan";
+  std::string sensor_topic = "/sensor_state";
+  std::string odom_topic = "/odom";
   const CancelToken* cancel = nullptr;  // stops the replay before the next scan
   // The most the map may need (mapper/grid_plan.h): a larger one is refused as bad input before
   // anything is allocated.

@@ -1,6 +1,8 @@
 #include "tools/cli/score_command.h"
 
 #include <cstdio>
+#include <filesystem>
+#include <stdexcept>
 
 #include "mapper/base/input_error.h"
 #include "mapper/base/map_io.h"
@@ -9,9 +11,13 @@
 #include "sim/ground_truth_raster.h"
 #include "sim/world_geometry.h"
 #include "sim/world_spec.h"
+#include "tools/cli/bag_command.h"
 #include "tools/cli/metrics_json.h"
 #include "tools/cli/run_config.h"
 #include "tools/lab/resolve.h"
+#ifdef ODOLAB_HAVE_ROS
+#include "tools/ros/bag_map.h"
+#endif
 
 namespace odolab::tools {
 namespace {
@@ -23,8 +29,10 @@ struct Scored {
   mapper::Alignment alignment;
 };
 
+// 'in_odom': the map is in the odom frame of a run that started at the world's spawn (a ROS
+// node's map built on the firmware's /odom): placed by the spawn pose unless 'align' searches.
 Scored Score(const base::OccupancyValues& map, const std::string& name,
-             const std::string& world_name, bool align, std::ostream& log) {
+             const std::string& world_name, bool align, std::ostream& log, bool in_odom = false) {
   const sim::WorldSpec world = sim::LoadWorldSpec(ResolveWorld(world_name));
   const sim::WorldGeometry geometry = sim::BuildWorldGeometry(world);
   if (const double cells = sim::RasterCellCount(geometry, map.resolution_m);
@@ -42,7 +50,8 @@ Scored Score(const base::OccupancyValues& map, const std::string& name,
     log << "aligning " << name << " to " << world.name << "\n";
     alignment = mapper::AlignMap(map, truth);
   } else {
-    alignment.mean_distance_m = mapper::AlignmentCost(map, {}, truth);
+    if (in_odom) alignment.transform = world.spawn;
+    alignment.mean_distance_m = mapper::AlignmentCost(map, alignment.transform, truth);
   }
   const base::OccupancyValues estimate = mapper::ResampleMap(map, alignment.transform, truth);
   // The map must say something about the world: known cells over its free or occupied ones.
@@ -78,6 +87,18 @@ Scored Score(const base::OccupancyValues& map, const std::string& name,
   return {std::move(result), metrics, world.name, alignment};
 }
 
+// The map_server map, or the last grid of a bag's topic.
+base::OccupancyValues LoadMap(const ScoreOptions& options) {
+  if (std::filesystem::path(options.map).extension() != ".bag") {
+    return base::ReadMapServer(options.map);
+  }
+#ifdef ODOLAB_HAVE_ROS
+  return ReadBagMap(options.map, options.map_topic);
+#else
+  throw WithoutRos("score --map " + options.map);
+#endif
+}
+
 }  // namespace
 
 nlohmann::json ScoreMap(const base::OccupancyValues& map, const std::string& name,
@@ -86,8 +107,9 @@ nlohmann::json ScoreMap(const base::OccupancyValues& map, const std::string& nam
 }
 
 nlohmann::json RunScore(const ScoreOptions& options, std::ostream& out, std::ostream& log) {
-  const base::OccupancyValues map = base::ReadMapServer(options.map);
-  const Scored scored = Score(map, options.map, options.world, options.align, log);
+  const base::OccupancyValues map = LoadMap(options);
+  const Scored scored =
+      Score(map, options.map, options.world, options.align, log, options.frame == "odom");
   const nlohmann::json& result = scored.result;
   const mapper::MapMetrics& metrics = scored.metrics;
   const base::Pose2& t = scored.alignment.transform;

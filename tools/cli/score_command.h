@@ -12,10 +12,14 @@
 namespace odolab::tools {
 
 struct ScoreOptions {
-  std::string map;     // a map_server YAML
-  std::string world;   // a shipped name or a path
-  bool align = false;  // first find the rigid transform that fits the map to the truth
-  bool json = false;   // the result on stdout as JSON
+  std::string map;  // a map_server YAML, or a ROS 1 bag (FILE.bag) holding the map on:
+  std::string map_topic = "/map";  // nav_msgs/OccupancyGrid, its last message
+  std::string world;               // a shipped name or a path
+  bool align = false;              // first find the rigid transform that fits the map to the truth
+  // "world", or "odom": the map is in the odom frame of a run that started at the world's
+  // spawn (placed by the spawn pose)
+  std::string frame = "world";
+  bool json = false;  // the result on stdout as JSON
 };
 
 // Scores the map over the whole world (every free and surface cell of the truth: a map that saw

@@ -22,11 +22,12 @@ odolab_ros_path(ODOLAB_RCUTILS_INCLUDE rcutils/allocator.h rcutils)
 odolab_ros_path(ODOLAB_AMENT_INDEX_INCLUDE ament_index_cpp/get_package_prefix.hpp ament_index_cpp)
 foreach(header sensor_msgs/LaserScan.h sensor_msgs/JointState.h nav_msgs/Odometry.h
                nav_msgs/OccupancyGrid.h geometry_msgs/Twist.h tf2_msgs/TFMessage.h
-               rosgraph_msgs/Clock.h std_msgs/Header.h)
+               rosgraph_msgs/Clock.h std_msgs/Header.h std_msgs/Empty.h ros/ros.h)
   string(MAKE_C_IDENTIFIER "ODOLAB_ROS_${header}" var)
   odolab_ros_path(${var} ${header})
 endforeach()
-foreach(lib rosbag_storage roscpp_serialization rostime cpp_common console_bridge)
+foreach(lib rosbag_storage roscpp roscpp_serialization rostime cpp_common console_bridge
+            xmlrpcpp rosconsole)
   find_library(ODOLAB_ROS_LIB_${lib} ${lib})
   if(ODOLAB_ROS_LIB_${lib})
     list(APPEND ODOLAB_ROS_LIBRARIES ${ODOLAB_ROS_LIB_${lib}})
@@ -45,9 +46,10 @@ endforeach()
 set(ODOLAB_ROS_PYTHON /usr/bin/python3)
 list(REMOVE_DUPLICATES ODOLAB_ROS_INCLUDE_DIRS)
 if(ODOLAB_ROS_MISSING)
-  message(STATUS "ROS 1 parts off (odolab bag needs librosbag-dev and the message packages; "
+  message(STATUS "ROS 1 parts off (odolab bag and odolab ros need librosbag-dev, libroscpp-dev and "
+                 "the message packages; "
                  "bash tools/setup.sh installs them): missing ${ODOLAB_ROS_MISSING}")
 else()
   set(ODOLAB_HAVE_ROS ON)
-  message(STATUS "ROS 1 parts on: odolab bag")
+  message(STATUS "ROS 1 parts on: odolab bag, odolab ros, calibrate --from-bag, replay --bag")
 endif()

@@ -15,13 +15,13 @@ add_custom_command(
 add_custom_target(odolab_ros_messages
   DEPENDS ${ODOLAB_ROS_GENERATED}/turtlebot3_msgs/SensorState.h)
 
-# The one file with ROS headers, in C++17 (bag_file.h says why).
-add_library(odolab_rosbag bag_file.cc)
-set_target_properties(odolab_rosbag PROPERTIES CXX_STANDARD 17)
-add_dependencies(odolab_rosbag odolab_ros_messages)
-target_include_directories(odolab_rosbag SYSTEM PRIVATE ${ODOLAB_ROS_GENERATED}
+# The two files with ROS headers, in C++17 (messages.h says why): librosbag and roscpp.
+add_library(odolab_ros_cxx17 bag_file.cc live_node.cc)
+set_target_properties(odolab_ros_cxx17 PROPERTIES CXX_STANDARD 17)
+add_dependencies(odolab_ros_cxx17 odolab_ros_messages)
+target_include_directories(odolab_ros_cxx17 SYSTEM PRIVATE ${ODOLAB_ROS_GENERATED}
                                                         ${ODOLAB_ROS_INCLUDE_DIRS})
-target_link_libraries(odolab_rosbag PRIVATE ${ODOLAB_ROS_LIBRARIES})
+target_link_libraries(odolab_ros_cxx17 PRIVATE ${ODOLAB_ROS_LIBRARIES})
 
-add_library(odolab_ros bag_writer.cc)
-target_link_libraries(odolab_ros PUBLIC odolab_lab PRIVATE odolab_rosbag)
+add_library(odolab_ros bag_map.cc bag_scans.cc bag_writer.cc firmware_topics.cc live_robot.cc)
+target_link_libraries(odolab_ros PUBLIC odolab_lab PUBLIC odolab_ros_cxx17)

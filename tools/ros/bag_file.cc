@@ -1,34 +1,20 @@
 // C++17 (see bag_file.h): the only file that includes ROS headers.
 #include "tools/ros/bag_file.h"
 
-#include <geometry_msgs/Twist.h>
-#include <nav_msgs/OccupancyGrid.h>
-#include <nav_msgs/Odometry.h>
 #include <rosbag/bag.h>
 #include <rosbag/exceptions.h>
 #include <rosbag/view.h>
-#include <rosgraph_msgs/Clock.h>
-#include <sensor_msgs/JointState.h>
-#include <sensor_msgs/LaserScan.h>
-#include <tf2_msgs/TFMessage.h>
-#include <turtlebot3_msgs/SensorState.h>
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
+#include "tools/ros/ros_messages.h"
+
 namespace odolab::ros1 {
 namespace {
 
-ros::Time Stamp(double t_s) { return ros::Time(std::max(t_s, 0.0)); }
-ros::Time BagTime(double t_s) { return std::max(Stamp(t_s), ros::TIME_MIN); }
-
-geometry_msgs::Quaternion YawQuaternion(double yaw) {
-  geometry_msgs::Quaternion q;
-  q.z = std::sin(0.5 * yaw);
-  q.w = std::cos(0.5 * yaw);
-  return q;
-}
+ros::Time BagTime(double t_s) { return msg::Stamp(t_s); }
 
 // A latched connection's header, as a recorder stores one: given a header, rosbag writes it as
 // it is, so it must carry the type, md5sum and definition rosbag would have filled in.
@@ -76,101 +62,40 @@ BagFile::~BagFile() = default;
 
 void BagFile::SensorState(const std::string& topic, double stamp_s, std::uint32_t seq,
                           std::int32_t left_ticks, std::int32_t right_ticks) {
-  turtlebot3_msgs::SensorState state;
-  state.header.seq = seq;
-  state.header.stamp = Stamp(stamp_s);
-  state.torque = true;
-  state.left_encoder = left_ticks;
-  state.right_encoder = right_ticks;
-  state.battery = 12.2f;
-  impl_->Write(topic, stamp_s, state);
+  impl_->Write(topic, stamp_s, msg::SensorState(stamp_s, seq, left_ticks, right_ticks));
 }
 
 void BagFile::JointState(const std::string& topic, double stamp_s, double left_rad,
                          double right_rad, double left_radps, double right_radps) {
-  sensor_msgs::JointState joints;
-  joints.header.stamp = Stamp(stamp_s);
-  joints.name = {"wheel_left_joint", "wheel_right_joint"};
-  joints.position = {left_rad, right_rad};
-  joints.velocity = {left_radps, right_radps};
-  impl_->Write(topic, stamp_s, joints);
+  impl_->Write(topic, stamp_s,
+               msg::JointState(stamp_s, left_rad, right_rad, left_radps, right_radps));
 }
 
 void BagFile::Odometry(const std::string& topic, double stamp_s, const std::string& frame,
                        const std::string& child, const Pose3& pose, const Twist2& twist) {
-  nav_msgs::Odometry odom;
-  odom.header.stamp = Stamp(stamp_s);
-  odom.header.frame_id = frame;
-  odom.child_frame_id = child;
-  odom.pose.pose.position.x = pose.x;
-  odom.pose.pose.position.y = pose.y;
-  odom.pose.pose.position.z = pose.z;
-  odom.pose.pose.orientation = YawQuaternion(pose.yaw);
-  odom.twist.twist.linear.x = twist.vx;
-  odom.twist.twist.linear.y = twist.vy;
-  odom.twist.twist.angular.z = twist.wz;
-  impl_->Write(topic, stamp_s, odom);
+  impl_->Write(topic, stamp_s, msg::Odometry(stamp_s, frame, child, pose, twist));
 }
 
 void BagFile::Tf(const std::string& topic, double stamp_s, const std::vector<Transform>& transforms,
                  bool latched) {
-  tf2_msgs::TFMessage message;
-  for (const Transform& t : transforms) {
-    geometry_msgs::TransformStamped tf;
-    tf.header.stamp = Stamp(t.stamp_s);
-    tf.header.frame_id = t.parent;
-    tf.child_frame_id = t.child;
-    tf.transform.translation.x = t.pose.x;
-    tf.transform.translation.y = t.pose.y;
-    tf.transform.translation.z = t.pose.z;
-    tf.transform.rotation = YawQuaternion(t.pose.yaw);
-    message.transforms.push_back(tf);
-  }
-  impl_->Write(topic, stamp_s, message, latched);
+  impl_->Write(topic, stamp_s, msg::Tf(transforms), latched);
 }
 
 void BagFile::LaserScan(const std::string& topic, const Scan& s) {
-  sensor_msgs::LaserScan scan;
-  scan.header.stamp = Stamp(s.stamp_s);
-  scan.header.frame_id = s.frame_id;
-  scan.angle_min = static_cast<float>(s.angle_min);
-  scan.angle_max = static_cast<float>(s.angle_max);
-  scan.angle_increment = static_cast<float>(s.angle_increment);
-  scan.time_increment = static_cast<float>(s.time_increment);
-  scan.scan_time = static_cast<float>(s.scan_time);
-  scan.range_min = static_cast<float>(s.range_min);
-  scan.range_max = static_cast<float>(s.range_max);
-  if (s.ranges != nullptr) scan.ranges = *s.ranges;
-  impl_->Write(topic, s.stamp_s, scan);
+  impl_->Write(topic, s.stamp_s, msg::LaserScan(s));
 }
 
 void BagFile::Twist(const std::string& topic, double stamp_s, double linear_mps,
                     double angular_radps) {
-  geometry_msgs::Twist twist;
-  twist.linear.x = linear_mps;
-  twist.angular.z = angular_radps;
-  impl_->Write(topic, stamp_s, twist);
+  impl_->Write(topic, stamp_s, msg::Twist(linear_mps, angular_radps));
 }
 
 void BagFile::Clock(const std::string& topic, double stamp_s) {
-  rosgraph_msgs::Clock clock;
-  clock.clock = Stamp(stamp_s);
-  impl_->Write(topic, stamp_s, clock);
+  impl_->Write(topic, stamp_s, msg::Clock(stamp_s));
 }
 
 void BagFile::OccupancyGrid(const std::string& topic, const Grid& g) {
-  nav_msgs::OccupancyGrid grid;
-  grid.header.stamp = Stamp(g.stamp_s);
-  grid.header.frame_id = g.frame_id;
-  grid.info.map_load_time = Stamp(g.stamp_s);
-  grid.info.resolution = static_cast<float>(g.resolution);
-  grid.info.width = static_cast<std::uint32_t>(g.width);
-  grid.info.height = static_cast<std::uint32_t>(g.height);
-  grid.info.origin.position.x = g.origin.x;
-  grid.info.origin.position.y = g.origin.y;
-  grid.info.origin.orientation = YawQuaternion(g.origin.yaw);
-  if (g.data != nullptr) grid.data = *g.data;
-  impl_->Write(topic, g.stamp_s, grid, true);
+  impl_->Write(topic, g.stamp_s, msg::OccupancyGrid(g), true);
 }
 
 void BagFile::Close() {
@@ -194,15 +119,44 @@ void RequireTopic(rosbag::Bag& bag, const std::string& path, const std::string& 
     for (const rosbag::ConnectionInfo* c : all.getConnections()) {
       topics += (topics.empty() ? "" : ", ") + c->topic + " (" + c->datatype + ")";
     }
-    throw BagInputError(path + ": " + topic + ": no such topic (the bag has " +
-                        (topics.empty() ? std::string("none") : topics) + ")");
+    throw BagInputError(path, topic + ": no such topic (the bag has " +
+                                  (topics.empty() ? std::string("none") : topics) + ")");
   }
   for (const rosbag::ConnectionInfo* c : connections) {
     if (c->md5sum != ros::message_traits::md5sum<M>()) {
-      throw BagInputError(path + ": " + topic + ": is " + c->datatype + " [" + c->md5sum +
-                          "], not " + ros::message_traits::datatype<M>() + " [" +
-                          ros::message_traits::md5sum<M>() + "]");
+      throw BagInputError(path, topic + ": is " + c->datatype + " [" + c->md5sum + "], not " +
+                                    ros::message_traits::datatype<M>() + " [" +
+                                    ros::message_traits::md5sum<M>() + "]");
     }
+  }
+}
+
+void OpenForReading(rosbag::Bag& bag, const std::string& path) {
+  try {
+    bag.open(path, rosbag::bagmode::Read);
+  } catch (const rosbag::BagException& e) {
+    throw BagInputError(path, std::string("not a ROS 1 bag (") + e.what() + ")");
+  }
+}
+
+bool HasTopic(rosbag::Bag& bag, const std::string& topic) {
+  rosbag::View view(bag, rosbag::TopicQuery(topic));
+  return !view.getConnections().empty();
+}
+
+double Yaw(const geometry_msgs::Quaternion& q) {
+  return std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
+}
+
+Pose3 FromRos(const geometry_msgs::Pose& p) {
+  return {p.position.x, p.position.y, p.position.z, Yaw(p.orientation)};
+}
+
+void AppendTransforms(const tf2_msgs::TFMessage& message, std::vector<Transform>& out) {
+  for (const geometry_msgs::TransformStamped& t : message.transforms) {
+    const geometry_msgs::Vector3& v = t.transform.translation;
+    out.push_back({t.header.stamp.toSec(), t.header.frame_id, t.child_frame_id,
+                   Pose3{v.x, v.y, v.z, Yaw(t.transform.rotation)}});
   }
 }
 
@@ -212,11 +166,7 @@ CalibrationTopics ReadCalibrationTopics(const std::string& path, const std::stri
                                         const std::string& cmd_topic) {
   CalibrationTopics topics;
   rosbag::Bag bag;
-  try {
-    bag.open(path, rosbag::bagmode::Read);
-  } catch (const rosbag::BagException& e) {
-    throw BagInputError(path + ": not a ROS 1 bag (" + e.what() + ")");
-  }
+  OpenForReading(bag, path);
   try {
     RequireTopic<turtlebot3_msgs::SensorState>(bag, path, sensor_topic);
     RequireTopic<geometry_msgs::Twist>(bag, path, cmd_topic);
@@ -234,9 +184,85 @@ CalibrationTopics ReadCalibrationTopics(const std::string& path, const std::stri
       }
     }
   } catch (const rosbag::BagException& e) {
-    throw BagInputError(path + ": " + e.what());
+    throw BagInputError(path, e.what());
   } catch (const ros::Exception& e) {  // a message that does not deserialise
-    throw BagInputError(path + ": " + e.what());
+    throw BagInputError(path, e.what());
+  }
+  return topics;
+}
+
+GridReading ReadLastGrid(const std::string& path, const std::string& topic) {
+  rosbag::Bag bag;
+  OpenForReading(bag, path);
+  GridReading grid;
+  try {
+    RequireTopic<nav_msgs::OccupancyGrid>(bag, path, topic);
+    rosbag::View view(bag, rosbag::TopicQuery(topic));
+    boost::shared_ptr<nav_msgs::OccupancyGrid> last;
+    for (const rosbag::MessageInstance& m : view) last = m.instantiate<nav_msgs::OccupancyGrid>();
+    if (!last) throw BagInputError(path, topic + ": no message");
+    grid.stamp_s = last->header.stamp.toSec();
+    grid.frame_id = last->header.frame_id;
+    grid.resolution = last->info.resolution;
+    grid.width = static_cast<int>(last->info.width);
+    grid.height = static_cast<int>(last->info.height);
+    grid.origin = FromRos(last->info.origin);
+    grid.data = last->data;
+  } catch (const rosbag::BagException& e) {
+    throw BagInputError(path, e.what());
+  } catch (const ros::Exception& e) {
+    throw BagInputError(path, e.what());
+  }
+  return grid;
+}
+
+MappingTopics ReadMappingTopics(const std::string& path, const std::string& scan_topic,
+                                const std::string& sensor_topic, const std::string& odom_topic) {
+  rosbag::Bag bag;
+  OpenForReading(bag, path);
+  MappingTopics topics;
+  try {
+    RequireTopic<sensor_msgs::LaserScan>(bag, path, scan_topic);
+    std::vector<std::string> wanted{scan_topic};
+    if (!sensor_topic.empty()) {
+      RequireTopic<turtlebot3_msgs::SensorState>(bag, path, sensor_topic);
+      wanted.push_back(sensor_topic);
+    }
+    if (!odom_topic.empty()) {
+      RequireTopic<nav_msgs::Odometry>(bag, path, odom_topic);
+      wanted.push_back(odom_topic);
+    }
+    for (const char* tf_topic : {"/tf", "/tf_static"}) {
+      if (HasTopic(bag, tf_topic)) {
+        RequireTopic<tf2_msgs::TFMessage>(bag, path, tf_topic);
+        wanted.push_back(tf_topic);
+      }
+    }
+    rosbag::View view(bag, rosbag::TopicQuery(wanted));
+    for (const rosbag::MessageInstance& m : view) {
+      const std::string& topic = m.getTopic();
+      if (topic == scan_topic) {
+        const auto s = m.instantiate<sensor_msgs::LaserScan>();
+        topics.scans.push_back({s->header.stamp.toSec(), s->header.frame_id, s->angle_min,
+                                s->angle_increment, s->time_increment, s->scan_time, s->range_min,
+                                s->range_max, s->ranges});
+      } else if (topic == sensor_topic) {
+        const auto state = m.instantiate<turtlebot3_msgs::SensorState>();
+        topics.sensor_state.push_back({m.getTime().toSec(), state->header.stamp.toSec(),
+                                       state->left_encoder, state->right_encoder});
+      } else if (topic == odom_topic) {
+        const auto odom = m.instantiate<nav_msgs::Odometry>();
+        topics.odom.push_back({odom->header.stamp.toSec(), FromRos(odom->pose.pose)});
+      } else if (topic == "/tf") {
+        AppendTransforms(*m.instantiate<tf2_msgs::TFMessage>(), topics.tf);
+      } else {
+        AppendTransforms(*m.instantiate<tf2_msgs::TFMessage>(), topics.tf_static);
+      }
+    }
+  } catch (const rosbag::BagException& e) {
+    throw BagInputError(path, e.what());
+  } catch (const ros::Exception& e) {
+    throw BagInputError(path, e.what());
   }
   return topics;
 }

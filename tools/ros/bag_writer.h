@@ -13,7 +13,8 @@
 //   /ground_truth/odom nav_msgs/Odometry           the truth: world -> base_footprint
 //   /map_truth        nav_msgs/OccupancyGrid       the world's ground truth (latched)
 //
-// The messages are written through ros1::BagFile (tools/ros/bag_file.h), the one C++17 file.
+// The firmware's topics come from FirmwareTopics (as the live node's), the messages are written
+// through ros1::BagFile (tools/ros/bag_file.h).
 // The truth is on its own topics, never mixed with what the robot measures.
 #ifndef ODOLAB_TOOLS_ROS_BAG_WRITER_H_
 #define ODOLAB_TOOLS_ROS_BAG_WRITER_H_
@@ -23,13 +24,9 @@
 
 #include "mapper/base/occupancy_values.h"
 #include "tools/lab/drive_record.h"
+#include "tools/ros/firmware_topics.h"
 
 namespace odolab::tools {
-
-// Height of base_link above base_footprint, and of base_scan above base_link (the Waffle Pi's
-// URDF), for the 3D transforms of a 2D robot.
-inline constexpr double kBaseLinkHeightM = 0.010;
-inline constexpr double kBaseScanHeightM = 0.122;
 
 struct BagOptions {
   // Real robots' timing (README "ROS 1"): each firmware message (/sensor_state with its
@@ -39,6 +36,7 @@ struct BagOptions {
   double drop_rate = 0.0;
   std::uint64_t seed = 1;
   double clock_rate_hz = 100.0;
+  OdomSource odom = OdomSource::kFirmware;
 };
 
 // What WriteBag wrote: message counts.
