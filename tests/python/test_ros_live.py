@@ -47,7 +47,7 @@ def yaw(pose):
 
 def test_live_node_moves_as_the_kinematics_predict_and_resets(roscore, sensor_state_py,
                                                               odolab_binary):
-    robot = start_robot(odolab_binary, roscore, "--rate", "2")
+    robot = start_robot(odolab_binary, roscore)  # real time, as a student runs it
     try:
         probe = subprocess.run([sys.executable, str(NODES / "live_probe.py"),
                                 str(sensor_state_py), "0.1", "0.5"], env=roscore,
@@ -63,20 +63,24 @@ def test_live_node_moves_as_the_kinematics_predict_and_resets(roscore, sensor_st
 
     start, straight, turn, reset = (stages[k] for k in ("start", "straight", "turn", "reset"))
     assert stages["use_sim_time"] is True
-    # /clock advances with the run (2 s + 1 s rest per motion, 0.5 s after the reset) and the
-    # messages are stamped in that time.
+    # /clock advances with the run (2 s + 1 s rest per motion, 0.5 s after the reset: 6.5 s, less
+    # a 10 ms /clock period at either end, as each snapshot reads the last /clock received) and
+    # the messages are stamped in that time.
     assert stages["clock_monotonic"]
-    assert reset["clock"] - start["clock"] >= 6.5
+    assert reset["clock"] - start["clock"] >= 6.5 - 2 * 0.01
     for s in stages.values():
         if isinstance(s, dict):
             assert abs(s["stamp"] - s["clock"]) < 0.1, s
 
-    # Straight: 0.1 m/s for 2 s is 0.2 m (less the 0.1 s ramp at 1 m/s^2: 5 mm), both wheels
-    # alike; /odom is the firmware's arithmetic on those ticks, and the truth agrees.
+    # Straight: 0.1 m/s for the 2 s the node commanded it (as long as it was on by the node's
+    # clock: the robot sees both ends equally late) is 0.2 m (the 0.1 s ramp up at 1 m/s^2 loses
+    # 5 mm, the ramp down gives them back), both wheels alike; /odom is the firmware's arithmetic
+    # on those ticks, and the truth agrees.
+    assert 2.0 <= straight["on"] < 2.5
     dl = straight["ticks"][0] - start["ticks"][0]
     dr = straight["ticks"][1] - start["ticks"][1]
     distance = (dl + dr) / 2 * TICK_M
-    assert abs(distance - 0.2) < 0.012, (dl, dr)
+    assert abs(distance - 0.1 * straight["on"]) < 0.012, (dl, dr, straight["on"])
     assert abs(dl - dr) <= 0.01 * dl
     odom_step = math.hypot(straight["odom"][0] - start["odom"][0],
                            straight["odom"][1] - start["odom"][1])
@@ -90,7 +94,7 @@ def test_live_node_moves_as_the_kinematics_predict_and_resets(roscore, sensor_st
     dr = turn["ticks"][1] - straight["ticks"][1]
     assert dl < 0 < dr and abs(dl + dr) <= 0.02 * dr
     turned = (dr - dl) * TICK_M / SEPARATION
-    assert abs(turned - 1.0) < 0.06, (dl, dr)
+    assert abs(turned - 0.5 * turn["on"]) < 0.06, (dl, dr, turn["on"])
     odom_turn = math.remainder(yaw(turn["odom"]) - yaw(straight["odom"]), 2 * math.pi)
     assert abs(odom_turn - turned) < 0.002
 

@@ -50,6 +50,7 @@ class Probe:
                 "truth": pose(self.truth), "clock": self.clocks[-1] if self.clocks else None}
 
     def drive(self, linear, angular):
+        """Returns how long (simulated s) the command was on: from its first message to the zero."""
         rate = rospy.Rate(10)
         start = rospy.get_time()
         twist = Twist()
@@ -58,7 +59,9 @@ class Probe:
             self.cmd.publish(twist)
             rate.sleep()
         self.cmd.publish(Twist())  # exactly zero, as the lab's nodes stop
+        on = rospy.get_time() - start
         rospy.sleep(1.0)  # come to rest
+        return on
 
     def run(self):
         while (self.state is None or self.odom is None or self.truth is None) \
@@ -67,10 +70,10 @@ class Probe:
         while self.cmd.get_num_connections() == 0 or self.reset.get_num_connections() == 0:
             rospy.sleep(0.1)
         stages = {"start": self.snapshot()}
-        self.drive(LINEAR, 0.0)
-        stages["straight"] = self.snapshot()
-        self.drive(0.0, ANGULAR)
-        stages["turn"] = self.snapshot()
+        on = self.drive(LINEAR, 0.0)
+        stages["straight"] = dict(self.snapshot(), on=on)
+        on = self.drive(0.0, ANGULAR)
+        stages["turn"] = dict(self.snapshot(), on=on)
         self.reset.publish(Empty())
         rospy.sleep(0.5)
         stages["reset"] = self.snapshot()
