@@ -119,6 +119,11 @@ def test_frame_odom_is_the_spawn_shift(bags, cli, cli_json, tmp_path):
         assert by_flag[key] == pytest.approx(by_hand[key], abs=1e-12), key
 
 
+def test_a_bags_truth_map_scores_one(bags, cli_json):
+    truth = score(cli_json, bags / "clean.bag", "--map-topic", "/map_truth")
+    assert truth["occupied_tol1"]["f1"] == 1.0 and truth["coverage"] == 1.0
+
+
 def test_bad_bags_and_flags(have_ros, bags, cli, tmp_path):
     not_a_bag = tmp_path / "x.bag"
     not_a_bag.write_text("hello\n")

@@ -124,3 +124,16 @@ def test_live_node_without_a_master_says_so(odolab_binary, roscore):
         pytest.skip("this odolab was built without ROS 1")
     assert result.returncode == 1
     assert "no ROS master answers at http://127.0.0.1:9" in result.stderr
+
+
+def test_rosnode_kill_stops_it_cleanly(roscore, odolab_binary):
+    robot = start_robot(odolab_binary, roscore)
+    try:
+        subprocess.run(["rosnode", "kill", "/odolab"], env=roscore, check=True, timeout=30,
+                       capture_output=True)
+        out, err = robot.communicate(timeout=30)
+    finally:
+        if robot.poll() is None:
+            robot.kill()
+    assert robot.returncode == 0, err
+    assert "ran " in err and "simulated s:" in err, err

@@ -255,16 +255,17 @@ Command AddRos(CLI::App& app) {
       "ros",
       "be the robot on a ROS 1 graph: cmd_vel and reset in, the robot's and Gazebo's "
       "topics out, in simulated time");
-  ros_cmd->add_option("--world", ros.world, "world name or .yaml path")->required();
-  ros_cmd->add_option("--robot", ros.robot, "robot preset name or path")->capture_default_str();
-  CLI::Option* ros_seed = ros_cmd->add_option("--seed", ros.seed, "run seed")
+  ros_cmd->add_option("--world", ros.live.world, "world name or .yaml path")->required();
+  ros_cmd->add_option("--robot", ros.live.robot, "robot preset name or path")
+      ->capture_default_str();
+  CLI::Option* ros_seed = ros_cmd->add_option("--seed", ros.live.seed, "run seed")
                               ->check(kSeedValidator)
                               ->capture_default_str();
   ros_cmd->add_option("--set", ros_set, "override KEY=VALUE (e.g. floor.mu=0.1)");
-  ros_cmd->add_option("--dt", ros.dt_s, "physics step, s")
+  ros_cmd->add_option("--dt", ros.live.dt_s, "physics step, s")
       ->check(CLI::Range(1e-5, 0.02))
       ->capture_default_str();
-  CLI::Option* rate = ros_cmd->add_option("--rate", ros.rate, "times real time")
+  CLI::Option* rate = ros_cmd->add_option("--rate", ros.live.rate, "times real time")
                           ->check(CLI::Range(1e-3, 1e4))
                           ->capture_default_str();
   ros_cmd
@@ -272,7 +273,7 @@ Command AddRos(CLI::App& app) {
                  "as fast as the machine can (nodes follow /clock)")
       ->excludes(rate);
   ros_cmd
-      ->add_option("--max-duration", ros.max_duration_s,
+      ->add_option("--max-duration", ros.live.max_duration_s,
                    "stop after this many simulated s (default: until stopped)")
       ->check(CLI::PositiveNumber);
   ros_cmd
@@ -280,11 +281,13 @@ Command AddRos(CLI::App& app) {
                    "/scan's no-return value: inf (Gazebo) or zero (the real LDS-01 driver)")
       ->check(CLI::IsMember({"inf", "zero"}));
   ros_cmd
-      ->add_option("--jitter", ros.jitter_s,
+      ->add_option("--jitter", ros.live.timing.jitter_s,
                    "stamp each /sensor_state (and its /odom, /tf) up to this many s late")
       ->check(CLI::Range(0.0, 10.0))
       ->capture_default_str();
-  ros_cmd->add_option("--drop-rate", ros.drop_rate, "drop this fraction of /sensor_state messages")
+  ros_cmd
+      ->add_option("--drop-rate", ros.live.timing.drop_rate,
+                   "drop this fraction of /sensor_state messages")
       ->check(CLI::Range(0.0, 0.99))
       ->capture_default_str();
   ros_cmd
@@ -297,8 +300,8 @@ Command AddRos(CLI::App& app) {
           [flags, ros_seed](const odolab::tools::CancelToken* cancel) {
             auto& [ros, ros_set] = *flags;
             RequireOneSeed(ros_seed, ros_set);
-            ros.overrides = odolab::tools::ParseOverrides(ros_set);
-            RequireDistinctSets(ros.overrides);
+            ros.live.overrides = odolab::tools::ParseOverrides(ros_set);
+            RequireDistinctSets(ros.live.overrides);
             ros.cancel = cancel;
           }};
 }

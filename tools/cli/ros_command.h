@@ -3,29 +3,19 @@
 #ifndef ODOLAB_TOOLS_CLI_ROS_COMMAND_H_
 #define ODOLAB_TOOLS_CLI_ROS_COMMAND_H_
 
-#include <cstdint>
 #include <ostream>
 #include <string>
-#include <vector>
 
 #include "tools/lab/cancel.h"
-#include "tools/lab/run_setup.h"
+#include "tools/ros/live_robot.h"
 
 namespace odolab::tools {
 
 struct RosCommandOptions {
-  std::string world;
-  std::string robot = "waffle_pi";
-  std::uint64_t seed = 1;
-  std::vector<Override> overrides;
-  double dt_s = 0.005;
-  double rate = 1.0;                 // times real time
-  bool as_fast_as_possible = false;  // instead of 'rate'
-  double max_duration_s = 0.0;       // simulated s; 0: until stopped
+  LiveRobotOptions live;             // live.rate: times real time
+  bool as_fast_as_possible = false;  // instead of live.rate
   std::string no_return;             // inf | zero; empty: the preset's
-  double jitter_s = 0.0;
-  double drop_rate = 0.0;
-  std::string odom = "firmware";  // /odom: firmware (wheel odometry) or gazebo (the true pose)
+  std::string odom = "firmware";     // /odom: firmware (wheel odometry) or gazebo (the true pose)
   const CancelToken* cancel = nullptr;
 };
 

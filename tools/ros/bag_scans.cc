@@ -3,30 +3,14 @@
 #include <algorithm>
 
 #include "mapper/base/input_error.h"
+#include "mapper/map_metrics.h"
+#include "tools/lab/mapping_run.h"
 #include "tools/ros/bag_file.h"
 
 namespace odolab::tools {
 namespace {
 
-struct Stamped {
-  double t_s;
-  base::Pose2 pose;
-};
-
 base::Pose2 Flat(const ros1::Pose3& p) { return {p.x, p.y, p.yaw}; }
-
-// The pose at 't_s', interpolated between the samples around it ('track' by time, not empty,
-// 't_s' within its span).
-base::Pose2 PoseAt(const std::vector<Stamped>& track, double t_s) {
-  const auto after = std::lower_bound(track.begin(), track.end(), t_s,
-                                      [](const Stamped& s, double t) { return s.t_s < t; });
-  if (after == track.begin()) return track.front().pose;
-  if (after == track.end()) return track.back().pose;
-  const Stamped& a = *(after - 1);
-  const Stamped& b = *after;
-  const double span = b.t_s - a.t_s;
-  return base::Interpolate(a.pose, b.pose, span > 0.0 ? (t_s - a.t_s) / span : 1.0);
-}
 
 // The latest transform parent -> child in 'transforms', if any.
 const ros1::Transform* Latest(const std::vector<ros1::Transform>& transforms,
@@ -78,9 +62,9 @@ BagScans ReadBagScans(const std::string& path, const BagScansOptions& options) {
   BagScans out;
 
   // base_link in odom over time.
-  std::vector<Stamped> track;
+  std::vector<mapper::StampedPose> track;
   const auto add = [&](double t_s, const base::Pose2& pose) {
-    if (!track.empty() && t_s < track.back().t_s) {
+    if (!track.empty() && t_s < track.back().stamp_s) {
       ++out.out_of_order;
       return;
     }
@@ -115,8 +99,8 @@ BagScans ReadBagScans(const std::string& path, const BagScansOptions& options) {
                                what + " has no messages)");
   }
   out.pose_samples = static_cast<std::int64_t>(track.size());
-  out.start_s = track.front().t_s;
-  out.end_s = track.back().t_s;
+  out.start_s = track.front().stamp_s;
+  out.end_s = track.back().stamp_s;
   out.final_pose = track.back().pose;
 
   if (const ros1::Transform* mount = Latest(topics.tf_static, "base_link", "base_scan")) {

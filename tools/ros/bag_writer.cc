@@ -31,11 +31,7 @@ BagSummary WriteBag(const DriveRecord& record, const base::OccupancyValues& trut
 
   // The truth, on its own topic.
   for (std::size_t i = 0; i < record.truth.size(); ++i) {
-    const sim::TruthSample& t = record.truth[i];
-    const ros1::Twist2 twist = i == 0 ? ros1::Twist2{}
-                                      : TwistBetween(record.truth[i - 1].pose, t.pose,
-                                                     t.stamp_s - record.truth[i - 1].stamp_s);
-    bag.Odometry("/ground_truth/odom", t.stamp_s, "world", "base_footprint", Lift(t.pose), twist);
+    PublishTruth(bag, record.truth[i], i > 0 ? &record.truth[i - 1] : nullptr);
   }
 
   for (const RecordedScan& s : record.scans) {

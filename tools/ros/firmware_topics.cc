@@ -8,14 +8,6 @@
 #include "sim/world_geometry.h"
 
 namespace odolab::tools {
-namespace {
-
-std::int32_t WrappedDifference(std::int32_t a, std::int32_t b) {
-  return static_cast<std::int32_t>(static_cast<std::uint32_t>(a) - static_cast<std::uint32_t>(b));
-}
-
-}  // namespace
-
 ros1::Twist2 TwistBetween(const base::Pose2& previous, const base::Pose2& pose, double dt_s) {
   if (!(dt_s > 0.0)) return {};
   const base::Pose2 step = previous.Inverse().Compose(pose);
@@ -37,6 +29,14 @@ void PublishLatched(ros1::MessageSink& sink, const sim::RobotSpec& robot,
           {{stamp_s, "base_link", "base_scan", Lift(robot.lidar.mount, kBaseScanHeightM)}}, true);
   sink.OccupancyGrid("/map_truth", {stamp_s, "world", truth.resolution_m, truth.width, truth.height,
                                     Lift(truth.origin), &truth.data});
+}
+
+void PublishTruth(ros1::MessageSink& sink, const sim::TruthSample& sample,
+                  const sim::TruthSample* previous) {
+  sink.Odometry("/ground_truth/odom", sample.stamp_s, "world", "base_footprint", Lift(sample.pose),
+                previous != nullptr
+                    ? TwistBetween(previous->pose, sample.pose, sample.stamp_s - previous->stamp_s)
+                    : ros1::Twist2{});
 }
 
 ros1::Scan ScanMessage(const base::LaserScan& scan) {
@@ -69,8 +69,11 @@ void FirmwareTopics::Reset(const base::EncoderSample& raw) {
 }
 
 void FirmwareTopics::Publish(const base::EncoderSample& raw, const base::Pose2& odom_pose) {
-  const std::int32_t left_ticks = WrappedDifference(raw.left_ticks, offset_left_);
-  const std::int32_t right_ticks = WrappedDifference(raw.right_ticks, offset_right_);
+  // The counters less those at the reset, wrapping as int32 as the firmware's would.
+  const auto left_ticks =
+      static_cast<std::int32_t>(mapper::TickDelta(offset_left_, raw.left_ticks));
+  const auto right_ticks =
+      static_cast<std::int32_t>(mapper::TickDelta(offset_right_, raw.right_ticks));
   if (have_previous_) {
     // The int32 difference, as a consumer of the wrapping counters computes it.
     left_ += mapper::TickDelta(previous_left_, left_ticks);

@@ -11,6 +11,7 @@
 #include "mapper/base/occupancy_values.h"
 #include "sim/rng.h"
 #include "sim/robot_spec.h"
+#include "sim/truth_sensor.h"
 #include "sim/world_spec.h"
 #include "tools/ros/messages.h"
 
@@ -26,6 +27,11 @@ ros1::Pose3 Lift(const base::Pose2& pose, double z_m = 0.0);
 
 // The twist (child frame) that took 'previous' to 'pose' in 'dt_s' (zero when dt_s <= 0).
 ros1::Twist2 TwistBetween(const base::Pose2& previous, const base::Pose2& pose, double dt_s);
+
+// The truth on its own topic, /ground_truth/odom (world -> base_footprint), its twist from
+// 'previous' (the sample before it, if any).
+void PublishTruth(ros1::MessageSink& sink, const sim::TruthSample& sample,
+                  const sim::TruthSample* previous);
 
 // A LiDAR revolution as the LDS-01 driver (and Gazebo's sensor) publishes it in base_scan;
 // the message points into 'scan', which must outlive it.

@@ -30,7 +30,7 @@ LiveRobotSummary RunLiveRobot(const LiveRobotOptions& options, ros1::MessageSink
                               ros1::LiveInputs& inputs, const CancelToken* cancel,
                               std::ostream& log) {
   if (!(options.rate >= 0.0 && std::isfinite(options.rate))) {
-    throw base::InputError("--rate", 0, "", "must be a finite factor > 0");
+    throw base::InputError("--rate", 0, "", "must be finite and >= 0 (0: as fast as possible)");
   }
   if (!(options.max_duration_s >= 0.0 && std::isfinite(options.max_duration_s))) {
     throw base::InputError("--max-duration", 0, "", "must be >= 0 and finite");
@@ -107,10 +107,7 @@ LiveRobotSummary RunLiveRobot(const LiveRobotOptions& options, ros1::MessageSink
       firmware.Publish(*e, options.odom == OdomSource::kGazebo && t != nullptr ? t->pose : pose);
     }
     if (const auto* t = events.Get<sim::TruthSample>()) {
-      sink.Odometry("/ground_truth/odom", t->stamp_s, "world", "base_footprint", Lift(t->pose),
-                    have_truth
-                        ? TwistBetween(last_truth.pose, t->pose, t->stamp_s - last_truth.stamp_s)
-                        : ros1::Twist2{});
+      PublishTruth(sink, *t, have_truth ? &last_truth : nullptr);
       last_truth = *t;
       have_truth = true;
     }
