@@ -73,6 +73,7 @@ odolab_test(cli_tests odolab_cli
   tools/cli/hardening_test.cc
   tools/cli/replay_test.cc
   tools/cli/sweep_test.cc
+  tools/cli/sweep_emit_test.cc
 )
 # The ROS layer without a ROS graph (when the ROS 1 parts are built).
 if(ODOLAB_HAVE_ROS)
@@ -126,6 +127,16 @@ if(ODOLAB_PYTHON)
       TIMEOUT 900)
   endforeach()
 endif()
+
+# A sweep emitted for a real scheduler and run on it (README "Sweeps on a cluster"): a single-node
+# Slurm started and stopped by the script, and GNU parallel; each merged result must be the
+# unsharded sweep's byte for byte. Skipped (77) only when the scheduler is not installed.
+foreach(scheduler slurm parallel)
+  add_test(NAME sweep_${scheduler}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/cli/sweep_scheduler_test.sh ${scheduler}
+            $<TARGET_FILE:odolab>)
+  set_tests_properties(sweep_${scheduler} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+endforeach()
 
 # The layers, checked on the sources (README "Layout").
 add_executable(layers_tests layers/layers_test.cc)

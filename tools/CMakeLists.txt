@@ -80,6 +80,7 @@ add_library(odolab_cli
   cli/score_command.cc
   cli/scan_json.cc
   cli/sweep.cc
+  cli/sweep_emit.cc
 )
 target_link_libraries(odolab_cli
   PUBLIC odolab_lab odolab_render odolab_bench opencv::core nlohmann_json::nlohmann_json

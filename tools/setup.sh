@@ -22,6 +22,9 @@ PACKAGES=(
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-videoio-dev
   libosmesa6-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   zlib1g-dev libgtest-dev libbenchmark-dev
+  # Sweeps on a real scheduler (README "Sweeps on a cluster"): the tests run a single-node Slurm
+  # (with munge) and GNU parallel.
+  slurm-wlm munge parallel
   # The Python module and its tests and examples (README "Python").
   python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib python3-skimage
   # ROS 1 (README "ROS 1"): bags through librosbag, the live node through roscpp, the messages,

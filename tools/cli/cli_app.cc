@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
 #include <functional>
 #include <iostream>
 #include <memory>
@@ -30,6 +31,7 @@
 #include "tools/cli/scan_command.h"
 #include "tools/cli/score_command.h"
 #include "tools/cli/sweep.h"
+#include "tools/cli/sweep_emit.h"
 #include "tools/lab/calibration/experiment_registry.h"
 #include "tools/lab/run_setup.h"
 
@@ -457,9 +459,13 @@ std::vector<Command> AddSweep(CLI::App& app) {
     std::string shard = "0/1";
     std::string merge_out;
     std::vector<std::string> merge_parts;
+    std::vector<std::string> emit;  // FORMAT DIR
+    int emit_shards = 0;
+    CLI::Option* seed_option = nullptr;
   };
   const auto flags = std::make_shared<Flags>();
-  auto& [sweep, sweep_vary, sweep_set, shard, merge_out, merge_parts] = *flags;
+  auto& [sweep, sweep_vary, sweep_set, shard, merge_out, merge_parts, emit, emit_shards,
+         seed_option] = *flags;
   CLI::App* sweep_cmd = app.add_subcommand("sweep", "an experiment's bias across a parameter grid");
   sweep_cmd->add_option("--experiment", sweep.experiment, "radius, separation or umbmark")
       ->check(CLI::IsMember(odolab::tools::ExperimentNames()));
@@ -470,32 +476,80 @@ std::vector<Command> AddSweep(CLI::App& app) {
   sweep_cmd->add_option("--out", sweep.out_dir, "output folder");
   sweep_cmd->add_option("--world", sweep.world, "world name or path")->capture_default_str();
   sweep_cmd->add_option("--robot", sweep.robot, "robot preset name or path")->capture_default_str();
-  CLI::Option* sweep_seed = sweep_cmd->add_option("--seed", sweep.seed, "run seed")
-                                ->check(kSeedValidator)
-                                ->capture_default_str();
+  seed_option = sweep_cmd->add_option("--seed", sweep.seed, "run seed")
+                    ->check(kSeedValidator)
+                    ->capture_default_str();
+  CLI::Option* sweep_seed = seed_option;
   sweep_cmd->add_option("--set", sweep_set, "override KEY=VALUE for every grid point");
   sweep_cmd->add_option("--jobs", sweep.jobs, "threads (0: all cores)")->check(CLI::Range(0, 1024));
   sweep_cmd->add_option("--shard", shard, "run slice K of N (K/N, 0-based)")->capture_default_str();
+  sweep_cmd
+      ->add_option("--emit", emit,
+                   "instead of running, write FORMAT's job scripts (slurm: a job array and the "
+                   "merge after it; parallel: GNU parallel) into DIR")
+      ->expected(2)
+      ->type_name("FORMAT DIR");
+  sweep_cmd->add_option("--shards", emit_shards, "with --emit: the shards (array tasks) to run");
   CLI::App* merge_cmd = sweep_cmd->add_subcommand("merge", "join the shards of one sweep");
   merge_cmd->add_option("--out", merge_out, "output folder")->required();
   merge_cmd->add_option("parts", merge_parts, "the shards' output folders")->required();
+  // --emit: the scripts, with the sweep's own flags as given (but those the scripts set).
+  const auto emit_scripts = [flags] {
+    auto& [sweep, sweep_vary, sweep_set, shard, merge_out, merge_parts, emit, emit_shards,
+           seed_option] = *flags;
+    odolab::tools::SweepEmitOptions o;
+    o.format = emit[0];
+    o.shards = emit_shards;
+    o.threads = sweep.jobs > 0 ? sweep.jobs : 1;
+    o.sweep_args = {"--experiment", sweep.experiment, "--world",  sweep.world,
+                    "--robot",      sweep.robot,      "--trials", std::to_string(sweep.trials)};
+    if (seed_option->count() > 0) {
+      o.sweep_args.insert(o.sweep_args.end(), {"--seed", std::to_string(sweep.seed)});
+    }
+    for (const std::string& v : sweep_vary) o.sweep_args.insert(o.sweep_args.end(), {"--vary", v});
+    for (const std::string& v : sweep_set) o.sweep_args.insert(o.sweep_args.end(), {"--set", v});
+    std::error_code ec;
+    o.workdir = std::filesystem::current_path(ec).string();
+    if (ec) throw std::runtime_error("cannot read the current folder: " + ec.message());
+    o.dir = std::filesystem::absolute(emit[1]).lexically_normal().string();
+    while (o.dir.size() > 1 && o.dir.back() == '/') o.dir.pop_back();
+    o.out_dir = std::filesystem::absolute(sweep.out_dir).lexically_normal().string();
+    o.odolab = std::filesystem::read_symlink("/proc/self/exe", ec).string();
+    if (ec) throw std::runtime_error("cannot find odolab's own path: " + ec.message());
+    return odolab::tools::EmitSweep(o);
+  };
   return {{merge_cmd,
            [flags] {
-             auto& [sweep, sweep_vary, sweep_set, shard, merge_out, merge_parts] = *flags;
+             auto& [sweep, sweep_vary, sweep_set, shard, merge_out, merge_parts, emit, emit_shards,
+                    seed_option] = *flags;
              odolab::tools::MergeSweep(merge_parts, merge_out, std::cerr);
            },
            [](const odolab::tools::CancelToken*) {},
            [flags](std::ostream& log) {
-             auto& [sweep, sweep_vary, sweep_set, shard, merge_out, merge_parts] = *flags;
+             auto& [sweep, sweep_vary, sweep_set, shard, merge_out, merge_parts, emit, emit_shards,
+                    seed_option] = *flags;
              return odolab::tools::MergeSweep(merge_parts, merge_out, log);
            }},
           {sweep_cmd,
-           [flags] {
-             auto& [sweep, sweep_vary, sweep_set, shard, merge_out, merge_parts] = *flags;
+           [flags, emit_scripts] {
+             auto& [sweep, sweep_vary, sweep_set, shard, merge_out, merge_parts, emit, emit_shards,
+                    seed_option] = *flags;
+             if (!emit.empty()) {
+               const odolab::tools::EmittedSweep emitted = emit_scripts();
+               std::cerr << "wrote " << emit[1] << "/{";
+               for (std::size_t i = 0; i < emitted.files.size(); ++i) {
+                 std::cerr << (i ? "," : "") << emitted.files[i];
+               }
+               std::cerr << "}: " << emit_shards << " shards of the sweep, merged into "
+                         << sweep.out_dir << "; start it with\n";
+               std::cout << emitted.start << "\n";
+               return;
+             }
              odolab::tools::RunSweep(sweep, std::cerr);
            },
            [flags, sweep_seed](const odolab::tools::CancelToken* cancel) {
-             auto& [sweep, sweep_vary, sweep_set, shard, merge_out, merge_parts] = *flags;
+             auto& [sweep, sweep_vary, sweep_set, shard, merge_out, merge_parts, emit, emit_shards,
+                    seed_option] = *flags;
              RequireOneSeed(sweep_seed, sweep_set);
              if (sweep.experiment.empty()) throw InputError("--experiment", 0, "", "is required");
              if (sweep.out_dir.empty()) throw InputError("--out", 0, "", "is required");
@@ -513,11 +567,36 @@ std::vector<Command> AddSweep(CLI::App& app) {
              }
              sweep.shard = k;
              sweep.shards = n;
+             if (emit.empty() != (emit_shards == 0)) {
+               throw InputError(emit.empty() ? "--shards" : "--emit", 0, "",
+                                emit.empty() ? "is only for --emit" : "needs --shards N");
+             }
+             if (!emit.empty()) {
+               if (n != 1)
+                 throw InputError("--emit", 0, "", "excludes --shard: the scripts run every shard");
+               if (emit[0] != "slurm" && emit[0] != "parallel") {
+                 throw InputError("--emit", 0, "",
+                                  "expected slurm or parallel and a folder, got '" + emit[0] + "'");
+               }
+               sweep.shards = emit_shards;  // the sweep is checked as the shards will run it
+               try {
+                 odolab::tools::CheckSweep(sweep);
+               } catch (const InputError& e) {
+                 if (e.file() != "--shard") throw;
+                 throw InputError("--shards", 0, e.key(), e.message());
+               }
+               sweep.shards = 1;
+             }
              sweep.progress = ::isatty(2) != 0;
              sweep.cancel = cancel;
            },
-           [flags](std::ostream& log) {
-             auto& [sweep, sweep_vary, sweep_set, shard, merge_out, merge_parts] = *flags;
+           [flags, emit_scripts](std::ostream& log) {
+             auto& [sweep, sweep_vary, sweep_set, shard, merge_out, merge_parts, emit, emit_shards,
+                    seed_option] = *flags;
+             if (!emit.empty()) {
+               const odolab::tools::EmittedSweep emitted = emit_scripts();
+               return nlohmann::json{{"start", emitted.start}, {"files", emitted.files}};
+             }
              sweep.progress = false;
              return odolab::tools::RunSweep(sweep, log);
            }}};

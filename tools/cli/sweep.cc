@@ -197,15 +197,13 @@ nlohmann::json WriteOutputs(const nlohmann::json& meta, const std::vector<SweepA
   return point_rows;
 }
 
-}  // namespace
-
-nlohmann::json RunSweep(const SweepOptions& options, std::ostream& log) {
+// Every grid point's setup, loaded and checked (with the flags) before any trial runs.
+std::vector<RunSetup> LoadSweepSetups(const SweepOptions& options) {
   if (options.axes.empty()) throw InputError("--vary", 0, "", "at least one --vary is required");
   if (options.shards < 1 || options.shard < 0 || options.shard >= options.shards) {
     throw InputError("--shard", 0, "", "expected K/N with 0 <= K < N");
   }
-  const Experiment* experiment = FindExperiment(options.experiment);
-  if (experiment == nullptr) {
+  if (FindExperiment(options.experiment) == nullptr) {
     throw InputError("--experiment", 0, "", "must be radius, separation or umbmark");
   }
   // One value per key: a key varied twice, or varied and also --set, is a conflict to settle.
@@ -223,7 +221,6 @@ nlohmann::json RunSweep(const SweepOptions& options, std::ostream& log) {
   }
   CheckSweepSize(options.axes, options.trials, options.shards);
   const auto points = GridPoints(options.axes);
-  // Every grid point's setup, loaded (and checked) before any trial runs.
   std::vector<RunSetup> setups;
   for (const auto& values : points) {
     std::vector<Override> overrides = options.overrides;
@@ -242,6 +239,17 @@ nlohmann::json RunSweep(const SweepOptions& options, std::ostream& log) {
       throw;
     }
   }
+  return setups;
+}
+
+}  // namespace
+
+void CheckSweep(const SweepOptions& options) { LoadSweepSetups(options); }
+
+nlohmann::json RunSweep(const SweepOptions& options, std::ostream& log) {
+  const std::vector<RunSetup> setups = LoadSweepSetups(options);
+  const auto points = GridPoints(options.axes);
+  const Experiment* experiment = FindExperiment(options.experiment);
   // The outputs' folder is checked (and made) before the trials run, not after.
   OutputSet files(options.out_dir, kSweepOutputs, options.cancel);
   std::vector<int> items;

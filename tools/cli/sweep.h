@@ -33,6 +33,10 @@ struct SweepOptions {
   const CancelToken* cancel = nullptr;
 };
 
+// Checks the sweep as RunSweep does before its first trial (the flags, the grid's size, every
+// grid point's world, robot and values); throws base::InputError naming the flag or file.
+void CheckSweep(const SweepOptions& options);
+
 // Runs this shard's work items; writes DIR/trials.csv and DIR/sweep.json, and, for a whole run
 // (one shard), the summary: DIR/sweep.csv, DIR/sweep.md, DIR/sweep.png. Returns sweep.json,
 // with (one shard) "points": sweep.csv's rows as objects ({"point", "values": {key: value},
