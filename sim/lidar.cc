@@ -34,7 +34,11 @@ base::Pose2 Lidar::SensorPose(const base::Pose2& base_pose) const {
 
 double Lidar::TrueRange(int beam, const base::Pose2& base_pose) const {
   const Vec2 yaw(std::cos(base_pose.yaw_rad), std::sin(base_pose.yaw_rad));
-  const Vec2 origin = base_pose.Apply(spec_.mount.translation());
+  // base_pose.Apply(mount), with the cosine and sine already taken (the same sums in the same
+  // order, so the same bits).
+  const Vec2& m = spec_.mount.translation();
+  const Vec2 origin(base_pose.x_m + yaw.x() * m.x() - yaw.y() * m.y(),
+                    base_pose.y_m + yaw.y() * m.x() + yaw.x() * m.y());
   if (caster_.IsInsideSolid(origin)) return 0.0;
   return caster_.Cast(origin, BeamDirection(beam, yaw), spec_.range_max);
 }

@@ -15,6 +15,9 @@ namespace odolab::base {
 
 // Returns 'angle_rad' wrapped to (-pi, pi].
 inline double WrapAngle(double angle_rad) {
+  // Already in range (nearly every call: a heading stepped by a few milliradians), remainder()
+  // would return it unchanged; it is a libm call that took 5 % of a simulated run.
+  if (angle_rad > -std::numbers::pi && angle_rad <= std::numbers::pi) return angle_rad;
   double wrapped = std::remainder(angle_rad, 2.0 * std::numbers::pi);  // in [-pi, pi]
   if (wrapped <= -std::numbers::pi) wrapped += 2.0 * std::numbers::pi;
   return wrapped;

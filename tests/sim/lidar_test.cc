@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 
 #include "sim/world_geometry.h"
 #include "sim/world_spec.h"
@@ -107,6 +108,31 @@ TEST_F(LidarTest, SensorInsideAnObstacleReadsZeroOnEveryBeam) {
   const base::LaserScan scan = lidar.Scan({1.5 + 0.064, 0.0, 0.0}, 0.0, rng);
   for (const float r : scan.ranges_m) EXPECT_EQ(r, 0.0f);
   EXPECT_EQ(lidar.TrueRange(0, {1.5 + 0.064, 0.0, 0.0}), 0.0);
+}
+
+// TrueRange places the beam's origin with the heading's cosine and sine it already took; it is
+// the cast from base_pose.Apply(mount) bit for bit (the one rotation of odolab,
+// mapper/base/pose2.h).
+TEST_F(LidarTest, TrueRangeIsTheCastFromTheMountAppliedBitForBit) {
+  spec_.mount = {-0.064, 0.013, 0.0};
+  const Lidar lidar(spec_, caster_);
+  int compared = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const base::Pose2 base{-2.5 + 0.0025 * k, 1.9 * std::sin(0.37 * k), 0.0137 * k - 13.0};
+    const int beam = (k * 37) % spec_.beams;
+    const Vec2 yaw(std::cos(base.yaw_rad), std::sin(base.yaw_rad));
+    const Vec2 origin = base.Apply(spec_.mount.translation());
+    if (caster_.IsInsideSolid(origin)) continue;
+    const double angle = spec_.mount.yaw_rad + spec_.angle_min + beam * spec_.angle_increment();
+    const Vec2 local(std::cos(angle), std::sin(angle));
+    const Vec2 direction(yaw.x() * local.x() - yaw.y() * local.y(),
+                         yaw.y() * local.x() + yaw.x() * local.y());
+    const double want = caster_.Cast(origin, direction, spec_.range_max);
+    const double got = lidar.TrueRange(beam, base);
+    EXPECT_EQ(std::memcmp(&want, &got, sizeof got), 0) << k;
+    ++compared;
+  }
+  EXPECT_GT(compared, 1500);
 }
 
 TEST_F(LidarTest, GaussianNoiseHasTheConfiguredSpread) {

@@ -3,7 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstring>
 #include <numbers>
+#include <vector>
 
 namespace odolab::base {
 namespace {
@@ -66,6 +69,33 @@ TEST(Pose2Test, WrapAngleIsHalfOpen) {
   EXPECT_DOUBLE_EQ(WrapAngle(kPi), kPi);
   EXPECT_DOUBLE_EQ(WrapAngle(-kPi), kPi);
   EXPECT_NEAR(WrapAngle(3 * kPi + 0.5), -kPi + 0.5, kTolerance);
+}
+
+// The shortcut for angles already in range returns exactly what the remainder formula does, at
+// the ends of the range and next to them, and everywhere else.
+TEST(Pose2Test, WrapAngleEqualsTheRemainderFormulaBitForBit) {
+  const auto formula = [](double a) {
+    double wrapped = std::remainder(a, 2.0 * kPi);
+    if (wrapped <= -kPi) wrapped += 2.0 * kPi;
+    return wrapped;
+  };
+  std::vector<double> angles = {0.0, -0.0, 1e-300, -1e-300};
+  for (const double edge : {kPi, -kPi, 2 * kPi, -2 * kPi, 3 * kPi, -3 * kPi}) {
+    double up = edge, down = edge;
+    for (int i = 0; i < 4; ++i) {
+      angles.push_back(up);
+      angles.push_back(down);
+      up = std::nextafter(up, INFINITY);
+      down = std::nextafter(down, -INFINITY);
+    }
+  }
+  for (int i = -20000; i <= 20000; ++i) angles.push_back(i * 1e-3 + 1e-7 * (i % 7));
+  for (const double a : angles) {
+    const double want = formula(a);
+    const double got = WrapAngle(a);
+    EXPECT_EQ(std::memcmp(&want, &got, sizeof got), 0) << a;
+  }
+  EXPECT_TRUE(std::isnan(WrapAngle(NAN)));
 }
 
 }  // namespace
