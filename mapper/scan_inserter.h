@@ -72,6 +72,9 @@ class ScanInserter {
   const ScanInserterOptions& options() const { return options_; }
   // Cell updates made so far (hits and misses).
   std::int64_t cell_updates() const { return cell_updates_; }
+  // Cells the walks visited so far, updated or not (with once_per_scan, a cell another beam of
+  // the scan already updated is visited but not updated again).
+  std::int64_t cell_visits() const { return cell_visits_; }
 
  private:
   // A beam in grid units, from the sensor to its end point.
@@ -108,6 +111,7 @@ class ScanInserter {
   std::vector<std::uint32_t> stamp_;  // per cell: the scan that last updated it
   std::uint32_t scan_id_ = 0;
   std::int64_t cell_updates_ = 0;
+  std::int64_t cell_visits_ = 0;
 };
 
 }  // namespace odolab::mapper

@@ -43,6 +43,24 @@ TEST(ScanInserterTest, DefaultPresetFreesTheRayAndMarksTheEndCell) {
   EXPECT_EQ(grid.ToValues().at(5, 5), 40);
 }
 
+// Visits and updates: the beam along +x walks cells 2..12 (11 visits, 11 updates); a second,
+// same beam visits them again but updates none (once per scan) and, inserted in a scan of its
+// own, updates all 11 again.
+TEST(ScanInserterTest, VisitsCountEveryWalkedCellAndUpdatesOnlyTheFreshOnes) {
+  const ScanInserterOptions options = ScanInserterOptions::Default();
+  OccupancyGrid grid = Grid(options);
+  ScanInserter inserter(options);
+  base::LaserScan twice = OneBeam(1.0f);
+  twice.ranges_m = {1.0f, 1.0f};
+  twice.angle_increment_rad = 0.0;
+  inserter.Insert(twice, kSensor, grid);
+  EXPECT_EQ(inserter.cell_visits(), 22);
+  EXPECT_EQ(inserter.cell_updates(), 11);
+  inserter.Insert(OneBeam(1.0f), kSensor, grid);
+  EXPECT_EQ(inserter.cell_visits(), 33);
+  EXPECT_EQ(inserter.cell_updates(), 22);
+}
+
 TEST(ScanInserterTest, AReadingAtTheMaximumRangeIsAHitAndBeyondItANoReturn) {
   // The LiDAR clamps noisy readings to range_max: such a reading saw a target, as the pictures
   // draw it (base::IsReturn is the one test).
