@@ -12,8 +12,8 @@
 
 #include "mapper/occupancy_grid.h"
 #include "mapper/scan_inserter.h"
-#include "mapper/scan_kernels.h"
 #include "tools/bench/bench.h"
+#include "tools/bench/walk_limits.h"
 #include "tools/lab/mapping_run.h"
 
 namespace {
@@ -41,49 +41,9 @@ void BM_InsertScan(benchmark::State& state, const char* preset) {
 BENCHMARK_CAPTURE(BM_InsertScan, default_exact_once_per_scan, "default");
 BENCHMARK_CAPTURE(BM_InsertScan, lab_bresenham, "lab");
 
-// The `default` preset's two limits, on the same scans' free-cell walks (PrepareScan's geometry:
-// each return's walk but its end cell, each no-return's to 3.5 m), each measured alone:
-//  - the walk's dependency chain: the exact walks stepped with nothing written (each border
-//    choice waits on the last), one walk at a time and two interleaved as the inserter does;
-//  - the cell updates: the walks' cells, listed beforehand, given the once-per-scan miss
-//    (stamp test, log-odds add and clamp) with no walk.
-// The whole inserter can run no faster than the slower of the two; README "Benchmarks".
-struct FreeWalk {
-  double x0, y0, x1, y1;
-  int ix0, iy0, count;
-};
-
-const std::vector<std::vector<FreeWalk>>& FreeWalks(const mapper::OccupancyGrid& grid) {
-  static const std::vector<std::vector<FreeWalk>> walks = [&] {
-    const tools::ScanSet& scans = tools::TurtlebotScans();
-    std::vector<std::vector<FreeWalk>> all;
-    for (std::size_t k = 0; k < scans.scans.size(); ++k) {
-      const base::LaserScan& scan = scans.scans[k];
-      const base::Pose2& sensor = scans.sensors[k];
-      std::vector<FreeWalk>& walks_of_scan = all.emplace_back();
-      for (std::size_t i = 0; i < scan.ranges_m.size(); ++i) {
-        const float r = scan.ranges_m[i];
-        const bool hit = base::IsReturn(r, scan);
-        if (!hit && !base::IsNothingWithinRange(r, scan)) continue;
-        const double length = hit ? r : scan.range_max_m;
-        const double a = sensor.yaw_rad + scan.angle_min_rad + i * scan.angle_increment_rad;
-        FreeWalk w;
-        grid.ToGrid(sensor.x_m, sensor.y_m, w.x0, w.y0);
-        grid.ToGrid(sensor.x_m + length * std::cos(a), sensor.y_m + length * std::sin(a), w.x1,
-                    w.y1);
-        w.ix0 = static_cast<int>(std::floor(w.x0));
-        w.iy0 = static_cast<int>(std::floor(w.y0));
-        const int ix1 = static_cast<int>(std::floor(w.x1));
-        const int iy1 = static_cast<int>(std::floor(w.y1));
-        w.count = std::abs(ix1 - w.ix0) + std::abs(iy1 - w.iy0) + (hit ? 0 : 1);
-        if (w.count > 0) walks_of_scan.push_back(w);
-      }
-    }
-    return all;
-  }();
-  return walks;
-}
-
+// The `default` preset's two limits, each alone on the same scans' walks (tools/bench/
+// walk_limits.h): the walk's dependency chain, one walk at a time and two interleaved as the
+// inserter does, and the cell updates with no walk. README "Benchmarks".
 mapper::OccupancyGrid BenchGrid() {
   const mapper::ScanInserterOptions options = mapper::ScanInserterOptions::Default();
   return mapper::OccupancyGrid(200, 200, 0.05, {-5.0, -5.0, 0.0}, options.min_log_odds,
@@ -91,91 +51,36 @@ mapper::OccupancyGrid BenchGrid() {
 }
 
 void BM_DefaultLimitWalkChain(benchmark::State& state) {
-  using mapper::scan_kernels::ExactWalk;
   const mapper::OccupancyGrid grid = BenchGrid();
-  const auto& scans = FreeWalks(grid);
-  const bool two = state.range(0) == 2;
+  const auto walks = tools::FreeWalks(tools::TurtlebotScans(), grid);
+  const int at_once = static_cast<int>(state.range(0));
   std::int64_t visits = 0;
+  int sink = 0;
   std::size_t k = 0;
   for (auto _ : state) {
-    const std::vector<FreeWalk>& walks = scans[k++ % scans.size()];
-    int sum = 0;
-    std::size_t i = 0;
-    for (; two && i + 1 < walks.size(); i += 2) {
-      const FreeWalk& a = walks[i];
-      const FreeWalk& b = walks[i + 1];
-      ExactWalk wa(a.x0, a.y0, a.x1, a.y1, a.ix0, a.iy0, grid.width());
-      ExactWalk wb(b.x0, b.y0, b.x1, b.y1, b.ix0, b.iy0, grid.width());
-      const int both = std::min(a.count, b.count);
-      int j = 0;
-      for (; j < both; ++j) {
-        sum += wa.index + wb.index;
-        wa.Step();
-        wb.Step();
-      }
-      for (int m = j; m < a.count; ++m, wa.Step()) sum += wa.index;
-      for (int m = j; m < b.count; ++m, wb.Step()) sum += wb.index;
-      visits += a.count + b.count;
-    }
-    for (; i < walks.size(); ++i) {
-      const FreeWalk& a = walks[i];
-      ExactWalk wa(a.x0, a.y0, a.x1, a.y1, a.ix0, a.iy0, grid.width());
-      for (int m = 0; m < a.count; ++m, wa.Step()) sum += wa.index;
-      visits += a.count;
-    }
-    benchmark::DoNotOptimize(sum);
+    visits += tools::StepWalks(walks[k++ % walks.size()], grid.width(), at_once, sink);
   }
+  benchmark::DoNotOptimize(sink);
   state.counters["visits_per_s"] =
       benchmark::Counter(static_cast<double>(visits), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_DefaultLimitWalkChain)->Arg(1)->Arg(2)->ArgName("walks_at_once");
 
 void BM_DefaultLimitCellUpdates(benchmark::State& state) {
-  using namespace mapper::scan_kernels;  // NOLINT(google-build-using-namespace)
   mapper::OccupancyGrid grid = BenchGrid();
-  const auto& scans = FreeWalks(grid);
-  // Every scan's visits, in the inserter's order (pairs of walks interleaved).
-  std::vector<std::vector<int>> visits_of_scan;
-  for (const std::vector<FreeWalk>& walks : scans) {
-    std::vector<int>& cells = visits_of_scan.emplace_back();
-    std::size_t i = 0;
-    for (; i + 1 < walks.size(); i += 2) {
-      const FreeWalk& a = walks[i];
-      const FreeWalk& b = walks[i + 1];
-      ExactWalk wa(a.x0, a.y0, a.x1, a.y1, a.ix0, a.iy0, grid.width());
-      ExactWalk wb(b.x0, b.y0, b.x1, b.y1, b.ix0, b.iy0, grid.width());
-      const int both = std::min(a.count, b.count);
-      int j = 0;
-      for (; j < both; ++j, wa.Step(), wb.Step()) cells.insert(cells.end(), {wa.index, wb.index});
-      for (int m = j; m < a.count; ++m, wa.Step()) cells.push_back(wa.index);
-      for (int m = j; m < b.count; ++m, wb.Step()) cells.push_back(wb.index);
-    }
-    for (; i < walks.size(); ++i) {
-      const FreeWalk& a = walks[i];
-      ExactWalk wa(a.x0, a.y0, a.x1, a.y1, a.ix0, a.iy0, grid.width());
-      for (int m = 0; m < a.count; ++m, wa.Step()) cells.push_back(wa.index);
-    }
+  std::vector<std::vector<int>> cells;
+  for (const auto& walks : tools::FreeWalks(tools::TurtlebotScans(), grid)) {
+    cells.push_back(tools::WalkCells(walks, grid.width()));
   }
   std::vector<std::uint32_t> stamp(static_cast<std::size_t>(grid.width()) * grid.height(), 0);
-  const mapper::ScanInserterOptions options = mapper::ScanInserterOptions::Default();
-  const Lane miss = SetLane(options.miss_log_odds);
-  const Lane lo = SetLane(grid.min_log_odds());
-  const Lane hi = SetLane(grid.max_log_odds());
-  float* log_odds = grid.log_odds_data();
-  std::uint32_t id = 0;
+  const float miss = mapper::ScanInserterOptions::Default().miss_log_odds;
   std::int64_t visits = 0;
-  std::size_t k = 0;
+  std::uint32_t id = 0;
   for (auto _ : state) {
-    const std::vector<int>& cells = visits_of_scan[k++ % visits_of_scan.size()];
+    visits += tools::ApplyMisses(cells[id % cells.size()], id + 1, miss, stamp, grid);
     ++id;
-    for (const int index : cells) {
-      const bool fresh = stamp[index] != id;
-      stamp[index] = id;
-      AddClamped(log_odds + index, KeepIf(fresh, miss), lo, hi);
-    }
-    visits += static_cast<std::int64_t>(cells.size());
   }
-  benchmark::DoNotOptimize(log_odds[0]);
+  benchmark::DoNotOptimize(grid.log_odds(0));
   state.counters["visits_per_s"] =
       benchmark::Counter(static_cast<double>(visits), benchmark::Counter::kIsRate);
 }

@@ -20,6 +20,7 @@
 #include "sim/rng.h"
 #include "sim/simulator.h"
 #include "sim/world_spec.h"
+#include "tools/bench/walk_limits.h"
 #include "tools/lab/calibration/experiments.h"
 #include "tools/lab/control/waypoint_follower.h"
 #include "tools/lab/resolve.h"
@@ -74,13 +75,22 @@ std::string Machine() {
 // Rounds to three significant figures for the table.
 std::string Figure(double v) {
   char text[32];
-  if (v >= 1e6) {
+  if (v >= 1e9) {
+    std::snprintf(text, sizeof text, "%.3g G", v / 1e9);
+  } else if (v >= 1e6) {
     std::snprintf(text, sizeof text, "%.3g M", v / 1e6);
   } else if (v >= 1e3) {
     std::snprintf(text, sizeof text, "%.3g k", v / 1e3);
   } else {
     std::snprintf(text, sizeof text, "%.3g", v);
   }
+  return text;
+}
+
+// A share as a whole percentage.
+std::string Percent(double share) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.0f %%", 100.0 * share);
   return text;
 }
 
@@ -255,33 +265,68 @@ BenchResult RunBench(const BenchOptions& options, std::ostream& progress) {
   {
     const ScanSet& scans = TurtlebotScans();
     const int passes = scaled(40);
-    const auto insert_rate = [&](const char* preset, double* cells_per_s) {
+    const auto insert_rate = [&](const char* preset, double* cells_per_s, double* visits_per_s) {
       const mapper::ScanInserterOptions inserter_options =
           mapper::ScanInserterOptions::Preset(preset);
       mapper::OccupancyGrid grid(200, 200, 0.05, {-5.0, -5.0, 0.0}, inserter_options.min_log_odds,
                                  inserter_options.max_log_odds);
       mapper::ScanInserter inserter(inserter_options);
-      std::int64_t cells_before = 0;
-      double cells = 0.0, seconds = 0.0;
+      std::int64_t cells_before = 0, visits_before = 0;
+      double cells = 0.0, visits = 0.0, seconds = 0.0;
       const double rate = MedianRate(reps, [&] {
         const auto start = std::chrono::steady_clock::now();
         cells_before = inserter.cell_updates();
+        visits_before = inserter.cell_visits();
         for (int p = 0; p < passes; ++p) {
           for (std::size_t i = 0; i < scans.scans.size(); ++i) {
             inserter.Insert(scans.scans[i], scans.sensors[i], grid);
           }
         }
         cells += static_cast<double>(inserter.cell_updates() - cells_before);
+        visits += static_cast<double>(inserter.cell_visits() - visits_before);
         seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         return static_cast<double>(passes) * scans.scans.size();
       });
       if (cells_per_s != nullptr) *cells_per_s = cells / seconds;
+      if (visits_per_s != nullptr) *visits_per_s = visits / seconds;
       return rate;
     };
-    result.mapper_scans_per_s = insert_rate("default", &result.mapper_cells_per_s);
-    result.mapper_lab_scans_per_s = insert_rate("lab", nullptr);
+    result.mapper_scans_per_s =
+        insert_rate("default", &result.mapper_cells_per_s, &result.mapper_visits_per_s);
+    result.mapper_lab_scans_per_s = insert_rate("lab", nullptr, nullptr);
     progress << "mapper: " << Figure(result.mapper_scans_per_s) << " scans/s (default), "
              << Figure(result.mapper_lab_scans_per_s) << " scans/s (lab walk)\n";
+    // The default preset's two limits, each alone on the same walks (walk_limits.h).
+    {
+      const mapper::ScanInserterOptions defaults = mapper::ScanInserterOptions::Default();
+      mapper::OccupancyGrid grid(200, 200, 0.05, {-5.0, -5.0, 0.0}, defaults.min_log_odds,
+                                 defaults.max_log_odds);
+      const std::vector<std::vector<FreeWalk>> walks = FreeWalks(scans, grid);
+      int sink = 0;
+      result.walk_chain_visits_per_s = MedianRate(reps, [&] {
+        std::int64_t visits = 0;
+        for (int p = 0; p < passes; ++p) {
+          for (const auto& w : walks) visits += StepWalks(w, grid.width(), 2, sink);
+        }
+        return static_cast<double>(visits);
+      });
+      std::vector<std::vector<int>> cells;
+      for (const auto& w : walks) cells.push_back(WalkCells(w, grid.width()));
+      std::vector<std::uint32_t> stamp(static_cast<std::size_t>(grid.width()) * grid.height(), 0);
+      std::uint32_t id = 0;
+      result.cell_update_visits_per_s = MedianRate(reps, [&] {
+        std::int64_t visits = 0;
+        for (int p = 0; p < passes; ++p) {
+          for (const auto& c : cells)
+            visits += ApplyMisses(c, ++id, defaults.miss_log_odds, stamp, grid);
+        }
+        return static_cast<double>(visits);
+      });
+      progress << "mapper limits: " << Figure(result.mapper_visits_per_s)
+               << " visits/s (default), walk chain alone " << Figure(result.walk_chain_visits_per_s)
+               << ", cell updates alone " << Figure(result.cell_update_visits_per_s)
+               << (sink == 1 ? " " : "") << "\n";
+    }
     if (HaveOctomap()) {
       const int octomap_passes = std::max(1, passes / 20);
       result.octomap_scans_per_s = MedianRate(reps, [&] {
@@ -314,6 +359,10 @@ BenchResult RunBench(const BenchOptions& options, std::ostream& progress) {
   return result;
 }
 
+double SweepCoreHoursPerMillion(double trials_per_s, int threads) {
+  return trials_per_s > 0 ? 1e6 * threads / trials_per_s / 3600.0 : 0.0;
+}
+
 nlohmann::json BenchToJson(const BenchResult& r) {
   return {
       {"lidar_rays_per_s", r.lidar_rays_per_s},
@@ -322,6 +371,11 @@ nlohmann::json BenchToJson(const BenchResult& r) {
       {"mapper_scans_per_s", r.mapper_scans_per_s},
       {"mapper_cells_per_s", r.mapper_cells_per_s},
       {"mapper_lab_scans_per_s", r.mapper_lab_scans_per_s},
+      {"mapper_visits_per_s", r.mapper_visits_per_s},
+      {"walk_chain_visits_per_s", r.walk_chain_visits_per_s},
+      {"cell_update_visits_per_s", r.cell_update_visits_per_s},
+      {"sweep_core_hours_per_million_trials",
+       SweepCoreHoursPerMillion(r.calibration_trials_per_s, r.calibration_threads)},
       {"octomap_scans_per_s",
        r.octomap_scans_per_s ? nlohmann::json(*r.octomap_scans_per_s) : nlohmann::json(nullptr)},
       {"calibration_trials_per_s", r.calibration_trials_per_s},
@@ -354,8 +408,18 @@ std::string BenchToMarkdown(const BenchResult& r) {
      << " | OctoMap insertPointCloud " << octomap << " | "
      << (r.octomap_scans_per_s ? ratio(r.mapper_lab_scans_per_s, *r.octomap_scans_per_s) : "-")
      << " |\n";
+  md << "| mapper cell visits/s, `default` preset | " << Figure(r.mapper_visits_per_s)
+     << " | its limits alone: the walk's dependency chain " << Figure(r.walk_chain_visits_per_s)
+     << ", the cell updates " << Figure(r.cell_update_visits_per_s) << " | "
+     << Percent(r.mapper_visits_per_s /
+                std::min(r.walk_chain_visits_per_s, r.cell_update_visits_per_s))
+     << " of the slower |\n";
   md << "| calibration radius trials/s (" << r.calibration_threads << " threads) | "
      << Figure(r.calibration_trials_per_s) << " | - | - |\n";
+  char hours[32];
+  std::snprintf(hours, sizeof hours, "%.2g",
+                SweepCoreHoursPerMillion(r.calibration_trials_per_s, r.calibration_threads));
+  md << "| a 10^6-trial radius sweep, core-hours | " << hours << " | - | - |\n";
   md << "\nMedians of " << r.repetitions << " runs of `odolab bench` on " << r.machine << ".\n";
   return md.str();
 }

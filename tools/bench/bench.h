@@ -72,12 +72,18 @@ struct BenchResult {
   double mapper_scans_per_s = 0.0;
   double mapper_cells_per_s = 0.0;
   double mapper_lab_scans_per_s = 0.0;
+  double mapper_visits_per_s = 0.0;       // default preset: cells walked, updated or not
+  double walk_chain_visits_per_s = 0.0;   // its walks stepped alone, two at a time
+  double cell_update_visits_per_s = 0.0;  // its updates alone, on the same cells
   std::optional<double> octomap_scans_per_s;
   double calibration_trials_per_s = 0.0;
   int calibration_threads = 0;
   std::string machine;  // CPU model and core count
   int repetitions = 0;
 };
+
+// The core-hours of 10^6 calibration trials at 'trials_per_s' on 'threads' threads.
+double SweepCoreHoursPerMillion(double trials_per_s, int threads);
 
 // Runs every measurement; 'progress' gets one line per measurement as it finishes.
 BenchResult RunBench(const BenchOptions& options, std::ostream& progress);

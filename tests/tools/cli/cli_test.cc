@@ -374,7 +374,9 @@ TEST(CliTest, BenchPrintsEveryFigureAsJson) {
   const nlohmann::json bench = nlohmann::json::parse(run.out);
   for (const char* key :
        {"lidar_rays_per_s", "box2d_rays_per_s", "sim_real_time_factor", "mapper_scans_per_s",
-        "mapper_lab_scans_per_s", "mapper_cells_per_s", "calibration_trials_per_s"}) {
+        "mapper_lab_scans_per_s", "mapper_cells_per_s", "mapper_visits_per_s",
+        "walk_chain_visits_per_s", "cell_update_visits_per_s", "calibration_trials_per_s",
+        "sweep_core_hours_per_million_trials"}) {
     ASSERT_TRUE(bench.contains(key)) << key;
     EXPECT_GT(bench[key].get<double>(), 0.0) << key;
   }
@@ -383,6 +385,13 @@ TEST(CliTest, BenchPrintsEveryFigureAsJson) {
   // Each scan visits tens of cells per beam: cells/s far above scans/s.
   EXPECT_GT(bench["mapper_cells_per_s"].get<double>(),
             1000.0 * bench["mapper_scans_per_s"].get<double>());
+  // Once per scan, a cell is visited by many beams but updated once.
+  EXPECT_GE(bench["mapper_visits_per_s"].get<double>(), bench["mapper_cells_per_s"].get<double>());
+  // 10^6 trials' core-hours from the trial rate on its threads.
+  EXPECT_NEAR(bench["sweep_core_hours_per_million_trials"].get<double>(),
+              1e6 * bench["calibration_threads"].get<double>() /
+                  bench["calibration_trials_per_s"].get<double>() / 3600.0,
+              1e-9);
   EXPECT_NE(bench["machine"].get<std::string>().find("cores"), std::string::npos);
   const CliRun table = OdolabStdout("bench --scale 0.02 --repetitions 1");
   ASSERT_EQ(table.status, 0);
