@@ -518,88 +518,89 @@ std::vector<Command> AddSweep(CLI::App& app) {
     if (ec) throw std::runtime_error("cannot find odolab's own path: " + ec.message());
     return odolab::tools::EmitSweep(o);
   };
-  return {{merge_cmd,
-           [flags] {
-             auto& [sweep, sweep_vary, sweep_set, shard, merge_out, merge_parts, emit, emit_shards,
-                    seed_option] = *flags;
-             odolab::tools::MergeSweep(merge_parts, merge_out, std::cerr);
-           },
-           [](const odolab::tools::CancelToken*) {},
-           [flags](std::ostream& log) {
-             auto& [sweep, sweep_vary, sweep_set, shard, merge_out, merge_parts, emit, emit_shards,
-                    seed_option] = *flags;
-             return odolab::tools::MergeSweep(merge_parts, merge_out, log);
-           }},
-          {sweep_cmd,
-           [flags, emit_scripts] {
-             auto& [sweep, sweep_vary, sweep_set, shard, merge_out, merge_parts, emit, emit_shards,
-                    seed_option] = *flags;
-             if (!emit.empty()) {
-               const odolab::tools::EmittedSweep emitted = emit_scripts();
-               std::cerr << "wrote " << emit[1] << "/{";
-               for (std::size_t i = 0; i < emitted.files.size(); ++i) {
-                 std::cerr << (i ? "," : "") << emitted.files[i];
-               }
-               std::cerr << "}: " << emit_shards << " shards of the sweep, merged into "
-                         << sweep.out_dir << "; start it with\n";
-               std::cout << emitted.start << "\n";
-               return;
-             }
-             odolab::tools::RunSweep(sweep, std::cerr);
-           },
-           [flags, sweep_seed](const odolab::tools::CancelToken* cancel) {
-             auto& [sweep, sweep_vary, sweep_set, shard, merge_out, merge_parts, emit, emit_shards,
-                    seed_option] = *flags;
-             RequireOneSeed(sweep_seed, sweep_set);
-             if (sweep.experiment.empty()) throw InputError("--experiment", 0, "", "is required");
-             if (sweep.out_dir.empty()) throw InputError("--out", 0, "", "is required");
-             for (const std::string& v : sweep_vary)
-               sweep.axes.push_back(odolab::tools::ParseSweepAxis(v));
-             sweep.overrides = odolab::tools::ParseOverrides(sweep_set);
-             RequireDistinctSets(sweep.overrides);
-             int k = -1, n = -1;
-             char slash = 0;
-             std::istringstream in(shard);
-             in >> k >> slash >> n;
-             if (!in || slash != '/' || !(in >> std::ws).eof() || n < 1 || k < 0 || k >= n) {
-               throw InputError("--shard", 0, "",
-                                "expected K/N with 0 <= K < N, got '" + shard + "'");
-             }
-             sweep.shard = k;
-             sweep.shards = n;
-             if (emit.empty() != (emit_shards == 0)) {
-               throw InputError(emit.empty() ? "--shards" : "--emit", 0, "",
-                                emit.empty() ? "is only for --emit" : "needs --shards N");
-             }
-             if (!emit.empty()) {
-               if (n != 1)
-                 throw InputError("--emit", 0, "", "excludes --shard: the scripts run every shard");
-               if (emit[0] != "slurm" && emit[0] != "parallel") {
-                 throw InputError("--emit", 0, "",
-                                  "expected slurm or parallel and a folder, got '" + emit[0] + "'");
-               }
-               sweep.shards = emit_shards;  // the sweep is checked as the shards will run it
-               try {
-                 odolab::tools::CheckSweep(sweep);
-               } catch (const InputError& e) {
-                 if (e.file() != "--shard") throw;
-                 throw InputError("--shards", 0, e.key(), e.message());
-               }
-               sweep.shards = 1;
-             }
-             sweep.progress = ::isatty(2) != 0;
-             sweep.cancel = cancel;
-           },
-           [flags, emit_scripts](std::ostream& log) {
-             auto& [sweep, sweep_vary, sweep_set, shard, merge_out, merge_parts, emit, emit_shards,
-                    seed_option] = *flags;
-             if (!emit.empty()) {
-               const odolab::tools::EmittedSweep emitted = emit_scripts();
-               return nlohmann::json{{"start", emitted.start}, {"files", emitted.files}};
-             }
-             sweep.progress = false;
-             return odolab::tools::RunSweep(sweep, log);
-           }}};
+  return {
+      {merge_cmd,
+       [flags] {
+         auto& [sweep, sweep_vary, sweep_set, shard, merge_out, merge_parts, emit, emit_shards,
+                seed_option] = *flags;
+         odolab::tools::MergeSweep(merge_parts, merge_out, std::cerr);
+       },
+       [](const odolab::tools::CancelToken*) {},
+       [flags](std::ostream& log) {
+         auto& [sweep, sweep_vary, sweep_set, shard, merge_out, merge_parts, emit, emit_shards,
+                seed_option] = *flags;
+         return odolab::tools::MergeSweep(merge_parts, merge_out, log);
+       }},
+      {sweep_cmd,
+       [flags, emit_scripts] {
+         auto& [sweep, sweep_vary, sweep_set, shard, merge_out, merge_parts, emit, emit_shards,
+                seed_option] = *flags;
+         if (!emit.empty()) {
+           const odolab::tools::EmittedSweep emitted = emit_scripts();
+           std::cerr << "wrote " << emit[1] << "/{";
+           for (std::size_t i = 0; i < emitted.files.size(); ++i) {
+             std::cerr << (i ? "," : "") << emitted.files[i];
+           }
+           std::cerr << "}: " << emit_shards << " shards of the sweep, merged into "
+                     << sweep.out_dir << ".\nIt runs " << emitted.command << ".\nStart it with\n";
+           std::cout << emitted.start << "\n";
+           return;
+         }
+         odolab::tools::RunSweep(sweep, std::cerr);
+       },
+       [flags, sweep_seed](const odolab::tools::CancelToken* cancel) {
+         auto& [sweep, sweep_vary, sweep_set, shard, merge_out, merge_parts, emit, emit_shards,
+                seed_option] = *flags;
+         RequireOneSeed(sweep_seed, sweep_set);
+         if (sweep.experiment.empty()) throw InputError("--experiment", 0, "", "is required");
+         if (sweep.out_dir.empty()) throw InputError("--out", 0, "", "is required");
+         for (const std::string& v : sweep_vary)
+           sweep.axes.push_back(odolab::tools::ParseSweepAxis(v));
+         sweep.overrides = odolab::tools::ParseOverrides(sweep_set);
+         RequireDistinctSets(sweep.overrides);
+         int k = -1, n = -1;
+         char slash = 0;
+         std::istringstream in(shard);
+         in >> k >> slash >> n;
+         if (!in || slash != '/' || !(in >> std::ws).eof() || n < 1 || k < 0 || k >= n) {
+           throw InputError("--shard", 0, "", "expected K/N with 0 <= K < N, got '" + shard + "'");
+         }
+         sweep.shard = k;
+         sweep.shards = n;
+         if (emit.empty() != (emit_shards == 0)) {
+           throw InputError(emit.empty() ? "--shards" : "--emit", 0, "",
+                            emit.empty() ? "is only for --emit" : "needs --shards N");
+         }
+         if (!emit.empty()) {
+           if (n != 1)
+             throw InputError("--emit", 0, "", "excludes --shard: the scripts run every shard");
+           if (emit[0] != "slurm" && emit[0] != "parallel") {
+             throw InputError("--emit", 0, "",
+                              "expected slurm or parallel and a folder, got '" + emit[0] + "'");
+           }
+           sweep.shards = emit_shards;  // the sweep is checked as the shards will run it
+           try {
+             odolab::tools::CheckSweep(sweep);
+           } catch (const InputError& e) {
+             if (e.file() != "--shard") throw;
+             throw InputError("--shards", 0, e.key(), e.message());
+           }
+           sweep.shards = 1;
+         }
+         sweep.progress = ::isatty(2) != 0;
+         sweep.cancel = cancel;
+       },
+       [flags, emit_scripts](std::ostream& log) {
+         auto& [sweep, sweep_vary, sweep_set, shard, merge_out, merge_parts, emit, emit_shards,
+                seed_option] = *flags;
+         if (!emit.empty()) {
+           const odolab::tools::EmittedSweep emitted = emit_scripts();
+           return nlohmann::json{
+               {"start", emitted.start}, {"command", emitted.command}, {"files", emitted.files}};
+         }
+         sweep.progress = false;
+         return odolab::tools::RunSweep(sweep, log);
+       }}};
 }
 
 Command AddMap(CLI::App& app) {

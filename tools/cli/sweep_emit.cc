@@ -179,9 +179,13 @@ EmittedSweep EmitSweep(const SweepEmitOptions& options) {
     files.emplace_back("merge.sbatch", MergeJobScript(options));
     files.emplace_back("submit.sh", SubmitScript(options));
     emitted.start = "bash " + options.dir + "/submit.sh";
+    emitted.command = "sbatch " + options.dir + "/sweep.sbatch (an array of " +
+                      std::to_string(options.shards) +
+                      "), then sbatch --dependency=afterok:ARRAY " + options.dir + "/merge.sbatch";
   } else {
     files.emplace_back("run.sh", ParallelScript(options));
     emitted.start = "bash " + options.dir + "/run.sh";
+    emitted.command = ParallelCommand(options) + ", then bash " + options.dir + "/merge.sh";
   }
   std::vector<std::string> names;
   for (const auto& [name, text] : files) names.push_back(name);

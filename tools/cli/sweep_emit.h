@@ -42,6 +42,8 @@ struct SweepEmitOptions {
 // The command that starts the emitted sweep (printed by the CLI), e.g. "bash DIR/submit.sh".
 struct EmittedSweep {
   std::string start;
+  // What it runs: the GNU parallel command line, or the two sbatch calls.
+  std::string command;
   std::vector<std::string> files;  // written, in DIR
 };
 

@@ -6,8 +6,9 @@
 #                                           localhost, munge with its own key and socket), all
 #                                           started from a generated slurm.conf and stopped after;
 #                                           a 4-task job array and its dependent merge job
-#   sweep_scheduler_test.sh parallel ODOLAB GNU parallel with a joblog; run again, it resumes
-#                                           (no shard runs twice) and merges the same result
+#   sweep_scheduler_test.sh parallel ODOLAB GNU parallel with a joblog: a run where one shard
+#                                           fails merges nothing; run again, only what did not
+#                                           succeed runs, and the merge is the same result
 #
 # Exit 77 (skipped) only when the scheduler's programs are not installed (tools/setup.sh
 # installs them).
@@ -168,18 +169,37 @@ EOF
   echo "slurm: a 4-task array (jobs $array, merge $merge) merged into the unsharded result"
 else
   [[ $start == "bash $work/jobs/run.sh" ]] || fail "emit printed '$start'"
-  bash jobs/run.sh 2>run.log || fail "run.sh failed: $(cat run.log)"
+  # First a run where shard 2 fails (odolab replaced by a wrapper that fails it): run.sh fails,
+  # no merge is written, and the joblog records the failure.
+  cat >fail_shard_2.sh <<EOF
+#!/usr/bin/env bash
+[[ -e $work/fail_shard_2 && " \$* " == *" --shard 2/4 "* ]] && { echo "shard 2 fails" >&2; exit 3; }
+exec "$odolab" "\$@"
+EOF
+  chmod +x fail_shard_2.sh
+  touch fail_shard_2
+  if ODOLAB=$work/fail_shard_2.sh bash jobs/run.sh 2>run.log; then fail "run.sh passed a failed shard"; fi
+  [[ ! -e merged ]] || fail "a failed run merged"
+  [[ $(tail -n +2 jobs/parallel.joblog | awk '$7 == 3' | wc -l) -eq 1 ]] ||
+    fail "the joblog does not record shard 2's failure: $(cat jobs/parallel.joblog)"
+  # Then again, as a user would after fixing it: only what did not succeed runs.
+  rm fail_shard_2
+  ODOLAB=$work/fail_shard_2.sh bash jobs/run.sh 2>run.log || fail "run.sh failed: $(cat run.log)"
   same_result whole merged
   [[ $(tail -n +2 jobs/parallel.joblog | awk '$7 == 0' | wc -l) -eq 4 ]] ||
     fail "the joblog does not hold 4 successful shards: $(cat jobs/parallel.joblog)"
+  # Each shard succeeded once and shard 2 failed once: five rows, whichever shards the first run
+  # reached before it halted.
+  [[ $(tail -n +2 jobs/parallel.joblog | wc -l) -eq 5 ]] ||
+    fail "a shard that had succeeded ran again: $(cat jobs/parallel.joblog)"
   # Again: the joblog resumes, so no shard runs twice, and the merge is the same.
   touch -d '2000-01-01' jobs/parts/shard-*/trials.csv
   rm -r merged
   bash jobs/run.sh 2>run.log || fail "run.sh, resumed, failed: $(cat run.log)"
-  [[ $(tail -n +2 jobs/parallel.joblog | wc -l) -eq 4 ]] || fail "a shard ran twice"
+  [[ $(tail -n +2 jobs/parallel.joblog | wc -l) -eq 5 ]] || fail "a shard ran twice"
   for f in jobs/parts/shard-*/trials.csv; do
     [[ $(stat -c %Y "$f") -eq $(date -d '2000-01-01' +%s) ]] || fail "$f was written again"
   done
   same_result whole merged
-  echo "parallel: 4 shards with a joblog, resumed without rerunning, merged into the unsharded result"
+  echo "parallel: 4 shards with a joblog, a failed shard rerun alone, merged into the unsharded result"
 fi
