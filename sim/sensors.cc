@@ -1,5 +1,6 @@
 #include "sim/sensors.h"
 
+#include "sim/beacon_sensor.h"
 #include "sim/encoder_sensor.h"
 #include "sim/lidar_sensor.h"
 #include "sim/truth_sensor.h"
@@ -14,6 +15,9 @@ std::vector<std::unique_ptr<Sensor>> MakeSensors(const Model& model, const SimOp
                                                     EncoderPhase(model.robot.encoder, seed)));
   sensors.push_back(std::make_unique<TruthSensor>(model.robot.encoder.rate_hz));
   if (options.lidar_enabled) sensors.push_back(std::make_unique<LidarSensor>(model, seed));
+  if (!model.world.beacons.anchors.empty()) {
+    sensors.push_back(std::make_unique<BeaconSensor>(model, seed));
+  }
   return sensors;
 }
 

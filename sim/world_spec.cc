@@ -166,10 +166,58 @@ Obstacle ReadObstacle(const YamlValue& value, const std::string& base_dir) {
   return obstacle;
 }
 
+// A probability in [0, 1).
+double ReadDropout(const YamlValue& value) {
+  const double p = value.NonNegative();
+  if (!(p < 1.0)) value.Fail("must be a probability in [0, 1), got " + std::to_string(p));
+  return p;
+}
+
+BeaconSystem ReadBeacons(const YamlValue& value) {
+  value.RequireMap(
+      {"rate", "noise_stddev", "dropout", "nlos_dropout", "nlos_bias", "max_range", "anchors"});
+  BeaconSystem beacons;
+  BeaconModel& m = beacons.model;
+  if (value.Has("rate")) {
+    m.rate_hz = value["rate"].Positive();
+    // At most one sample per step of the finest step the simulator takes (1 ms).
+    if (m.rate_hz > 100.0) value["rate"].Fail("must be at most 100 Hz");
+  }
+  if (value.Has("noise_stddev")) {
+    m.noise_stddev_m = value["noise_stddev"].NonNegative();
+    if (m.noise_stddev_m > 10.0) value["noise_stddev"].Fail("must be at most 10 m");
+  }
+  if (value.Has("dropout")) m.dropout = ReadDropout(value["dropout"]);
+  if (value.Has("nlos_dropout")) m.nlos_dropout = ReadDropout(value["nlos_dropout"]);
+  if (value.Has("nlos_bias")) {
+    m.nlos_bias_m = value["nlos_bias"].NonNegative();
+    if (m.nlos_bias_m > 100.0) value["nlos_bias"].Fail("must be at most 100 m");
+  }
+  if (value.Has("max_range")) m.max_range_m = ReadLength(value["max_range"]);
+  constexpr std::size_t kMaxBeacons = 64;
+  for (const YamlValue& element : value["anchors"].Elements(kMaxBeacons, "anchors")) {
+    element.RequireMap({"id", "position"});
+    Beacon beacon;
+    beacon.line = element.line();
+    beacon.id = element["id"].String();
+    if (beacon.id.empty()) element["id"].Fail("must not be empty");
+    for (const Beacon& other : beacons.anchors) {
+      if (other.id == beacon.id) {
+        element["id"].Fail("'" + beacon.id + "' is also the id of the anchor on line " +
+                           std::to_string(other.line));
+      }
+    }
+    beacon.position = ReadPoint(element["position"]);
+    beacons.anchors.push_back(std::move(beacon));
+  }
+  if (beacons.anchors.empty()) value["anchors"].Fail("needs at least one anchor");
+  return beacons;
+}
+
 }  // namespace
 
 WorldSpec WorldSpecFromYaml(const YamlValue& root, const std::string& base_dir) {
-  root.RequireMap({"name", "floor", "spawn", "bounds", "obstacles", "surfaces"});
+  root.RequireMap({"name", "floor", "spawn", "bounds", "obstacles", "surfaces", "beacons"});
 
   WorldSpec world;
   world.source = root.file();
@@ -275,6 +323,7 @@ WorldSpec WorldSpecFromYaml(const YamlValue& root, const std::string& base_dir) 
       world.surfaces.push_back(std::move(zone));
     }
   }
+  if (root.Has("beacons")) world.beacons = ReadBeacons(root["beacons"]);
   return world;
 }
 

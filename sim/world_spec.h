@@ -84,6 +84,31 @@ struct FloorRelief {
   std::vector<FloorBump> bumps;
 };
 
+// Range beacons (UWB indoor positioning): anchors at known positions, each ranged from the
+// robot's base_link at 'rate_hz' (sim/beacon_sensor.h). A range is the true distance plus
+// Gaussian noise; where a solid blocks the straight line (non-line-of-sight) it is longer by a
+// positive bias drawn from an exponential of mean 'nlos_bias_m', and the reading drops out with
+// probability 'nlos_dropout' instead of 'dropout'. Beyond 'max_range_m' there is no reading.
+struct BeaconModel {
+  double rate_hz = 10.0;
+  double noise_stddev_m = 0.05;
+  double dropout = 0.01;
+  double nlos_dropout = 0.1;
+  double nlos_bias_m = 0.3;
+  double max_range_m = 30.0;
+};
+
+struct Beacon {
+  std::string id;
+  Vec2 position{0.0, 0.0};
+  int line = 0;  // in the world file, for messages
+};
+
+struct BeaconSystem {
+  BeaconModel model;
+  std::vector<Beacon> anchors;  // none: the world has no beacons
+};
+
 struct WorldSpec {
   std::string name;
   std::string source;                     // the file it came from, for messages
@@ -100,6 +125,7 @@ struct WorldSpec {
   std::optional<Aabb> bounds;  // the extent of the place; computed from the geometry when absent
   std::vector<Obstacle> obstacles;
   std::vector<FrictionZone> surfaces;
+  BeaconSystem beacons;
 };
 
 // Parses the world file at 'path'. Throws base::InputError naming the file, line and key.

@@ -31,3 +31,18 @@ obstacles:
   - {type: polygon, label: right_hand, points: [[2.6066, -2.7], [2.2033, -2.0015], [1.3967, -2.0015], [0.9934, -2.7], [1.3967, -3.3985], [2.2033, -3.3985]]}
   - {type: polygon, label: left_foot, points: [[-0.9934, 2.7], [-1.3967, 3.3985], [-2.2033, 3.3985], [-2.6066, 2.7], [-2.2033, 2.0015], [-1.3967, 2.0015]]}
   - {type: polygon, label: right_foot, points: [[-0.9934, -2.7], [-1.3967, -2.0015], [-2.2033, -2.0015], [-2.6066, -2.7], [-2.2033, -3.3985], [-1.3967, -3.3985]]}
+# Range beacons (UWB indoor positioning) at four corners of the arena, 0.1-0.2 m inside its wall:
+# the pillars, the head and the hands and feet block some lines of sight (non-line-of-sight
+# ranges read long). The model: DW1000-class two-way ranging (README "World files").
+beacons:
+  rate: 10            # Hz, every anchor ranged at each sample
+  noise_stddev: 0.05  # m
+  dropout: 0.01       # per reading, line of sight
+  nlos_dropout: 0.1   # per reading, through a solid
+  nlos_bias: 0.3      # m, the mean of the exponential excess through a solid
+  max_range: 30       # m
+  anchors:
+    - {id: A0, position: [-2.3, 0.9]}
+    - {id: A1, position: [-2.3, -0.9]}
+    - {id: A2, position: [1.9, -1.5]}
+    - {id: A3, position: [1.9, 1.5]}

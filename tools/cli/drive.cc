@@ -20,11 +20,30 @@ void WritePoseRow(std::string& out, double t, const base::Pose2& pose) {
   out += row;
 }
 
+// One row per anchor per sample: the range (empty: no reading) and, as truth.csv is, the truth
+// the robot never has: the true range and whether the line of sight was clear.
+std::string BeaconsCsv(const DriveRecord& record) {
+  std::string out = "t_s,anchor,range_m,true_range_m,line_of_sight\n";
+  const std::vector<sim::Beacon>& anchors = record.setup.world.beacons.anchors;
+  for (const sim::BeaconRanges& ranges : record.beacons) {
+    for (const sim::BeaconReading& r : ranges.readings) {
+      char range[32] = "";
+      if (r.valid) std::snprintf(range, sizeof range, "%.6f", r.range_m);
+      char row[160];
+      std::snprintf(row, sizeof row, "%.6f,%s,%s,%.6f,%d\n", ranges.stamp_s,
+                    anchors[r.anchor].id.c_str(), range, r.true_range_m, r.line_of_sight ? 1 : 0);
+      out += row;
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 const std::vector<std::string>& DriveFileNames() {
-  static const std::vector<std::string> names = {"encoders.csv", "truth.csv", "odometry.csv",
-                                                 "scans.jsonl", "summary.json"};
+  // beacons.csv only for a world with range beacons (an earlier run's is removed).
+  static const std::vector<std::string> names = {"encoders.csv", "truth.csv",   "odometry.csv",
+                                                 "scans.jsonl",  "beacons.csv", "summary.json"};
   return names;
 }
 
@@ -75,11 +94,15 @@ std::vector<std::pair<std::string, std::string>> DriveFiles(const DriveRecord& r
     scans += line.dump();
     scans += '\n';
   }
-  return {{"encoders.csv", std::move(encoders)},
-          {"truth.csv", std::move(truth)},
-          {"odometry.csv", std::move(odometry)},
-          {"scans.jsonl", std::move(scans)},
-          {"summary.json", DriveSummaryJson(record).dump(2) + "\n"}};
+  std::vector<std::pair<std::string, std::string>> files = {{"encoders.csv", std::move(encoders)},
+                                                            {"truth.csv", std::move(truth)},
+                                                            {"odometry.csv", std::move(odometry)},
+                                                            {"scans.jsonl", std::move(scans)}};
+  if (!record.setup.world.beacons.anchors.empty()) {
+    files.emplace_back("beacons.csv", BeaconsCsv(record));
+  }
+  files.emplace_back("summary.json", DriveSummaryJson(record).dump(2) + "\n");
+  return files;
 }
 
 void RunDrive(const DriveOptions& options, std::ostream& log) {
@@ -101,8 +124,8 @@ void RunDrive(const DriveOptions& options, std::ostream& log) {
                 result.end_truth.x_m, result.end_truth.y_m, result.end_truth.yaw_rad,
                 result.end_odometry.x_m, result.end_odometry.y_m, result.end_odometry.yaw_rad,
                 record.scans.size());
-  log << line << "wrote " << out.string()
-      << "/{encoders.csv,truth.csv,odometry.csv,scans.jsonl,summary.json}\n";
+  log << line << "wrote " << out.string() << "/{encoders.csv,truth.csv,odometry.csv,scans.jsonl,"
+      << (record.beacons.empty() ? "" : "beacons.csv,") << "summary.json}\n";
   if (!result.incidents.clean()) log << "warning: " << DescribeIncidents(result.incidents) << "\n";
   if (result.incidents.stuck) {
     throw std::runtime_error("drive: the robot got stuck; " + out.string() +

@@ -25,6 +25,23 @@ const char* NoiseName(sim::RangeNoise noise) {
   return "?";
 }
 
+// The world's range beacons: null when it has none.
+nlohmann::json BeaconsJson(const sim::BeaconSystem& beacons) {
+  if (beacons.anchors.empty()) return nullptr;
+  nlohmann::json anchors = nlohmann::json::array();
+  for (const sim::Beacon& b : beacons.anchors) {
+    anchors.push_back({{"id", b.id}, {"position", Points({b.position})[0]}});
+  }
+  const sim::BeaconModel& m = beacons.model;
+  return {{"rate_hz", m.rate_hz},
+          {"noise_stddev_m", m.noise_stddev_m},
+          {"dropout", m.dropout},
+          {"nlos_dropout", m.nlos_dropout},
+          {"nlos_bias_m", m.nlos_bias_m},
+          {"max_range_m", m.max_range_m},
+          {"anchors", anchors}};
+}
+
 }  // namespace
 
 std::string OdolabVersion() { return ODOLAB_VERSION; }
@@ -44,7 +61,8 @@ nlohmann::json RunConfigJson(const sim::WorldSpec& world, const sim::RobotSpec& 
         {"floor_rolling_resistance", world.floor_rolling_resistance},
         {"mu_trial_stddev", world.mu_trial_stddev},
         {"mu_spatial_stddev", world.mu_spatial_stddev},
-        {"spawn", PoseJson(world.spawn)}}},
+        {"spawn", PoseJson(world.spawn)},
+        {"beacons", BeaconsJson(world.beacons)}}},
       {"robot",
        {{"preset", robot.name},
         {"source", robot.source},

@@ -56,6 +56,8 @@ DriveRecord RecordDrive(const DriveOptions& options, const std::function<void()>
       [&](const sim::TruthSample& sample) { record.truth.push_back(sample); });
   const sim::Lidar& lidar_model = sim.lidar();
   sinks.On<CommandSample>([&](const CommandSample& sample) { record.commands.push_back(sample); });
+  sinks.On<sim::BeaconRanges>(
+      [&](const sim::BeaconRanges& ranges) { record.beacons.push_back(ranges); });
   sinks.On<sim::LidarRevolution>([&](const sim::LidarRevolution& revolution) {
     record.scans.push_back({*revolution.scan, revolution.true_start_pose,
                             lidar_model.SensorPose(revolution.true_start_pose)});

@@ -11,6 +11,7 @@
 
 #include "mapper/base/messages.h"
 #include "mapper/odometry.h"
+#include "sim/beacon_sensor.h"
 #include "sim/robot_spec.h"
 #include "sim/sim_options.h"
 #include "sim/truth_sensor.h"
@@ -52,7 +53,8 @@ struct DriveRecord {
   std::vector<sim::TruthSample> truth;
   std::vector<OdometrySample> odometry;
   std::vector<RecordedScan> scans;
-  std::vector<CommandSample> commands;  // every command, as the control loop latched it
+  std::vector<CommandSample> commands;     // every command, as the control loop latched it
+  std::vector<sim::BeaconRanges> beacons;  // the world's range beacons (none without anchors)
   RunResult result;
   std::int64_t contact_steps = 0;
 };

@@ -3,7 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
+#include <cstdio>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -38,6 +42,69 @@ DriveOptions Options(const std::filesystem::path& dir, const std::string& out) {
   options.out_dir = (dir / out).string();
   options.seed = 3;
   return options;
+}
+
+// turtlebot3_world's four range beacons: every 10 Hz sample ranges every anchor, and the true
+// range is the distance from the anchor to truth.csv's pose at that instant (a 30 Hz sample:
+// k / 10 = 3k / 30). A world without beacons writes no beacons.csv, and removes an earlier one.
+TEST(DriveTest, RecordsTheBeaconsRangesAtTheTruthsPoses) {
+  const auto dir = odolab::testing::FreshDir();
+  std::ostringstream log;
+  RunDrive(Options(dir, "out"), log);
+  std::map<long, std::array<double, 2>> truth;  // by t in ms
+  {
+    std::istringstream in(ReadAll(dir / "out" / "truth.csv"));
+    std::string line;
+    std::getline(in, line);
+    while (std::getline(in, line)) {
+      double t, x, y, yaw;
+      ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf", &t, &x, &y, &yaw), 4);
+      truth[std::lround(t * 1000)] = {x, y};
+    }
+  }
+  const std::map<std::string, std::array<double, 2>> anchors = {
+      {"A0", {-2.3, 0.9}}, {"A1", {-2.3, -0.9}}, {"A2", {1.9, -1.5}}, {"A3", {1.9, 1.5}}};
+  std::istringstream in(ReadAll(dir / "out" / "beacons.csv"));
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "t_s,anchor,range_m,true_range_m,line_of_sight");
+  int rows = 0, readings = 0, blocked = 0;
+  while (std::getline(in, line)) {
+    char id[8] = "";
+    double t = 0.0, true_range = 0.0;
+    int los = -1;
+    const std::size_t comma = line.find(',', line.find(',') + 1);
+    const std::string range = line.substr(comma + 1, line.find(',', comma + 1) - comma - 1);
+    ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%2s,", &t, id), 2) << line;
+    ASSERT_EQ(
+        std::sscanf(line.c_str() + line.find(',', comma + 1) + 1, "%lf,%d", &true_range, &los), 2)
+        << line;
+    const long ms = std::lround(t * 1000);
+    EXPECT_EQ(ms % 100, 0) << line;  // k / 10 Hz
+    ASSERT_TRUE(truth.count(ms)) << line;
+    ASSERT_TRUE(anchors.count(id)) << line;
+    const auto& a = anchors.at(id);
+    const auto& p = truth.at(ms);
+    EXPECT_NEAR(true_range, std::hypot(a[0] - p[0], a[1] - p[1]), 2e-6) << line;
+    if (!range.empty()) {
+      ++readings;
+      // Line of sight: within 5 sigma of the 5 cm noise; through a solid, longer on average.
+      if (los == 1) {
+        EXPECT_NEAR(std::stod(range), true_range, 0.25) << line;
+      }
+    }
+    blocked += los == 0;
+    ++rows;
+  }
+  EXPECT_EQ(rows % 4, 0);
+  EXPECT_GT(rows, 4 * 50);
+  EXPECT_GT(readings, rows * 8 / 10);  // dropouts: 1 % in sight, 10 % through a solid
+  EXPECT_GT(blocked, 0);               // the pillars hide some anchors some of the time
+  // The empty world has no beacons: no beacons.csv, and the earlier run's is gone.
+  DriveOptions empty = Options(dir, "out");
+  empty.world = "empty";
+  RunDrive(empty, log);
+  EXPECT_FALSE(std::filesystem::exists(dir / "out" / "beacons.csv"));
 }
 
 TEST(DriveTest, WritesTheDocumentedFiles) {
