@@ -55,7 +55,7 @@ void BM_DefaultLimitWalkChain(benchmark::State& state) {
   const auto walks = tools::FreeWalks(tools::TurtlebotScans(), grid);
   const int at_once = static_cast<int>(state.range(0));
   std::int64_t visits = 0;
-  int sink = 0;
+  std::uint32_t sink = 0;
   std::size_t k = 0;
   for (auto _ : state) {
     visits += tools::StepWalks(walks[k++ % walks.size()], grid.width(), at_once, sink);

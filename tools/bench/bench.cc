@@ -302,7 +302,7 @@ BenchResult RunBench(const BenchOptions& options, std::ostream& progress) {
       mapper::OccupancyGrid grid(200, 200, 0.05, {-5.0, -5.0, 0.0}, defaults.min_log_odds,
                                  defaults.max_log_odds);
       const std::vector<std::vector<FreeWalk>> walks = FreeWalks(scans, grid);
-      int sink = 0;
+      std::uint32_t sink = 0;
       result.walk_chain_visits_per_s = MedianRate(reps, [&] {
         std::int64_t visits = 0;
         for (int p = 0; p < passes; ++p) {

@@ -75,9 +75,11 @@ std::vector<std::vector<FreeWalk>> FreeWalks(const ScanSet& scans,
   return all;
 }
 
-std::int64_t StepWalks(const std::vector<FreeWalk>& walks, int width, int at_once, int& sink) {
-  int sum = 0;
-  const std::int64_t visits = Walk(walks, width, at_once, [&](int index) { sum += index; });
+std::int64_t StepWalks(const std::vector<FreeWalk>& walks, int width, int at_once,
+                       std::uint32_t& sink) {
+  std::uint32_t sum = 0;  // wraps: only kept, never read
+  const std::int64_t visits =
+      Walk(walks, width, at_once, [&](int index) { sum += static_cast<std::uint32_t>(index); });
   sink += sum;
   return visits;
 }

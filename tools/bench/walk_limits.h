@@ -27,7 +27,8 @@ std::vector<std::vector<FreeWalk>> FreeWalks(const ScanSet& scans,
 
 // Steps every walk of one scan, 'at_once' (1 or 2) interleaved as the inserter does, writing
 // nothing; returns the cells visited and adds their indices to 'sink' (so the steps are kept).
-std::int64_t StepWalks(const std::vector<FreeWalk>& walks, int width, int at_once, int& sink);
+std::int64_t StepWalks(const std::vector<FreeWalk>& walks, int width, int at_once,
+                       std::uint32_t& sink);
 
 // One scan's visited cells in the inserter's order (pairs of walks interleaved).
 std::vector<int> WalkCells(const std::vector<FreeWalk>& walks, int width);
