@@ -373,10 +373,7 @@ void ScanInserter::MissTwoExactWalks(const Beam& a, int count_a, const Beam& b, 
   std::int64_t updates = 0;
   // UpdateCells' dedupe update: the miss if the cell is fresh in this scan, else nothing.
   const auto apply = [&](int index) {
-    const bool fresh = stamp[index] != id;
-    stamp[index] = id;
-    updates += fresh;
-    AddClamped(log_odds + index, KeepIf(fresh, miss), lo, hi);
+    updates += AddOncePerScan(log_odds, stamp, id, index, miss, lo, hi);
   };
   ExactWalk wa(a.x0, a.y0, a.x1, a.y1, a.ix0, a.iy0, w);
   ExactWalk wb(b.x0, b.y0, b.x1, b.y1, b.ix0, b.iy0, w);

@@ -6,6 +6,7 @@
 #define ODOLAB_MAPPER_SCAN_KERNELS_H_
 
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <limits>
 
@@ -60,6 +61,16 @@ inline void AddClamped(float* cell, Lane delta, Lane lo, Lane hi) {
 
 inline Lane KeepIf(bool keep, Lane delta) { return {keep ? delta.v : 0.0f}; }
 #endif
+
+// The once-per-scan update of cell 'index': 'delta' if no beam of scan 'id' has updated it yet
+// (its stamp says), else nothing; stamps it. Returns whether it was fresh.
+inline bool AddOncePerScan(float* log_odds, std::uint32_t* stamp, std::uint32_t id, int index,
+                           Lane delta, Lane lo, Lane hi) {
+  const bool fresh = stamp[index] != id;
+  stamp[index] = id;
+  AddClamped(log_odds + index, KeepIf(fresh, delta), lo, hi);
+  return fresh;
+}
 
 // The exact walk on flat indices (TraceRay's arithmetic, so the same cells), as a state that
 // steps on request. The next border crossed is x if t_max_x < t_max_y; as both outcomes are coin

@@ -98,11 +98,7 @@ std::int64_t ApplyMisses(const std::vector<int>& cells, std::uint32_t id, float 
   const Lane hi = SetLane(grid.max_log_odds());
   float* log_odds = grid.log_odds_data();
   std::uint32_t* stamps = stamp.data();
-  for (const int index : cells) {
-    const bool fresh = stamps[index] != id;
-    stamps[index] = id;
-    AddClamped(log_odds + index, KeepIf(fresh, miss), lo, hi);
-  }
+  for (const int index : cells) AddOncePerScan(log_odds, stamps, id, index, miss, lo, hi);
   return static_cast<std::int64_t>(cells.size());
 }
 

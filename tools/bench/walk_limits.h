@@ -15,7 +15,8 @@
 namespace odolab::tools {
 
 // One beam's free-cell walk in grid units: a return's walk but its end cell (the obstacle), a
-// no-return's to range_max, as ScanInserter::PrepareScan places them.
+// no-return's to range_max, placed as ScanInserter::PrepareScan places them but for rounding
+// (the beam's direction is one cos/sin here, a rotation of the cached beam directions there).
 struct FreeWalk {
   double x0, y0, x1, y1;
   int ix0, iy0, count;
@@ -33,8 +34,8 @@ std::int64_t StepWalks(const std::vector<FreeWalk>& walks, int width, int at_onc
 // One scan's visited cells in the inserter's order (pairs of walks interleaved).
 std::vector<int> WalkCells(const std::vector<FreeWalk>& walks, int width);
 
-// The once-per-scan miss on 'cells' (scan 'id' in 'stamp'): the inserter's update without its
-// walk. Returns the cells visited.
+// The once-per-scan miss on 'cells' (scan 'id' in 'stamp'): the inserter's own update
+// (AddOncePerScan) without its walk. Returns the cells visited.
 std::int64_t ApplyMisses(const std::vector<int>& cells, std::uint32_t id, float miss_log_odds,
                          std::vector<std::uint32_t>& stamp, mapper::OccupancyGrid& grid);
 

@@ -479,7 +479,6 @@ std::vector<Command> AddSweep(CLI::App& app) {
   seed_option = sweep_cmd->add_option("--seed", sweep.seed, "run seed")
                     ->check(kSeedValidator)
                     ->capture_default_str();
-  CLI::Option* sweep_seed = seed_option;
   sweep_cmd->add_option("--set", sweep_set, "override KEY=VALUE for every grid point");
   sweep_cmd->add_option("--jobs", sweep.jobs, "threads (0: all cores)")->check(CLI::Range(0, 1024));
   sweep_cmd->add_option("--shard", shard, "run slice K of N (K/N, 0-based)")->capture_default_str();
@@ -548,10 +547,10 @@ std::vector<Command> AddSweep(CLI::App& app) {
          }
          odolab::tools::RunSweep(sweep, std::cerr);
        },
-       [flags, sweep_seed](const odolab::tools::CancelToken* cancel) {
+       [flags](const odolab::tools::CancelToken* cancel) {
          auto& [sweep, sweep_vary, sweep_set, shard, merge_out, merge_parts, emit, emit_shards,
                 seed_option] = *flags;
-         RequireOneSeed(sweep_seed, sweep_set);
+         RequireOneSeed(seed_option, sweep_set);
          if (sweep.experiment.empty()) throw InputError("--experiment", 0, "", "is required");
          if (sweep.out_dir.empty()) throw InputError("--out", 0, "", "is required");
          for (const std::string& v : sweep_vary)

@@ -125,7 +125,7 @@ void RunDrive(const DriveOptions& options, std::ostream& log) {
                 result.end_odometry.x_m, result.end_odometry.y_m, result.end_odometry.yaw_rad,
                 record.scans.size());
   log << line << "wrote " << out.string() << "/{encoders.csv,truth.csv,odometry.csv,scans.jsonl,"
-      << (record.beacons.empty() ? "" : "beacons.csv,") << "summary.json}\n";
+      << (record.setup.world.beacons.anchors.empty() ? "" : "beacons.csv,") << "summary.json}\n";
   if (!result.incidents.clean()) log << "warning: " << DescribeIncidents(result.incidents) << "\n";
   if (result.incidents.stuck) {
     throw std::runtime_error("drive: the robot got stuck; " + out.string() +

@@ -82,27 +82,31 @@ std::string MergeScript(const SweepEmitOptions& o) {
   return s;
 }
 
-std::string ArrayScript(const SweepEmitOptions& o) {
-  std::string s = kHeader + Note(o);
-  s += "# One shard per array task: SLURM_ARRAY_TASK_ID is the shard.\n";
-  s += "#SBATCH --job-name=odolab-sweep\n";
-  s += "#SBATCH --array=0-" + std::to_string(o.shards - 1) + "\n";
+// A batch script: the header, what it is, its #SBATCH directives (one task of 'cpus' CPUs, its
+// log in 'log'), then 'command'.
+std::string BatchScript(const SweepEmitOptions& o, const std::string& what,
+                        const std::string& job_name, const std::string& extra_directive, int cpus,
+                        const std::string& log, const std::string& command) {
+  std::string s = kHeader + Note(o) + "# " + what + "\n";
+  s += "#SBATCH --job-name=" + job_name + "\n";
+  if (!extra_directive.empty()) s += "#SBATCH " + extra_directive + "\n";
   s += "#SBATCH --ntasks=1\n";
-  s += "#SBATCH --cpus-per-task=" + std::to_string(o.threads) + "\n";
-  s += "#SBATCH --output=" + o.dir + "/logs/shard-%a.log\n";
-  s += "exec bash " + o.dir + "/shard.sh \"$SLURM_ARRAY_TASK_ID\"\n";
-  return s;
+  s += "#SBATCH --cpus-per-task=" + std::to_string(cpus) + "\n";
+  s += "#SBATCH --output=" + o.dir + "/logs/" + log + "\n";
+  return s + command + "\n";
+}
+
+std::string ArrayScript(const SweepEmitOptions& o) {
+  return BatchScript(o, "One shard per array task: SLURM_ARRAY_TASK_ID is the shard.",
+                     "odolab-sweep", "--array=0-" + std::to_string(o.shards - 1), o.threads,
+                     "shard-%a.log", "exec bash " + o.dir + "/shard.sh \"$SLURM_ARRAY_TASK_ID\"");
 }
 
 std::string MergeJobScript(const SweepEmitOptions& o) {
-  std::string s = kHeader + Note(o);
-  s += "# The merge, submitted by submit.sh to start after every array task succeeded.\n";
-  s += "#SBATCH --job-name=odolab-sweep-merge\n";
-  s += "#SBATCH --ntasks=1\n";
-  s += "#SBATCH --cpus-per-task=1\n";
-  s += "#SBATCH --output=" + o.dir + "/logs/merge.log\n";
-  s += "exec bash " + o.dir + "/merge.sh\n";
-  return s;
+  return BatchScript(o,
+                     "The merge, submitted by submit.sh to start after every array task "
+                     "succeeded.",
+                     "odolab-sweep-merge", "", 1, "merge.log", "exec bash " + o.dir + "/merge.sh");
 }
 
 std::string SubmitScript(const SweepEmitOptions& o) {
