@@ -10,8 +10,10 @@ add_library(odolab_mapper
   grid_plan.cc
   occupancy_grid.cc
   odometry.cc
+  pose_ekf.cc
   ray_trace.cc
   scan_inserter.cc
+  scan_matcher.cc
 )
 target_link_libraries(odolab_mapper
   PUBLIC odolab_base Eigen3::Eigen

@@ -45,8 +45,10 @@ odolab_test(mapper_tests odolab_mapper
   mapper/carmen_odometry_test.cc
   mapper/grid_plan_test.cc
   mapper/odometry_test.cc
+  mapper/pose_ekf_test.cc
   mapper/ray_trace_test.cc
   mapper/scan_inserter_test.cc
+  mapper/scan_matcher_test.cc
 )
 odolab_test(lab_tests odolab_lab
   tools/lab/calibration_test.cc
