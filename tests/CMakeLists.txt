@@ -72,6 +72,7 @@ odolab_test(cli_tests odolab_cli
   tools/cli/cli_test.cc
   tools/cli/drive_test.cc
   tools/cli/map_command_test.cc
+  tools/cli/pose_sources_test.cc
   tools/cli/output_set_test.cc
   tools/cli/hardening_test.cc
   tools/cli/replay_test.cc

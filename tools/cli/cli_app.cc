@@ -624,8 +624,10 @@ Command AddMap(CLI::App& app) {
   map_cmd->add_option("--set", map_set, "override KEY=VALUE (after the scenario's own)");
   map_seed_option = map_cmd->add_option("--seed", map_seed, "run seed (default: the scenario's)")
                         ->check(kSeedValidator);
-  map_cmd->add_option("--pose-source", map_options.pose_source, "odometry, truth or both")
-      ->check(CLI::IsMember({"odometry", "truth", "both"}));
+  map_cmd->add_option("--pose-source", map_options.pose_source,
+                      "where the scans are placed: odometry, truth, ekf, scan_matching or "
+                      "ekf+scan_matching, or a comma list of them (the first is map.*), or both "
+                      "(odometry,truth) or all (default: the scenario's)");
   map_cmd->add_flag("--video", map_options.video, "also DIR/map.mp4: the odometry map growing");
   map_cmd->add_flag("--render-3d", map_options.render_3d,
                     "also DIR/view.png: a 3D view (OSMesa) with the robot and its last scan");

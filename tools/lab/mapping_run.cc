@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "mapper/odometry.h"
+#include "sim/beacon_sensor.h"
 #include "sim/simulator.h"
 #include "tools/lab/control/waypoint_follower.h"
 #include "tools/lab/drive_script.h"
@@ -92,9 +93,11 @@ MappingRunResult RunMapping(const MappingRunOptions& options) {
     insert_ready(false);
   });
   sinks.On<OdometrySample>([&](const OdometrySample& o) {
+    maps.OnOdometry(o.stamp_s, o.pose);
     result.odometry_path.push_back({o.stamp_s, o.pose});
     insert_ready(false);
   });
+  sinks.On<sim::BeaconRanges>([&](const sim::BeaconRanges& ranges) { maps.OnBeacons(ranges); });
   sinks.On<sim::LidarRevolution>([&](const sim::LidarRevolution& revolution) {
     const base::LaserScan& scan = *revolution.scan;
     const double end = scan.stamp_s + scan.time_increment_s * (scan.ranges_m.size() - 1);

@@ -21,6 +21,7 @@
 #include "sim/model.h"
 #include "tools/lab/cancel.h"
 #include "tools/lab/control/controller.h"
+#include "tools/lab/pose_estimator.h"
 #include "tools/lab/run_loop.h"
 #include "tools/lab/run_setup.h"
 
@@ -53,9 +54,25 @@ struct MappingRunOptions {
   mapper::Integration integration = mapper::Integration::kMidpoint;  // the robot's odometry
   std::uint64_t seed = 1;
   std::vector<Override> overrides;
+  // The maps to build besides the odometry's and the truth's, at the poses of these estimators
+  // (pose_estimator.h: ekf, scan_matching, ekf+scan_matching; the EKF's need a world with
+  // beacons), and how the estimators are set up.
+  std::vector<MapPoses> estimators;
+  EstimatorOptions estimator;
   // Called after each scan is inserted (a progress line, a video frame of the odometry map).
   std::function<void(const MappingProgress&)> on_scan;
   const CancelToken* cancel = nullptr;  // stops the run at the next encoder sample
+};
+
+// A map at an estimator's poses, scored as the odometry's is.
+struct EstimatedMap {
+  MapPoses source = MapPoses::kOdometry;
+  base::OccupancyValues map;
+  mapper::MapMetrics metrics;
+  mapper::TrajectoryError trajectory;     // against the truth (empty without a truth track)
+  std::vector<mapper::StampedPose> path;  // base_link, at every odometry sample
+  EstimatorStats stats;
+  std::optional<ConsistencyStats> consistency;  // the EKF sources, against a truth track
 };
 
 struct MappingRunResult {
@@ -68,7 +85,8 @@ struct MappingRunResult {
   std::vector<std::uint8_t> observable;     // cells an ideal LiDAR saw from the true poses
   mapper::MapMetrics metrics_odometry;
   mapper::MapMetrics metrics_truth;
-  mapper::TrajectoryError trajectory;  // odometry against truth
+  mapper::TrajectoryError trajectory;   // odometry against truth
+  std::vector<EstimatedMap> estimated;  // one per options.estimators, in that order
   std::vector<mapper::StampedPose> truth_path;
   std::vector<mapper::StampedPose> odometry_path;
   int scans = 0;

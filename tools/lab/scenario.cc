@@ -86,7 +86,7 @@ Scenario LoadScenario(const std::string& name_or_path) {
   }
   if (root.Has("mapper")) {
     const base::YamlValue m = root["mapper"];
-    m.RequireMap({"preset", "pose_source", "resolution", "obstacle_side", "integration"});
+    m.RequireMap({"preset", "pose_source", "resolution", "obstacle_side", "integration", "ekf"});
     if (m.Has("integration")) {
       const std::optional<mapper::Integration> integration =
           mapper::ParseIntegration(m["integration"].String());
@@ -107,11 +107,17 @@ Scenario LoadScenario(const std::string& name_or_path) {
           side == "past_hit" ? mapper::ObstacleSide::kPastHit : mapper::ObstacleSide::kBeforeHit;
     }
     if (m.Has("pose_source")) {
-      const std::string source = m["pose_source"].String();
-      scenario.pose_source = source == "truth" ? PoseSource::kTruth : PoseSource::kOdometry;
-      if (source != "odometry" && source != "truth") {
-        m["pose_source"].Fail("must be odometry or truth");
-      }
+      const std::optional<MapPoses> source = ParseMapPoses(m["pose_source"].String());
+      if (!source) m["pose_source"].Fail("must be " + MapPosesChoices());
+      scenario.pose_source = *source;
+    }
+    if (m.Has("ekf")) {
+      const base::YamlValue e = m["ekf"];
+      e.RequireMap({"wheel_noise", "slip_fraction", "range_stddev"});
+      mapper::PoseEkfOptions& ekf = run.estimator.ekf;
+      if (e.Has("wheel_noise")) ekf.wheel_noise_m_per_sqrt_m = e["wheel_noise"].NonNegative();
+      if (e.Has("slip_fraction")) ekf.wheel_slip_fraction = e["slip_fraction"].NonNegative();
+      if (e.Has("range_stddev")) ekf.range_stddev_m = e["range_stddev"].Positive();
     }
     run.resolution_m = run.preset == "lab" ? 0.01 : 0.05;  // the lab's CELL_SIZE; OctoMap-like 5 cm
     if (m.Has("resolution")) run.resolution_m = m["resolution"].Positive();
@@ -180,8 +186,22 @@ void ApplyMapperOverride(Scenario& scenario, const Override& o) {
     run.obstacle_side =
         o.value == "past_hit" ? mapper::ObstacleSide::kPastHit : mapper::ObstacleSide::kBeforeHit;
   } else if (o.key == "mapper.pose_source") {
-    if (o.value != "odometry" && o.value != "truth") fail("must be odometry or truth");
-    scenario.pose_source = o.value == "truth" ? PoseSource::kTruth : PoseSource::kOdometry;
+    const std::optional<MapPoses> source = ParseMapPoses(o.value);
+    if (!source) fail("must be " + MapPosesChoices());
+    scenario.pose_source = *source;
+  } else if (o.key == "mapper.ekf.wheel_noise" || o.key == "mapper.ekf.slip_fraction" ||
+             o.key == "mapper.ekf.range_stddev") {
+    char* end = nullptr;
+    const double value = std::strtod(o.value.c_str(), &end);
+    const bool positive = o.key == "mapper.ekf.range_stddev";
+    if (end == o.value.c_str() || *end != '\0' || !std::isfinite(value) || value < 0.0 ||
+        (positive && value == 0.0)) {
+      fail(positive ? "must be a standard deviation > 0 m" : "must be a number >= 0");
+    }
+    mapper::PoseEkfOptions& ekf = run.estimator.ekf;
+    (o.key == "mapper.ekf.wheel_noise"     ? ekf.wheel_noise_m_per_sqrt_m
+     : o.key == "mapper.ekf.slip_fraction" ? ekf.wheel_slip_fraction
+                                           : ekf.range_stddev_m) = value;
   } else if (o.key == "mapper.integration") {
     const std::optional<mapper::Integration> integration = mapper::ParseIntegration(o.value);
     if (!integration) fail("must be euler, midpoint or exact_arc");
@@ -189,7 +209,9 @@ void ApplyMapperOverride(Scenario& scenario, const Override& o) {
   } else {
     throw base::InputError("--set", 0, o.key,
                            "unknown key (allowed here: mapper.preset, mapper.resolution, "
-                           "mapper.obstacle_side, mapper.pose_source, mapper.integration)");
+                           "mapper.obstacle_side, mapper.pose_source, mapper.integration, "
+                           "mapper.ekf.wheel_noise, mapper.ekf.slip_fraction, "
+                           "mapper.ekf.range_stddev)");
   }
   scenario.mapper_overrides.push_back(o);
 }

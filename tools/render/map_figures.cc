@@ -28,15 +28,19 @@ cv::Point ToPixel(const base::OccupancyValues& map, double x, double y, int scal
           kTitleH + static_cast<int>(std::lround((map.height - gy) * scale))};
 }
 
-void Legend(cv::Mat& image, const std::vector<std::pair<cv::Scalar, std::string>>& entries) {
+// Draws the legend's swatches left to right in the footer; returns the x where it ends.
+int Legend(cv::Mat& image, const std::vector<std::pair<cv::Scalar, std::string>>& entries) {
   const int y = image.rows - kFooterH + 28;
   int x = 10;
   for (const auto& [colour, text] : entries) {
     cv::rectangle(image, {x, y - 12}, {x + 14, y + 2}, colour, cv::FILLED);
     cv::rectangle(image, {x, y - 12}, {x + 14, y + 2}, cv::Scalar(80, 80, 80), 1);
     cv::putText(image, text, {x + 20, y}, cv::FONT_HERSHEY_SIMPLEX, 0.45, kInk, 1, cv::LINE_AA);
-    x += 30 + 8 * static_cast<int>(text.size());
+    int baseline = 0;
+    const int width = cv::getTextSize(text, cv::FONT_HERSHEY_SIMPLEX, 0.45, 1, &baseline).width;
+    x += 30 + std::max(width, 8 * static_cast<int>(text.size()));
   }
+  return x;
 }
 
 void ScaleBar(cv::Mat& image, double pixels_per_m) {
@@ -120,12 +124,11 @@ cv::Mat CompareFigure(const base::OccupancyValues& estimate, const base::Occupan
 
 cv::Mat TrajectoryFigure(const base::OccupancyValues& truth,
                          const std::vector<mapper::StampedPose>& truth_path,
-                         const std::vector<mapper::StampedPose>& odometry_path,
-                         const std::string& title) {
+                         const std::vector<LabelledPath>& paths, const std::string& title) {
   const int s = FigureScale(truth);
   cv::Mat image = Canvas(truth.width * s, truth.height * s, title);
   PasteGrey(image, truth, s);
-  const cv::Scalar true_colour(120, 200, 100), odometry_colour(40, 40, 220);
+  const cv::Scalar true_colour(120, 200, 100);
   const auto draw = [&](const std::vector<mapper::StampedPose>& path, const cv::Scalar& colour,
                         int thickness) {
     for (std::size_t i = 1; i < path.size(); ++i) {
@@ -135,7 +138,7 @@ cv::Mat TrajectoryFigure(const base::OccupancyValues& truth,
     }
   };
   draw(truth_path, true_colour, 7);
-  draw(odometry_path, odometry_colour, 2);
+  for (const LabelledPath& p : paths) draw(*p.path, p.colour, 2);
   const auto ends = [&](const std::vector<mapper::StampedPose>& path, const cv::Scalar& colour) {
     if (path.empty()) return;
     const cv::Point start = ToPixel(truth, path.front().pose.x_m, path.front().pose.y_m, s);
@@ -144,12 +147,32 @@ cv::Mat TrajectoryFigure(const base::OccupancyValues& truth,
     cv::rectangle(image, end - cv::Point(6, 6), end + cv::Point(6, 6), colour, 2);
   };
   ends(truth_path, cv::Scalar(40, 130, 30));
-  ends(odometry_path, odometry_colour);
-  Legend(image, {{true_colour, "true path"}, {odometry_colour, "odometry"}});
-  cv::putText(image, "o start   [] end", {300, image.rows - kFooterH + 28},
+  for (const LabelledPath& p : paths) ends(*p.path, p.colour);
+  std::vector<std::pair<cv::Scalar, std::string>> legend = {{true_colour, "true path"}};
+  for (const LabelledPath& p : paths) legend.emplace_back(p.colour, p.name);
+  const int legend_end = Legend(image, legend);
+  cv::putText(image, "o start   [] end", {std::max(300, legend_end), image.rows - kFooterH + 28},
               cv::FONT_HERSHEY_SIMPLEX, 0.45, kInk, 1, cv::LINE_AA);
   ScaleBar(image, s / truth.resolution_m);
   return image;
+}
+
+cv::Mat TileFigures(const std::vector<cv::Mat>& figures, int columns) {
+  if (figures.size() == 1) return figures.front();
+  if (figures.empty() || columns < 1) return cv::Mat(1, 1, CV_8UC3, cv::Scalar(255, 255, 255));
+  const int cols = std::min(columns, static_cast<int>(figures.size()));
+  const int rows = (static_cast<int>(figures.size()) + cols - 1) / cols;
+  int w = 0, h = 0;
+  for (const cv::Mat& f : figures) {
+    w = std::max(w, f.cols);
+    h = std::max(h, f.rows);
+  }
+  cv::Mat grid(rows * h, cols * w, CV_8UC3, cv::Scalar(255, 255, 255));
+  for (std::size_t i = 0; i < figures.size(); ++i) {
+    const int r = static_cast<int>(i) / cols, c = static_cast<int>(i) % cols;
+    figures[i].copyTo(grid(cv::Rect(c * w, r * h, figures[i].cols, figures[i].rows)));
+  }
+  return grid;
 }
 
 }  // namespace odolab::tools

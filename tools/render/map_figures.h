@@ -31,12 +31,22 @@ cv::Mat MapFigure(const base::OccupancyValues& map, const std::string& title);
 cv::Mat CompareFigure(const base::OccupancyValues& estimate, const base::OccupancyValues& truth,
                       const std::vector<std::uint8_t>& observable, const std::string& title);
 
-// The true path (wide, light, underneath) and the odometry path (narrow, on top: where they
-// coincide both show) over the truth, with start (circle) and end (square) markers.
+// A path to draw over the truth, with its legend name and colour (BGR).
+struct LabelledPath {
+  std::string name;
+  const std::vector<mapper::StampedPose>* path;
+  cv::Scalar colour;
+};
+
+// The true path (wide, light, underneath) and each of 'paths' (narrow, on top, in order: where
+// they coincide the true path still shows) over the truth, with start (circle) and end (square)
+// markers.
 cv::Mat TrajectoryFigure(const base::OccupancyValues& truth,
                          const std::vector<mapper::StampedPose>& truth_path,
-                         const std::vector<mapper::StampedPose>& odometry_path,
-                         const std::string& title);
+                         const std::vector<LabelledPath>& paths, const std::string& title);
+
+// The figures in a grid of 'columns' (left to right, then down) on white; one figure as it is.
+cv::Mat TileFigures(const std::vector<cv::Mat>& figures, int columns);
 
 }  // namespace odolab::tools
 

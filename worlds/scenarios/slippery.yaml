@@ -4,5 +4,11 @@ world: turtlebot3_world
 robot: waffle_pi
 seed: 1
 script: ../scripts/lab_loop.yaml
-mapper: {preset: default, pose_source: odometry}
+mapper:
+  preset: default
+  pose_source: odometry
+  # What the robot software believes of its wheels and beacons (the EKF pose sources): the
+  # wheels slip a lot on this floor (and spin while the robot is pinned against a wall), and
+  # non-line-of-sight ranges read long.
+  ekf: {wheel_noise: 0.3, slip_fraction: 0.05, range_stddev: 0.1}
 set: {floor.mu: 0.1, robot.caster_type: sliding}

@@ -67,7 +67,7 @@ TEST(MapFiguresTest, TheTruePathShowsUnderACoincidentOdometryPath) {
   const base::OccupancyValues truth = Room();
   std::vector<mapper::StampedPose> path;
   for (int i = 0; i <= 100; ++i) path.push_back({i * 0.1, {0.5 + 0.02 * i, 1.0, 0.0}});
-  const cv::Mat f = TrajectoryFigure(truth, path, path, "same");
+  const cv::Mat f = TrajectoryFigure(truth, path, {{"odometry", &path, {40, 40, 220}}}, "same");
   EXPECT_GT(Count(f, {120, 200, 100}), 2 * 600);  // 2 m of 7 px line, 2 px covered
   EXPECT_GT(Count(f, {40, 40, 220}), 600);
 }

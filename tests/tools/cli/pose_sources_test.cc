@@ -1,0 +1,184 @@
+// Tests for the pose sources of `odolab map` (tools/lab/pose_estimator.h, tools/cli/map_command.h):
+// the slippery floor's drift corrected by the scan matcher and by the EKF with the world's four
+// beacons, scored against the truth; the chosen source as the top-level keys; the bad inputs.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+#include <tuple>
+
+#include "mapper/base/input_error.h"
+#include "tests/temp_files.h"
+#include "tools/cli/drive.h"
+#include "tools/cli/map_command.h"
+#include "tools/lab/scenario.h"
+
+namespace odolab::tools {
+namespace {
+
+nlohmann::json Map(const std::string& scenario, const std::filesystem::path& out,
+                   const std::string& sources, std::vector<Override> overrides = {}) {
+  MapCommandOptions options;
+  options.scenario = scenario;
+  options.out_dir = out.string();
+  options.pose_source = sources;
+  options.overrides = std::move(overrides);
+  std::ostringstream log;
+  return RunMapCommand(options, log);
+}
+
+double F1(const nlohmann::json& source) { return source["occupied_tol1"]["f1"].get<double>(); }
+double Ate(const nlohmann::json& source) {
+  return source["trajectory"]["ate_rmse_m"].get<double>();
+}
+
+std::string Bytes(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// Issue 18's acceptance on the slippery floor (mu 0.1, the robot pinned against a wall for
+// 17.6 s with its wheels turning): odometry drifts by a metre; the scan-matched and the fused
+// maps score F1 (1 cell) >= 0.9 with ATE <= 5 cm. The EKF on the beacons alone corrects most of
+// the drift but not to 10 cm (README "Pose sources" says why): it must beat odometry four times.
+TEST(PoseSourcesTest, TheSlipperyFloorsDriftIsCorrected) {
+  const auto dir = odolab::testing::FreshDir();
+  const nlohmann::json m = Map("slippery", dir, "all");
+  const nlohmann::json& by = m["pose_sources"];
+  ASSERT_EQ(by.size(), 5u) << by.dump();
+  EXPECT_LT(F1(by["odometry"]), 0.3);
+  EXPECT_GT(Ate(by["odometry"]), 1.0);
+  for (const char* corrected : {"scan_matching", "ekf+scan_matching"}) {
+    EXPECT_GE(F1(by[corrected]), 0.9) << corrected;
+    EXPECT_LE(Ate(by[corrected]), 0.05) << corrected;
+    EXPECT_GT(by[corrected]["scan_matches"]["matched"].get<int>(), 200) << corrected;
+  }
+  EXPECT_LT(Ate(by["ekf"]), Ate(by["odometry"]) / 4.0);
+  EXPECT_GT(by["ekf"]["beacon_ranges"]["used"].get<int>(), 500);
+  EXPECT_GT(by["ekf"]["beacon_ranges"]["rejected"].get<int>(), 0);  // the NLOS ranges
+  EXPECT_GT(by["ekf"]["nees"]["steps"].get<int>(), 1000);
+  EXPECT_NEAR(by["ekf"]["nees"]["bounds_95"][0].get<double>(), 0.2158, 1e-4);
+  EXPECT_NEAR(by["ekf"]["nees"]["bounds_95"][1].get<double>(), 9.3484, 1e-4);
+  // The truth scores itself perfectly, and the top level is the first source's (odometry).
+  EXPECT_EQ(Ate(by["truth"]), 0.0);
+  EXPECT_EQ(m["pose_source"], "odometry");
+  EXPECT_EQ(m["occupied_tol1"], by["odometry"]["occupied_tol1"]);
+  EXPECT_EQ(m["trajectory"], by["odometry"]["trajectory"]);
+  EXPECT_EQ(m["truth_poses"]["occupied_tol1"], by["truth"]["occupied_tol1"]);
+  // Every source's map is written, and compare.png holds one panel per source, two a row.
+  for (const char* stem :
+       {"map", "map_true_poses", "map_ekf", "map_scan_matching", "map_ekf_scan_matching"}) {
+    EXPECT_FALSE(cv::imread((dir / (std::string(stem) + ".pgm")).string()).empty()) << stem;
+  }
+  const cv::Mat single = cv::imread((dir / "map.png").string());
+  const cv::Mat compare = cv::imread((dir / "compare.png").string());
+  ASSERT_FALSE(compare.empty());
+  EXPECT_GE(compare.cols, 2 * single.cols);
+  EXPECT_GE(compare.rows, 3 * single.rows);
+}
+
+// With the scan matcher named first its map is map.*, its scores the top level; the map is
+// the one a run of that source alone builds, byte for byte (the other maps do not disturb it).
+TEST(PoseSourcesTest, TheFirstSourceNamedIsTheMap) {
+  const auto dir = odolab::testing::FreshDir();
+  const nlohmann::json both = Map("tour", dir / "both", "scan_matching,odometry");
+  const nlohmann::json alone = Map("tour", dir / "alone", "scan_matching");
+  EXPECT_EQ(both["pose_source"], "scan_matching");
+  EXPECT_EQ(both["occupied_tol1"], both["pose_sources"]["scan_matching"]["occupied_tol1"]);
+  EXPECT_EQ(both["trajectory"], alone["trajectory"]);
+  EXPECT_FALSE(both.contains("truth_poses"));
+  EXPECT_EQ(Bytes(dir / "both" / "map.pgm"), Bytes(dir / "alone" / "map.pgm"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "both" / "map_odometry.pgm"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "alone" / "map_odometry.pgm"));
+  // The scenario's key chooses it too.
+  const nlohmann::json by_key =
+      Map("tour", dir / "key", "", {{"mapper.pose_source", "scan_matching"}});
+  EXPECT_EQ(by_key["pose_source"], "scan_matching");
+  EXPECT_EQ(Bytes(dir / "key" / "map.pgm"), Bytes(dir / "alone" / "map.pgm"));
+}
+
+// The scan matcher on a `drive` recording of the slippery loop, fed its odometry.csv, gives the
+// live run's map and scores.
+TEST(PoseSourcesTest, ScanMatchingARecordingMatchesTheLiveRun) {
+  const auto dir = odolab::testing::FreshDir();
+  DriveOptions drive;
+  drive.world = "turtlebot3_world";
+  drive.script = "lab_loop";
+  drive.out_dir = (dir / "recording").string();
+  drive.seed = 1;
+  drive.overrides = {{"floor.mu", "0.1"}, {"robot.caster_type", "sliding"}};
+  std::ostringstream log;
+  RunDrive(drive, log);
+  const nlohmann::json live = Map("slippery", dir / "live", "scan_matching");
+  MapCommandOptions from;
+  from.from = drive.out_dir;
+  from.out_dir = (dir / "from").string();
+  from.pose_source = "scan_matching";
+  const nlohmann::json recorded = RunMapCommand(from, log);
+  EXPECT_EQ(recorded["scans"], live["scans"]);
+  EXPECT_NEAR(F1(recorded), F1(live), 1e-3);
+  EXPECT_NEAR(Ate(recorded), Ate(live), 1e-3);
+  EXPECT_LE(Ate(recorded), 0.05);
+  // The EKF needs the beacon ranges, which map --from does not read yet: said, not ignored.
+  from.pose_source = "ekf";
+  EXPECT_THROW(RunMapCommand(from, log), base::InputError);
+}
+
+// A pose source that is none of them, named twice, or needing beacons a world lacks; an EKF
+// belief out of range: one message naming the flag, or the file, line and key.
+TEST(PoseSourcesTest, BadPoseSourcesNameTheFlagOrKey) {
+  const auto dir = odolab::testing::FreshDir();
+  for (const auto& [scenario, sources, fragment] :
+       {std::tuple{"tour", "kalman", "'kalman' is none of them"},
+        std::tuple{"tour", "odometry,ekf,odometry", "names odometry twice"},
+        std::tuple{"tour", "odometry,", "'' is none of them"},
+        std::tuple{"house", "ekf", "the world 'turtlebot3_house' has none"}}) {
+    try {
+      Map(scenario, dir / "out", sources);
+      ADD_FAILURE() << sources;
+    } catch (const base::InputError& e) {
+      EXPECT_EQ(e.file(), "--pose-source");
+      EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "out" / "metrics.json"));
+  for (const auto& [key, value] :
+       {std::pair{"mapper.pose_source", "kalman"}, std::pair{"mapper.ekf.range_stddev", "0"},
+        std::pair{"mapper.ekf.wheel_noise", "-0.1"},
+        std::pair{"mapper.ekf.slip_fraction", "lots"}}) {
+    try {
+      Map("tour", dir / "out", "", {{key, value}});
+      ADD_FAILURE() << key << "=" << value;
+    } catch (const base::InputError& e) {
+      EXPECT_EQ(e.file(), "--set");
+      EXPECT_EQ(e.key(), key);
+    }
+  }
+  const std::string file = odolab::testing::WriteFile(
+      dir / "s.yaml",
+      "world: turtlebot3_world\npath: [[0, 0]]\nmapper:\n  pose_source: ekf\n  ekf:\n"
+      "    wheel_noise: 0.1\n    range_stdev: 0.1\n");
+  try {
+    LoadScenario(file);
+    ADD_FAILURE();
+  } catch (const base::InputError& e) {
+    EXPECT_EQ(e.line(), 7);
+    EXPECT_EQ(e.key(), "mapper.ekf.range_stdev");
+  }
+  const std::string kind = odolab::testing::WriteFile(
+      dir / "t.yaml", "world: turtlebot3_world\npath: [[0, 0]]\nmapper: {pose_source: gps}\n");
+  try {
+    LoadScenario(kind);
+    ADD_FAILURE();
+  } catch (const base::InputError& e) {
+    EXPECT_EQ(e.line(), 3);
+    EXPECT_EQ(e.key(), "mapper.pose_source");
+    EXPECT_NE(std::string(e.what()).find("ekf+scan_matching"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace odolab::tools
