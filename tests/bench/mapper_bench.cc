@@ -13,6 +13,7 @@
 #include "mapper/occupancy_grid.h"
 #include "mapper/scan_inserter.h"
 #include "tools/bench/bench.h"
+#include "tools/bench/match_scans.h"
 #include "tools/bench/walk_limits.h"
 #include "tools/lab/mapping_run.h"
 
@@ -85,6 +86,21 @@ void BM_DefaultLimitCellUpdates(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(visits), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_DefaultLimitCellUpdates);
+
+// The scan matcher's workload (tools/bench/match_scans.h): 'fast' is ScanMatcher::Match,
+// 'reference' the same with the plain correlative search. Counters: scans/s, and the share
+// matched back to within 1 cm and 5 mrad.
+void BM_ScanMatch(benchmark::State& state, bool fast) {
+  tools::MatchTurtlebotScans(fast, 0, 1);  // the map, built once, outside the timing
+  std::int64_t k = 0, recovered = 0;
+  for (auto _ : state) recovered += tools::MatchTurtlebotScans(fast, k++, 1);
+  state.counters["scans_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["recovered"] =
+      static_cast<double>(recovered) / static_cast<double>(state.iterations());
+}
+BENCHMARK_CAPTURE(BM_ScanMatch, fast, true);
+BENCHMARK_CAPTURE(BM_ScanMatch, reference, false);
 
 // OctoMap's own insertion (hash-set deduplication, occupied preferred) of the same scans as
 // planar point clouds, at the same 5 cm and 3.5 m range; no-returns cleared to 3.5 m as ours.

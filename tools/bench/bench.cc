@@ -20,6 +20,7 @@
 #include "sim/rng.h"
 #include "sim/simulator.h"
 #include "sim/world_spec.h"
+#include "tools/bench/match_scans.h"
 #include "tools/bench/walk_limits.h"
 #include "tools/lab/calibration/experiments.h"
 #include "tools/lab/control/waypoint_follower.h"
@@ -340,6 +341,27 @@ BenchResult RunBench(const BenchOptions& options, std::ostream& progress) {
     }
   }
 
+  // Scan matcher: the fast search and the plain one, on the same scans.
+  {
+    const int matches = scaled(256);
+    MatchTurtlebotScans(true, 0, 1);  // the map, built once, outside the timing
+    std::int64_t recovered = 0, tried = 0;
+    result.scan_match_scans_per_s = MedianRate(reps, [&] {
+      recovered += MatchTurtlebotScans(true, 0, matches);
+      tried += matches;
+      return static_cast<double>(matches);
+    });
+    result.scan_match_recovered = static_cast<double>(recovered) / static_cast<double>(tried);
+    const int reference_matches = std::max(1, matches / 4);
+    result.scan_match_reference_scans_per_s = MedianRate(reps, [&] {
+      MatchTurtlebotScans(false, 0, reference_matches);
+      return static_cast<double>(reference_matches);
+    });
+    progress << "scan matcher: " << Figure(result.scan_match_scans_per_s) << " scans/s, plain "
+             << Figure(result.scan_match_reference_scans_per_s) << " scans/s, "
+             << Percent(result.scan_match_recovered) << " matched to 1 cm and 5 mrad\n";
+  }
+
   // Calibration: radius trials on all cores.
   {
     const sim::WorldSpec world = sim::LoadWorldSpec(ResolveWorld("calibration_hall"));
@@ -378,6 +400,9 @@ nlohmann::json BenchToJson(const BenchResult& r) {
        SweepCoreHoursPerMillion(r.calibration_trials_per_s, r.calibration_threads)},
       {"octomap_scans_per_s",
        r.octomap_scans_per_s ? nlohmann::json(*r.octomap_scans_per_s) : nlohmann::json(nullptr)},
+      {"scan_match_scans_per_s", r.scan_match_scans_per_s},
+      {"scan_match_reference_scans_per_s", r.scan_match_reference_scans_per_s},
+      {"scan_match_recovered", r.scan_match_recovered},
       {"calibration_trials_per_s", r.calibration_trials_per_s},
       {"calibration_threads", r.calibration_threads},
       {"machine", r.machine},
@@ -414,6 +439,11 @@ std::string BenchToMarkdown(const BenchResult& r) {
      << Percent(r.mapper_visits_per_s /
                 std::min(r.walk_chain_visits_per_s, r.cell_update_visits_per_s))
      << " of the slower |\n";
+  md << "| scan matcher scans/s (5 cm, window +-0.1 m +-0.2 rad; "
+     << Percent(r.scan_match_recovered) << " matched to 1 cm and 5 mrad) | "
+     << Figure(r.scan_match_scans_per_s) << " | the plain correlative search "
+     << Figure(r.scan_match_reference_scans_per_s) << " | "
+     << ratio(r.scan_match_scans_per_s, r.scan_match_reference_scans_per_s) << " |\n";
   md << "| calibration radius trials/s (" << r.calibration_threads << " threads) | "
      << Figure(r.calibration_trials_per_s) << " | - | - |\n";
   char hours[32];

@@ -13,6 +13,8 @@
 //                             walk (Bresenham, every beam) on the same scans
 //   octomap_scans_per_s       OctoMap's insertPointCloud on the same scans at 5 cm and 3.5 m
 //                             (only when built with liboctomap-dev; else null)
+//   scan_match_scans_per_s    ScanMatcher::Match (window +-0.1 m, +-0.2 rad, 5 cm) on the same
+//                             scans against their map (match_scans.h); and the plain search
 //   calibration_trials_per_s  10 m radius trials on calibration_hall on all cores
 // The workloads are also what the Google Benchmark programs in tests/bench time.
 #ifndef ODOLAB_TOOLS_BENCH_BENCH_H_
@@ -76,6 +78,9 @@ struct BenchResult {
   double walk_chain_visits_per_s = 0.0;   // its walks stepped alone, two at a time
   double cell_update_visits_per_s = 0.0;  // its updates alone, on the same cells
   std::optional<double> octomap_scans_per_s;
+  double scan_match_scans_per_s = 0.0;
+  double scan_match_reference_scans_per_s = 0.0;
+  double scan_match_recovered = 0.0;  // the share matched back to 1 cm and 5 mrad
   double calibration_trials_per_s = 0.0;
   int calibration_threads = 0;
   std::string machine;  // CPU model and core count
