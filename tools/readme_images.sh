@@ -26,14 +26,18 @@ cp "$tmp/sweep.png" $out/radius_sweep.png
 rm -rf "$tmp"
 tmp=$(mktemp -d)
 $odolab demo --out "$tmp"
-for f in ground_truth map_true_poses map_odometry map_odometry_slippery; do cp "$tmp/$f.png" $out/demo_$f.png; done
+for f in ground_truth map_true_poses map_odometry map_odometry_slippery map_ekf_slippery \
+  map_scan_matching_slippery map_ekf_scan_matching_slippery; do cp "$tmp/$f.png" $out/demo_$f.png; done
 rm -rf "$tmp"
 tmp=$(mktemp -d)
 $odolab map --scenario tour --out "$tmp/tour" --pose-source both
 $odolab map --scenario slippery --out "$tmp/slippery"
+$odolab map --scenario slippery --out "$tmp/corrected" --pose-source all
 cp "$tmp/tour/compare.png" $out/tour_compare.png
 cp "$tmp/tour/trajectory.png" $out/tour_trajectory.png
 cp "$tmp/slippery/compare.png" $out/slippery_compare.png
+cp "$tmp/corrected/compare.png" $out/slippery_corrected_compare.png
+cp "$tmp/corrected/trajectory.png" $out/slippery_corrected_trajectory.png
 rm -rf "$tmp"
 $odolab render --world turtlebot3_world --3d --scan --out $out/turtlebot3_world_3d.png
 tmp=$(mktemp -d)

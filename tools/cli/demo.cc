@@ -15,8 +15,10 @@
 #include "tools/cli/scan_json.h"
 #include "tools/lab/calibration/experiments.h"
 #include "tools/lab/mapping_run.h"
+#include "tools/lab/pose_estimator.h"
 #include "tools/lab/resolve.h"
 #include "tools/lab/run_setup.h"
+#include "tools/lab/scenario.h"
 #include "tools/render/map_figures.h"
 #include "tools/render/top_down.h"
 
@@ -29,10 +31,26 @@ void WriteMapPicture(OutputSet& files, const std::string& name, const base::Occu
 }
 
 // The demo's files, committed together when the demo has finished.
-const std::vector<std::string> kDemoOutputs = {
-    "world.png",        "scan.png",           "scan.json",        "calibration.json",
-    "ground_truth.png", "map_true_poses.png", "map_odometry.png", "map_odometry_slippery.png",
-    "maps.json",        "summary.md"};
+const std::vector<std::string> kDemoOutputs = {"world.png",
+                                               "scan.png",
+                                               "scan.json",
+                                               "calibration.json",
+                                               "ground_truth.png",
+                                               "map_true_poses.png",
+                                               "map_odometry.png",
+                                               "map_odometry_slippery.png",
+                                               "map_ekf_slippery.png",
+                                               "map_scan_matching_slippery.png",
+                                               "map_ekf_scan_matching_slippery.png",
+                                               "maps.json",
+                                               "summary.md"};
+
+// The demo's picture of an estimator's map on the slippery floor.
+std::string SlipperyPicture(MapPoses source) {
+  std::string name = MapPosesName(source);
+  if (source == MapPoses::kEkfScanMatching) name = "ekf_scan_matching";
+  return "map_" + name + "_slippery.png";
+}
 
 std::string Percent(double v) {
   char text[32];
@@ -123,6 +141,14 @@ void RunDemo(const DemoOptions& options, std::ostream& log) {
   // Gazebo's Lab III model: mu 0.1 on the wheels and on its sliding caster blocks.
   slippery_options.overrides = {ParseOverride("floor.mu=0.1"),
                                 ParseOverride("robot.caster_type=sliding")};
+  // The drift corrected: the slippery scenario's estimators (the EKF's with the world's
+  // beacons, when it has them) and its beliefs about the wheels and the beacons.
+  slippery_options.estimator = LoadScenario("slippery").run.estimator;
+  if (!scene.world.beacons.anchors.empty()) slippery_options.estimators.push_back(MapPoses::kEkf);
+  slippery_options.estimators.push_back(MapPoses::kScanMatching);
+  if (!scene.world.beacons.anchors.empty()) {
+    slippery_options.estimators.push_back(MapPoses::kEkfScanMatching);
+  }
   const MappingRunResult slippery = RunMapping(slippery_options);
   for (const auto& [name, run] : {std::pair{"tile", &tile}, std::pair{"mu 0.1", &slippery}}) {
     if (!run->incidents.clean()) {
@@ -137,6 +163,16 @@ void RunDemo(const DemoOptions& options, std::ostream& log) {
                   "The lab loop mapped at the odometry poses (tile, mu 0.8)");
   WriteMapPicture(files, "map_odometry_slippery.png", slippery.map_odometry,
                   "The lab loop mapped at the odometry poses (Gazebo's mu 0.1)");
+  nlohmann::json corrected = nlohmann::json::object();
+  for (const EstimatedMap& e : slippery.estimated) {
+    WriteMapPicture(files, SlipperyPicture(e.source), e.map,
+                    std::string("The lab loop mapped at the ") + MapPosesName(e.source) +
+                        " poses (Gazebo's mu 0.1)");
+    nlohmann::json j = MetricsJson(e.metrics);
+    j["trajectory"] = TrajectoryJson(e.trajectory);
+    if (e.consistency) j["nees_in_bounds"] = e.consistency->in_bounds;
+    corrected[MapPosesName(e.source)] = j;
+  }
   files.Write("maps.json",
               nlohmann::json{{"odolab_version", OdolabVersion()},
                              {"config", RunConfigJson(tile.model->world, tile.model->robot, {},
@@ -149,6 +185,7 @@ void RunDemo(const DemoOptions& options, std::ostream& log) {
                              {"slippery_mu_0.1",
                               {{"overrides", {"floor.mu=0.1", "robot.caster_type=sliding"}},
                                {"odometry_poses", MetricsJson(slippery.metrics_odometry)},
+                               {"corrected_poses", corrected},
                                {"incidents", IncidentsJson(slippery.incidents)},
                                {"trajectory", TrajectoryJson(slippery.trajectory)}}}}
                       .dump(2) +
@@ -198,16 +235,46 @@ void RunDemo(const DemoOptions& options, std::ostream& log) {
       << "| truth | true poses | odometry | odometry, mu 0.1 |\n|---|---|---|---|\n"
       << "| ![](ground_truth.png) | ![](map_true_poses.png) | ![](map_odometry.png) | "
          "![](map_odometry_slippery.png) |\n\n"
-      << "## 3. The world and one scan\n\n"
-      << "World `" << scene.world.name << "`, robot `" << scene.robot.name << "` at spawn ("
-      << scene.world.spawn.x_m << ", " << scene.world.spawn.y_m << ", " << scene.world.spawn.yaw_rad
-      << "): " << hits << " of " << scan.ranges_m.size() << " beams returned, the nearest at "
-      << nearest << " m.\n\n![world](world.png) ![scan](scan.png)\n";
+      << "## 3. Correcting the drift (the same run on mu 0.1)\n\n"
+      << "Each estimator places the same scans: the EKF fuses the odometry with the world's "
+      << scene.world.beacons.anchors.size()
+      << " range beacons (UWB; non-line-of-sight ranges read long), the scan matcher matches "
+         "each scan against its own map so far, and the fused filter does both.\n\n"
+      << "| scans placed at | occupied F1 (1 cell) | chamfer | ATE | final error | NEES in its "
+         "95 % bounds |\n|---|---|---|---|---|---|\n"
+      << "| odometry | " << Fixed(slippery.metrics_odometry.occupied_tol1.f1, 3) << " | "
+      << Fixed(100 * slippery.metrics_odometry.chamfer_m, 1) << " cm | "
+      << Fixed(100 * slippery.trajectory.ate_rmse_m, 1) << " cm | "
+      << Fixed(100 * slippery.trajectory.final_position_error_m, 1) << " cm | - |\n";
+  for (const EstimatedMap& e : slippery.estimated) {
+    summary << "| " << MapPosesName(e.source) << " | " << Fixed(e.metrics.occupied_tol1.f1, 3)
+            << " | " << Fixed(100 * e.metrics.chamfer_m, 1) << " cm | "
+            << Fixed(100 * e.trajectory.ate_rmse_m, 1) << " cm | "
+            << Fixed(100 * e.trajectory.final_position_error_m, 1) << " cm | "
+            << (e.consistency ? Fixed(100 * e.consistency->in_bounds, 0) + " % of steps"
+                              : std::string("-"))
+            << " |\n";
+  }
+  summary << "\n| odometry |";
+  for (const EstimatedMap& e : slippery.estimated) summary << " " << MapPosesName(e.source) << " |";
+  summary << "\n|---|";
+  for (std::size_t i = 0; i < slippery.estimated.size(); ++i) summary << "---|";
+  summary << "\n| ![](map_odometry_slippery.png) |";
+  for (const EstimatedMap& e : slippery.estimated) {
+    summary << " ![](" << SlipperyPicture(e.source) << ") |";
+  }
+  summary << "\n\n## 4. The world and one scan\n\n"
+          << "World `" << scene.world.name << "`, robot `" << scene.robot.name << "` at spawn ("
+          << scene.world.spawn.x_m << ", " << scene.world.spawn.y_m << ", "
+          << scene.world.spawn.yaw_rad << "): " << hits << " of " << scan.ranges_m.size()
+          << " beams returned, the nearest at " << nearest
+          << " m.\n\n![world](world.png) ![scan](scan.png)\n";
   files.Write("summary.md", summary.str());
   files.Commit();
   log << "wrote " << out.string() << "/{world.png,scan.png,scan.json,calibration.json,"
-      << "ground_truth.png,map_true_poses.png,map_odometry.png,map_odometry_slippery.png,"
-      << "maps.json,summary.md}\n";
+      << "ground_truth.png,map_true_poses.png,map_odometry.png,map_odometry_slippery.png,";
+  for (const EstimatedMap& e : slippery.estimated) log << SlipperyPicture(e.source) << ",";
+  log << "maps.json,summary.md}\n";
 }
 
 }  // namespace odolab::tools

@@ -243,8 +243,10 @@ TEST(CliTest, DemoWritesItsPicturesAndSummary) {
   const nlohmann::json scan = nlohmann::json::parse(std::ifstream(dir / "scan.json"));
   EXPECT_EQ(scan["ranges"].size(), 360u);
   EXPECT_TRUE(std::filesystem::exists(dir / "summary.md"));
-  for (const char* name : {"ground_truth.png", "map_true_poses.png", "map_odometry.png",
-                           "map_odometry_slippery.png"}) {
+  for (const char* name :
+       {"ground_truth.png", "map_true_poses.png", "map_odometry.png", "map_odometry_slippery.png",
+        "map_ekf_slippery.png", "map_scan_matching_slippery.png",
+        "map_ekf_scan_matching_slippery.png"}) {
     EXPECT_FALSE(cv::imread((dir / name).string()).empty()) << name;
   }
   const nlohmann::json calibration = nlohmann::json::parse(std::ifstream(dir / "calibration.json"));
@@ -252,6 +254,14 @@ TEST(CliTest, DemoWritesItsPicturesAndSummary) {
             calibration["radius"]["relative_bias"].get<double>());
   const nlohmann::json maps = nlohmann::json::parse(std::ifstream(dir / "maps.json"));
   EXPECT_GE(maps["tile"]["truth_poses"]["occupied_tol1"]["f1"].get<double>(), 0.9);
+  // The slippery floor's drift, corrected by the scan matcher (as `map --pose-source all`).
+  const nlohmann::json& corrected = maps["slippery_mu_0.1"]["corrected_poses"];
+  EXPECT_EQ(corrected.size(), 3u);
+  EXPECT_GE(corrected["scan_matching"]["occupied_tol1"]["f1"].get<double>(), 0.9);
+  EXPECT_LT(maps["slippery_mu_0.1"]["odometry_poses"]["occupied_tol1"]["f1"].get<double>(), 0.3);
+  std::ifstream summary(dir / "summary.md");
+  const std::string text((std::istreambuf_iterator<char>(summary)), {});
+  EXPECT_NE(text.find("| ekf+scan_matching | 0.9"), std::string::npos) << text;
 }
 
 TEST(CliTest, MapQuietPrintsNothingButStillWritesAndFails) {
