@@ -11,6 +11,7 @@ add_library(odolab_mapper
   occupancy_grid.cc
   odometry.cc
   pose_ekf.cc
+  relations.cc
   ray_trace.cc
   scan_inserter.cc
   scan_matcher.cc

@@ -21,6 +21,7 @@ add_library(odolab_lab
   lab/drive_record.cc
   lab/drive_script.cc
   lab/mapping_run.cc
+  lab/matched_track.cc
   lab/pose_estimator.cc
   lab/recording_map.cc
   lab/run_maps.cc

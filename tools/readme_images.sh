@@ -17,6 +17,8 @@ if [[ -f ../shared/data/intel.gfs.log ]]; then
   cp "$tmp/map.png" $out/intel_map.png
   $odolab replay --log ../shared/data/intel.gfs.log --out "$tmp" --poses odometry
   cp "$tmp/map.png" $out/intel_map_odometry.png
+  $odolab replay --log ../shared/data/intel.gfs.log --out "$tmp" --poses scan_matching
+  cp "$tmp/map.png" $out/intel_map_scan_matching.png
   rm -rf "$tmp"
 fi
 tmp=$(mktemp -d)

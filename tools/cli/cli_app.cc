@@ -698,10 +698,14 @@ Command AddReplay(CLI::App& app) {
       ->capture_default_str();
   replay_cmd
       ->add_option("--poses", replay.poses,
-                   "a log's: log (its corrected laser poses, the default) or odometry (its raw "
-                   "wheel odometry); a bag's: sensor_state (wheel odometry from the encoder "
-                   "counters, the default), odom or tf")
-      ->check(CLI::IsMember({"log", "odometry", "sensor_state", "odom", "tf"}));
+                   "a log's: log (its corrected laser poses, the default), odometry (its raw "
+                   "wheel odometry) or scan_matching (each scan matched from that odometry); a "
+                   "bag's: sensor_state (wheel odometry from the encoder counters, the "
+                   "default), odom or tf")
+      ->check(CLI::IsMember({"log", "odometry", "scan_matching", "sensor_state", "odom", "tf"}));
+  replay_cmd->add_option("--relations", replay.relations,
+                         "a log's: score the poses by a SLAM-benchmark relations file "
+                         "(Kummerle et al. 2009): summary.json's relative_pose_error");
   replay_cmd
       ->add_option("--robot", replay.robot,
                    "with --bag: the robot preset whose nominal wheels and LiDAR mount apply")

@@ -16,11 +16,14 @@
 #include "mapper/carmen_odometry.h"
 #include "mapper/grid_plan.h"
 #include "mapper/occupancy_grid.h"
+#include "mapper/relations.h"
 #include "mapper/scan_inserter.h"
+#include "mapper/scan_matcher.h"
 #include "tools/cli/bag_command.h"
 #include "tools/cli/output_set.h"
 #include "tools/cli/run_config.h"
 #include "tools/lab/cancel.h"
+#include "tools/lab/matched_track.h"
 #include "tools/lab/run_loop.h"
 #include "tools/render/map_figures.h"
 #ifdef ODOLAB_HAVE_ROS
@@ -110,14 +113,10 @@ std::string PickFrontLaser(const ReplayOptions& options, std::vector<mapper::Car
   return keep;
 }
 
-// Maps 'scans' (cut to the usable range first) and writes the outputs; 'summary' holds the
-// source's own keys, 'notes' its lines for the log.
-nlohmann::json MapPlaced(std::vector<Placed>& scans, const ReplayOptions& options,
-                         const mapper::ScanInserterOptions& inserter_options,
-                         const std::string& source, nlohmann::json summary,
-                         const std::vector<std::string>& notes, std::ostream& log) {
-  // Cut every scan to the usable range: a reading beyond it becomes a no-return that clears up
-  // to it; a true no-return clears only if asked, and is skipped otherwise.
+// Cuts every scan to the usable range: a reading beyond it becomes a no-return that clears up to
+// it; a true no-return clears only if asked, and is skipped otherwise. Cutting twice is cutting
+// once.
+void CutToUsableRange(std::vector<Placed>& scans, const ReplayOptions& options) {
   for (Placed& s : scans) {
     const float usable = static_cast<float>(std::min(s.scan.range_max_m, options.usable_range_m));
     for (float& r : s.scan.ranges_m) {
@@ -129,6 +128,47 @@ nlohmann::json MapPlaced(std::vector<Placed>& scans, const ReplayOptions& option
     }
     s.scan.range_max_m = usable;
   }
+}
+
+// The drift of laser positions 'track' from the log's own (one per scan of 'scans'): RMS, worst
+// and at the last scan in file order.
+nlohmann::json DriftFromLog(const std::vector<mapper::CarmenScan>& scans,
+                            const std::vector<base::Pose2>& track) {
+  double sum_sq = 0.0, worst = 0.0;
+  std::size_t last = 0;
+  for (std::size_t i = 0; i < scans.size(); ++i) {
+    const base::Pose2& logged = scans[i].laser_pose;
+    const double d = std::hypot(track[i].x_m - logged.x_m, track[i].y_m - logged.y_m);
+    sum_sq += d * d;
+    worst = std::max(worst, d);
+    if (scans[i].line > scans[last].line) last = i;
+  }
+  const base::Pose2& end_logged = scans[last].laser_pose;
+  const base::Pose2& end = track[last];
+  return {
+      {"rmse_m", std::sqrt(sum_sq / static_cast<double>(scans.size()))},
+      {"max_m", worst},
+      {"final_m", std::hypot(end.x_m - end_logged.x_m, end.y_m - end_logged.y_m)},
+      {"final_yaw_rad", base::WrapAngle(end.yaw_rad - end_logged.yaw_rad)},
+  };
+}
+
+// The scan matcher's window for a log: wider than a mapping run's (+-0.1 m, +-0.2 rad), as a
+// log's scans are further apart (the Intel log's, 0.85 s).
+mapper::ScanMatcherOptions ReplayMatcherOptions() {
+  mapper::ScanMatcherOptions options;
+  options.linear_window_m = 0.3;
+  options.angular_window_rad = 0.3;
+  return options;
+}
+
+// Maps 'scans' (cut to the usable range first) and writes the outputs; 'summary' holds the
+// source's own keys, 'notes' its lines for the log.
+nlohmann::json MapPlaced(std::vector<Placed>& scans, const ReplayOptions& options,
+                         const mapper::ScanInserterOptions& inserter_options,
+                         const std::string& source, nlohmann::json summary,
+                         const std::vector<std::string>& notes, std::ostream& log) {
+  CutToUsableRange(scans, options);
 
   // The grid covers every laser pose and end point.
   double xmin = 1e300, ymin = 1e300, xmax = -1e300, ymax = -1e300;
@@ -322,14 +362,20 @@ nlohmann::json RunReplay(const ReplayOptions& options, std::ostream& log) {
     throw base::InputError(options.log.empty() ? "--log" : "--bag", 0, "",
                            "give one of --log FILE (a CARMEN log) or --bag FILE.bag (ROS 1)");
   }
-  if (!options.bag.empty()) return ReplayBag(options, inserter_options, log);
+  if (!options.bag.empty()) {
+    if (!options.relations.empty()) {
+      throw base::InputError("--relations", 0, "", "applies to a CARMEN log (--log) only");
+    }
+    return ReplayBag(options, inserter_options, log);
+  }
   const std::string poses = options.poses.empty() ? "log" : options.poses;
-  if (poses != "log" && poses != "odometry") {
+  if (poses != "log" && poses != "odometry" && poses != "scan_matching") {
     throw base::InputError("--poses", 0, "",
-                           "a log's poses are log or odometry (sensor_state, odom and tf are a "
-                           "bag's), got '" +
+                           "a log's poses are log, odometry or scan_matching (sensor_state, odom "
+                           "and tf are a bag's), got '" +
                                poses + "'");
   }
+  const bool from_odometry = poses == "odometry" || poses == "scan_matching";
   if (!options.overrides.empty()) {
     throw base::InputError("--set", 0, "", "applies to a bag's wheel odometry (--bag) only");
   }
@@ -357,43 +403,100 @@ nlohmann::json RunReplay(const ReplayOptions& options, std::ostream& log) {
                            {"source", carmen.rear_max_range.source}};
   }
   nlohmann::json odometry_json;
-  if (poses == "odometry") {
+  std::vector<base::Pose2> odometry_poses;
+  if (from_odometry) {
     const std::optional<mapper::CarmenOdometryTrack> track =
         mapper::CarmenRawOdometry(carmen, carmen.scans);
     if (!track) {
       throw base::InputError("--poses", 0, "",
-                             "odometry: the log " + options.log +
+                             poses + ": the log " + options.log +
                                  " keeps no raw odometry (no ODOM lines, and every scan's robot "
                                  "pose equals its laser pose)");
     }
-    // The drift: the odometry's laser positions against the log's.
-    double sum_sq = 0.0, worst = 0.0;
-    std::size_t last = 0;
-    for (std::size_t i = 0; i < carmen.scans.size(); ++i) {
-      const base::Pose2& logged = carmen.scans[i].laser_pose;
-      const base::Pose2& odo = track->laser_poses[i];
-      const double d = std::hypot(odo.x_m - logged.x_m, odo.y_m - logged.y_m);
-      sum_sq += d * d;
-      worst = std::max(worst, d);
-      if (carmen.scans[i].line > carmen.scans[last].line) last = i;
-    }
-    const base::Pose2& end_logged = carmen.scans[last].laser_pose;
-    const base::Pose2& end_odo = track->laser_poses[last];
-    odometry_json = {
-        {"source", track->source},
-        {"rmse_m", std::sqrt(sum_sq / carmen.scans.size())},
-        {"max_m", worst},
-        {"final_m", std::hypot(end_odo.x_m - end_logged.x_m, end_odo.y_m - end_logged.y_m)},
-        {"final_yaw_rad", base::WrapAngle(end_odo.yaw_rad - end_logged.yaw_rad)},
-    };
-    for (std::size_t i = 0; i < carmen.scans.size(); ++i) {
-      carmen.scans[i].laser_pose = track->laser_poses[i];
-    }
+    odometry_json = DriftFromLog(carmen.scans, track->laser_poses);
+    odometry_json["source"] = track->source;
+    odometry_poses = track->laser_poses;
   }
+  // The robot in each scan's laser frame, from the log's own two poses (for the relations,
+  // which are of the robot).
+  std::vector<base::Pose2> unmount;
+  std::vector<double> stamps;
+  std::vector<base::Pose2> logged_laser;
+  for (const mapper::CarmenScan& s : carmen.scans) {
+    unmount.push_back(s.laser_pose.Inverse().Compose(s.robot_pose));
+    stamps.push_back(s.timestamp_s);
+    logged_laser.push_back(s.laser_pose);
+  }
+  std::vector<mapper::Relation> relations;
+  if (!options.relations.empty()) relations = mapper::ReadRelations(options.relations);
   std::vector<Placed> placed;
   placed.reserve(carmen.scans.size());
-  for (mapper::CarmenScan& s : carmen.scans) {
-    placed.push_back({std::move(s.scan), s.laser_pose, std::nullopt});
+  for (std::size_t i = 0; i < carmen.scans.size(); ++i) {
+    placed.push_back({std::move(carmen.scans[i].scan),
+                      from_odometry ? odometry_poses[i] : logged_laser[i], std::nullopt});
+  }
+  nlohmann::json matching_json;
+  if (poses == "scan_matching") {
+    CutToUsableRange(placed, options);
+    // The matching's own grid: over what the odometry saw, grown by half its extent for the
+    // corrections.
+    double xmin = 1e300, ymin = 1e300, xmax = -1e300, ymax = -1e300;
+    for (const Placed& p : placed) {
+      ForEachHit(p.scan, p.pose, p.pose_end, [&](const EndPoint& e) {
+        xmin = std::min(xmin, e.x);
+        ymin = std::min(ymin, e.y);
+        xmax = std::max(xmax, e.x);
+        ymax = std::max(ymax, e.y);
+      });
+    }
+    const double grow = xmax > xmin ? 0.5 * std::max(xmax - xmin, ymax - ymin) : 0.0;
+    const mapper::GridPlan plan = mapper::PlanGrid(xmin, ymin, xmax, ymax, options.resolution_m,
+                                                   kMarginM + grow, options.max_grid_bytes);
+    if (!plan.fits) {
+      throw base::InputError(options.log, 0, "",
+                             "scan matching needs " + plan.Describe(options.resolution_m) +
+                                 " (use coarser --resolution)");
+    }
+    mapper::OccupancyGrid grid(static_cast<int>(plan.width_cells),
+                               static_cast<int>(plan.height_cells), options.resolution_m,
+                               plan.origin, inserter_options.min_log_odds,
+                               inserter_options.max_log_odds);
+    mapper::ScanInserter inserter(inserter_options);
+    std::vector<const base::LaserScan*> scans;
+    for (const Placed& p : placed) scans.push_back(&p.scan);
+    const mapper::ScanMatcherOptions matcher = ReplayMatcherOptions();
+    const MatchedTrack track =
+        MatchAlongOdometry(scans, odometry_poses, matcher, inserter, grid, options.cancel);
+    for (std::size_t i = 0; i < placed.size(); ++i) placed[i].pose = track.laser_poses[i];
+    matching_json = {{"matched", track.matched},
+                     {"unmatched", track.unmatched},
+                     {"score_mean", track.score_mean},
+                     {"window", {matcher.linear_window_m, matcher.angular_window_rad}},
+                     {"drift", DriftFromLog(carmen.scans, track.laser_poses)}};
+  }
+  nlohmann::json rpe_json;
+  if (!options.relations.empty()) {
+    std::vector<base::Pose2> robot;
+    for (std::size_t i = 0; i < placed.size(); ++i) {
+      robot.push_back(placed[i].pose.Compose(unmount[i]));
+    }
+    const mapper::RelativePoseError e = mapper::CompareToRelations(relations, stamps, robot);
+    if (e.used == 0) {
+      throw base::InputError(options.relations, 0, "",
+                             "none of its " + std::to_string(e.relations) +
+                                 " relations has both timestamps among the log's scans (the "
+                                 "relations match only the log they were made for, with its "
+                                 "absolute timestamps)");
+    }
+    const auto stats = [](const mapper::ErrorStats& s) {
+      return nlohmann::json{
+          {"mean", s.mean}, {"stddev", s.stddev}, {"mean_squared", s.mean_squared}, {"max", s.max}};
+    };
+    rpe_json = {{"file", options.relations},
+                {"relations", e.relations},
+                {"used", e.used},
+                {"translation_m", stats(e.translation_m)},
+                {"rotation_rad", stats(e.rotation_rad)}};
   }
   nlohmann::json summary = {
       {"log", options.log},
@@ -411,7 +514,9 @@ nlohmann::json RunReplay(const ReplayOptions& options, std::ostream& log) {
       {"poses", poses},
       {"odometry_lines", carmen.odometry.size()},
   };
-  if (poses == "odometry") summary["odometry_drift"] = odometry_json;
+  if (from_odometry) summary["odometry_drift"] = odometry_json;
+  if (poses == "scan_matching") summary["scan_matching"] = matching_json;
+  if (!options.relations.empty()) summary["relative_pose_error"] = rpe_json;
   std::vector<std::string> notes;
   if (stream_counts.count("FLASER") && stream_counts.count("ROBOTLASER1")) {
     notes.push_back("the log records the front laser twice (" +
@@ -425,11 +530,30 @@ nlohmann::json RunReplay(const ReplayOptions& options, std::ostream& log) {
          << carmen.front_max_range.source << ")";
     notes.push_back(note.str());
   }
-  if (poses == "odometry") {
+  if (from_odometry) {
     std::ostringstream note;
-    note << "at the raw odometry (" << odometry_json["source"].get<std::string>()
-         << "): drift from the log's poses " << odometry_json["rmse_m"].get<double>() << " m RMS, "
+    note << (poses == "odometry" ? "at the raw odometry (" : "the raw odometry (")
+         << odometry_json["source"].get<std::string>() << "): drift from the log's poses "
+         << odometry_json["rmse_m"].get<double>() << " m RMS, "
          << odometry_json["final_m"].get<double>() << " m at the end";
+    notes.push_back(note.str());
+  }
+  if (poses == "scan_matching") {
+    std::ostringstream note;
+    note << "scan matched from it: " << matching_json["matched"].get<int>() << " of "
+         << placed.size() << " scans matched; drift from the log's poses "
+         << matching_json["drift"]["rmse_m"].get<double>() << " m RMS, "
+         << matching_json["drift"]["final_m"].get<double>() << " m at the end";
+    notes.push_back(note.str());
+  }
+  if (!options.relations.empty()) {
+    std::ostringstream note;
+    note << "relative pose error over " << rpe_json["used"].get<int>() << " of "
+         << rpe_json["relations"].get<int>()
+         << " relations: " << rpe_json["translation_m"]["mean"].get<double>() << " +- "
+         << rpe_json["translation_m"]["stddev"].get<double>() << " m, "
+         << rpe_json["rotation_rad"]["mean"].get<double>() << " +- "
+         << rpe_json["rotation_rad"]["stddev"].get<double>() << " rad";
     notes.push_back(note.str());
   }
   return MapPlaced(placed, options, inserter_options, options.log, std::move(summary), notes, log);

@@ -37,9 +37,13 @@ struct ReplayOptions {
   std::string laser = "auto";
   // A log's: "log": the laser poses the log gives (corrected, in the published data sets);
   // "odometry": the log's raw wheel odometry (mapper/carmen_odometry.h), so its drift shows in
-  // the map. A bag's: "sensor_state" (wheel odometry from the counters, with the robot preset's
-  // nominal wheels and --set), "odom" or "tf". Empty: "log" or "sensor_state".
+  // the map; "scan_matching": each scan matched against the map so far from that odometry
+  // (tools/lab/matched_track.h). A bag's: "sensor_state" (wheel odometry from the counters, with
+  // the robot preset's nominal wheels and --set), "odom" or "tf". Empty: "log" or "sensor_state".
   std::string poses;
+  // A log's: a relations file of the SLAM benchmark (mapper/relations.h) to score the poses by:
+  // summary.json's "relative_pose_error".
+  std::string relations;
   // A bag's: the robot preset (its nominal wheels, encoder and LiDAR mount) with overrides, and
   // the topics.
   std::string robot = "waffle_pi";
@@ -60,8 +64,11 @@ struct ReplayOptions {
 // "hit_consistency_tol1", ...}: the fraction of beam end points that land on an occupied cell of
 // the final map, exactly and within one cell, "laser_streams" (the scan lines of each type),
 // "laser_stream" (the front laser's type used), "max_range" (each old-style stream's no-return
-// range and its source), "poses", and with --poses odometry "odometry_source" and
-// "odometry_drift" (the odometry's laser positions against the log's). Returns the summary. Throws
+// range and its source), "poses", with --poses odometry or scan_matching "odometry_drift" (the
+// odometry's laser positions against the log's, and its "source"), with scan_matching
+// "scan_matching" (matched, unmatched, score_mean, window, drift), and with --relations
+// "relative_pose_error" (relations, used, translation_m and rotation_rad: mean, stddev,
+// mean_squared, max). Returns the summary. Throws
 // base::InputError on a bad log or option.
 nlohmann::json RunReplay(const ReplayOptions& options, std::ostream& log);
 

@@ -3,16 +3,22 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
+#include <map>
 #include <sstream>
 
 #include "mapper/base/input_error.h"
+#include "mapper/carmen_log.h"
 #include "tests/temp_files.h"
 
 namespace odolab::tools {
 namespace {
 
 std::string IntelLog() { return std::string(ODOLAB_TEST_SHARED_DIR) + "/data/intel.gfs.log"; }
+std::string Freiburg101() {
+  return std::string(ODOLAB_TEST_SHARED_DIR) + "/data/freiburg-101-corrected.log.gz";
+}
 
 TEST(ReplayTest, IntelLabMapIsConsistentWithItsScans) {
   if (!std::filesystem::exists(IntelLog())) {
@@ -109,8 +115,7 @@ TEST(ReplayTest, TheRawOdometryOfTheIntelLogDriftsAndBlursTheMap) {
 }
 
 TEST(ReplayTest, PublishedGzippedLogsReplayAsTheyAre) {
-  const std::string gz =
-      std::string(ODOLAB_TEST_SHARED_DIR) + "/data/freiburg-101-corrected.log.gz";
+  const std::string gz = Freiburg101();
   if (!std::filesystem::exists(gz)) GTEST_SKIP() << "no " << gz << " (it lives in ../shared/data)";
   const auto dir = odolab::testing::FreshDir();
   ReplayOptions options;
@@ -121,6 +126,68 @@ TEST(ReplayTest, PublishedGzippedLogsReplayAsTheyAre) {
   EXPECT_EQ(summary["scans"], 292);
   EXPECT_EQ(summary["max_range"]["FLASER"]["m"], 80.99);  // its PARAM robot_front_laser_max
   EXPECT_GE(summary["hit_consistency_tol1"].get<double>(), 0.9);
+}
+
+// The relations of the log's own corrected poses (the robot's), between each scan and the next
+// and the tenth after, written as the benchmark's files are (Kümmerle et al. 2009).
+std::string WriteRelationsOf(const std::string& log, const std::filesystem::path& path) {
+  const mapper::CarmenLog carmen = mapper::ReadCarmenLog(log, {});
+  std::string text;
+  char line[256];
+  for (std::size_t i = 0; i < carmen.scans.size(); ++i) {
+    for (const std::size_t j : {i + 1, i + 10}) {
+      if (j >= carmen.scans.size()) continue;
+      const base::Pose2 d =
+          carmen.scans[i].robot_pose.Inverse().Compose(carmen.scans[j].robot_pose);
+      std::snprintf(line, sizeof line, "%.6f %.6f %.9f %.9f 0 0 0 %.9f\n",
+                    carmen.scans[i].timestamp_s, carmen.scans[j].timestamp_s, d.x_m, d.y_m,
+                    d.yaw_rad);
+      text += line;
+    }
+  }
+  return odolab::testing::WriteFile(path, text);
+}
+
+// Scan matching from the raw odometry of the Freiburg building 101 log (33.6 m RMS of drift)
+// brings the laser back to within 0.5 m RMS of the log's corrected poses and its map to at least
+// the corrected poses' hit consistency; scored by relations made from the corrected poses, the
+// log's own poses score zero and the matched ones far less than the odometry.
+TEST(ReplayTest, ScanMatchingTheRawOdometryRemovesMostOfTheDrift) {
+  const std::string gz = Freiburg101();
+  if (!std::filesystem::exists(gz)) GTEST_SKIP() << "no " << gz << " (it lives in ../shared/data)";
+  const auto dir = odolab::testing::FreshDir();
+  ReplayOptions options;
+  options.log = gz;
+  options.relations = WriteRelationsOf(gz, dir / "freiburg-101.relations");
+  std::ostringstream log;
+  std::map<std::string, nlohmann::json> by;
+  for (const char* poses : {"log", "odometry", "scan_matching"}) {
+    options.poses = poses;
+    options.out_dir = (dir / poses).string();
+    by[poses] = RunReplay(options, log);
+  }
+  const nlohmann::json& matched = by["scan_matching"];
+  EXPECT_GT(matched["odometry_drift"]["rmse_m"].get<double>(), 10.0);
+  EXPECT_LT(matched["scan_matching"]["drift"]["rmse_m"].get<double>(), 0.5);
+  EXPECT_GT(matched["scan_matching"]["matched"].get<int>(), 280);
+  EXPECT_GE(matched["hit_consistency_tol1"].get<double>(),
+            by["log"]["hit_consistency_tol1"].get<double>());
+  EXPECT_GT(matched["hit_consistency_tol1"].get<double>(),
+            2 * by["odometry"]["hit_consistency_tol1"].get<double>());
+  const auto rpe = [&](const char* poses, const char* part) {
+    return by[poses]["relative_pose_error"][part]["mean"].get<double>();
+  };
+  EXPECT_EQ(by["log"]["relative_pose_error"]["used"], 2 * 292 - 11);
+  EXPECT_LT(rpe("log", "translation_m"), 1e-5);
+  EXPECT_LT(rpe("log", "rotation_rad"), 1e-5);
+  EXPECT_LT(rpe("scan_matching", "translation_m"), 0.5 * rpe("odometry", "translation_m"));
+  EXPECT_LT(rpe("scan_matching", "rotation_rad"), 0.5 * rpe("odometry", "rotation_rad"));
+  // Relations of another log match none of this one's scans: said, not scored as zero.
+  options.relations = odolab::testing::WriteFile(dir / "other.relations",
+                                                 "976052905.167303 976052911.885496 0 0 0 0 0 0\n");
+  options.out_dir = (dir / "other").string();
+  options.poses = "log";
+  EXPECT_THROW(RunReplay(options, log), base::InputError);
 }
 
 TEST(ReplayTest, OdometryPosesNeedALogThatKeepsThem) {
