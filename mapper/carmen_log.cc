@@ -155,10 +155,14 @@ CarmenOdometry ReadOdom(const Tokens& t, int line) {
 }
 
 // PARAM name value [host logger_ts]
+// PARAM name value [host logger_timestamp]. A value may hold spaces where the line has more
+// fields (fhw-corrected.log: "PARAM laser_frontlaser_resolution 1 0.0 nohost 0"): then the last
+// two are the host and the timestamp, and the value is what lies between.
 void ReadParam(const Tokens& t, int line, std::map<std::string, CarmenParam>& params) {
   t.Need(3, "name, value");
-  t.NeedAtMost(5, "name, value, host, logger_timestamp");
-  params[t.Token(1)] = CarmenParam{line, t.Token(2)};
+  std::string value = t.Token(2);
+  for (std::size_t i = 3; t.size() > 5 && i + 2 < t.size(); ++i) value += " " + t.Token(i);
+  params[t.Token(1)] = CarmenParam{line, value};
 }
 
 // The maximum range of one old-style stream: the option, else the PARAM, else the guess.

@@ -126,6 +126,12 @@ TEST(ReplayTest, PublishedGzippedLogsReplayAsTheyAre) {
   EXPECT_EQ(summary["scans"], 292);
   EXPECT_EQ(summary["max_range"]["FLASER"]["m"], 80.99);  // its PARAM robot_front_laser_max
   EXPECT_GE(summary["hit_consistency_tol1"].get<double>(), 0.9);
+  // The fhw log, whose PARAM laser_frontlaser_resolution holds a space ("1 0.0"), reads too.
+  const std::string fhw = std::string(ODOLAB_TEST_SHARED_DIR) + "/data/fhw-corrected.log.gz";
+  if (!std::filesystem::exists(fhw)) return;
+  options.log = fhw;
+  options.out_dir = (dir / "fhw").string();
+  EXPECT_EQ(RunReplay(options, log)["scans"], 488);
 }
 
 // The relations of the log's own corrected poses (the robot's), between each scan and the next
