@@ -65,7 +65,7 @@ std::vector<std::string> MapOutputs() {
 
 // The sources `--pose-source` names: a comma-separated list of pose sources, the first "the"
 // map; `both` is odometry,truth; `all` odometry, truth and every estimator the run can feed
-// (the EKF's only with beacons, and not from a recording).
+// (the EKF's only with beacons: the world's anchors, and from a recording its beacons.csv).
 std::vector<MapPoses> ParseSourceList(const std::string& text, bool beacons) {
   const auto fail = [&](const std::string& message) {
     throw base::InputError("--pose-source", 0, "", message + ", got '" + text + "'");
@@ -202,9 +202,11 @@ nlohmann::json RunMapCommand(const MapCommandOptions& options, std::ostream& log
   if (options.seed) scenario.run.seed = *options.seed;
   if (options.integration) scenario.run.integration = *options.integration;
   scenario.run.cancel = options.cancel;
-  const bool beacons = !from_recording && !LoadRunSetup(scenario.run.world, scenario.run.robot,
-                                                        scenario.run.overrides, scenario.run.seed)
-                                               .world.beacons.anchors.empty();
+  // Range beacons: the world's anchors, and from a recording also its beacons.csv.
+  const bool world_beacons = !LoadRunSetup(scenario.run.world, scenario.run.robot,
+                                           scenario.run.overrides, scenario.run.seed)
+                                  .world.beacons.anchors.empty();
+  const bool beacons = world_beacons && (!from_recording || !recording.beacons_path.empty());
   std::vector<MapPoses> sources = {scenario.pose_source};
   if (!options.pose_source.empty()) sources = ParseSourceList(options.pose_source, beacons);
   // Where the sources were named, for messages: the flag, or the scenario's key.
@@ -217,13 +219,13 @@ nlohmann::json RunMapCommand(const MapCommandOptions& options, std::ostream& log
   scenario.run.estimators.clear();
   for (const MapPoses source : sources) {
     if (source == MapPoses::kOdometry || source == MapPoses::kTruth) continue;
-    if (from_recording && UsesBeacons(source)) {
+    if (from_recording && UsesBeacons(source) && world_beacons && !beacons) {
       throw base::InputError(named_in, 0, named_key,
                              std::string(MapPosesName(source)) +
-                                 " from a recording folder is not supported yet (its "
-                                 "beacons.csv is not read): map its scenario instead");
+                                 " needs range beacons, and the recording '" + options.from +
+                                 "' has no beacons.csv");
     }
-    if (!from_recording && UsesBeacons(source) && !beacons) {
+    if (UsesBeacons(source) && !beacons) {
       throw base::InputError(named_in, 0, named_key,
                              std::string(MapPosesName(source)) +
                                  " needs range beacons, and the world '" + scenario.run.world +

@@ -109,6 +109,81 @@ std::vector<base::LaserScan> ReadScans(const fs::path& path) {
   return scans;
 }
 
+// A beacons.csv: t_s,anchor,range_m (what an estimator reads), and in a drive's recording the
+// truth columns true_range_m,line_of_sight, which are checked but not used.
+std::vector<RecordedRange> ReadBeacons(const fs::path& path) {
+  base::RequireRegularInput(path.string(), "beacon file",
+                            std::numeric_limits<std::uint64_t>::max());
+  std::ifstream in(path);
+  if (!in) throw base::InputError(path.string(), 0, "", "cannot open");
+  const std::vector<std::string> names = {"t_s", "anchor", "range_m", "true_range_m",
+                                          "line_of_sight"};
+  std::string line;
+  std::getline(in, line);
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  std::size_t columns = 0;
+  if (line == "t_s,anchor,range_m") columns = 3;
+  if (line == "t_s,anchor,range_m,true_range_m,line_of_sight") columns = 5;
+  if (columns == 0) {
+    throw base::InputError(path.string(), 1, "",
+                           "expected the header t_s,anchor,range_m (optionally followed by "
+                           ",true_range_m,line_of_sight), got '" +
+                               line + "'");
+  }
+  std::vector<RecordedRange> rows;
+  for (int number = 2; std::getline(in, line); ++number) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    std::vector<std::string> fields;
+    std::size_t begin = 0;
+    while (true) {
+      const std::size_t comma = line.find(',', begin);
+      fields.push_back(line.substr(begin, comma - begin));
+      if (comma == std::string::npos) break;
+      begin = comma + 1;
+    }
+    if (fields.size() != columns) {
+      throw base::InputError(
+          path.string(), number, "",
+          "expected " + std::to_string(columns) + " fields, got " + std::to_string(fields.size()));
+    }
+    const auto number_at = [&](std::size_t k) {
+      char* end = nullptr;
+      const double v = std::strtod(fields[k].c_str(), &end);
+      if (fields[k].empty() || end == fields[k].c_str() || *end != '\0' || !std::isfinite(v)) {
+        throw base::InputError(path.string(), number, names[k],
+                               "'" + fields[k] + "' is not a finite number");
+      }
+      return v;
+    };
+    RecordedRange row;
+    row.line = number;
+    row.stamp_s = number_at(0);
+    row.anchor = fields[1];
+    if (row.anchor.empty()) throw base::InputError(path.string(), number, "anchor", "is empty");
+    if (!fields[2].empty()) {
+      row.range_m = number_at(2);
+      if (*row.range_m < 0.0) {
+        throw base::InputError(path.string(), number, "range_m",
+                               "a range cannot be negative, got " + fields[2]);
+      }
+    }
+    if (columns == 5) {
+      number_at(3);
+      if (fields[4] != "0" && fields[4] != "1") {
+        throw base::InputError(path.string(), number, "line_of_sight",
+                               "expected 0 or 1, got '" + fields[4] + "'");
+      }
+    }
+    if (!rows.empty() && row.stamp_s < rows.back().stamp_s) {
+      throw base::InputError(path.string(), number, "t_s", "time steps backwards");
+    }
+    rows.push_back(std::move(row));
+  }
+  if (rows.empty()) throw base::InputError(path.string(), 0, "", "no ranges");
+  return rows;
+}
+
 }  // namespace
 
 Scenario ReadRecordingFolder(const std::string& dir, const std::string& world,
@@ -161,6 +236,10 @@ Scenario ReadRecordingFolder(const std::string& dir, const std::string& world,
   recording.scans = ReadScans(folder / "scans.jsonl");
   recording.odometry = ReadPoses(folder / "odometry.csv");
   if (fs::exists(folder / "truth.csv", ec)) recording.truth = ReadPoses(folder / "truth.csv");
+  if (fs::exists(folder / "beacons.csv", ec)) {
+    recording.beacons_path = (folder / "beacons.csv").string();
+    recording.beacons = ReadBeacons(folder / "beacons.csv");
+  }
   return scenario;
 }
 

@@ -100,9 +100,10 @@ TEST(PoseSourcesTest, TheFirstSourceNamedIsTheMap) {
   EXPECT_EQ(Bytes(dir / "key" / "map.pgm"), Bytes(dir / "alone" / "map.pgm"));
 }
 
-// The scan matcher on a `drive` recording of the slippery loop, fed its odometry.csv, gives the
-// live run's map and scores.
-TEST(PoseSourcesTest, ScanMatchingARecordingMatchesTheLiveRun) {
+// The scan matcher on a `drive` recording of the slippery loop, fed its odometry.csv, and the
+// EKF, fed it and the beacons.csv, give the live run's maps and scores (the files hold 6 and 9
+// decimals: the same to a millimetre).
+TEST(PoseSourcesTest, EstimatorsOnARecordingMatchTheLiveRun) {
   const auto dir = odolab::testing::FreshDir();
   DriveOptions drive;
   drive.world = "turtlebot3_world";
@@ -112,19 +113,91 @@ TEST(PoseSourcesTest, ScanMatchingARecordingMatchesTheLiveRun) {
   drive.overrides = {{"floor.mu", "0.1"}, {"robot.caster_type", "sliding"}};
   std::ostringstream log;
   RunDrive(drive, log);
-  const nlohmann::json live = Map("slippery", dir / "live", "scan_matching");
+  const nlohmann::json live = Map("slippery", dir / "live", "scan_matching,ekf");
   MapCommandOptions from;
   from.from = drive.out_dir;
   from.out_dir = (dir / "from").string();
-  from.pose_source = "scan_matching";
+  from.pose_source = "scan_matching,ekf";
+  // The slippery scenario's beliefs about its wheels and beacons, as the user sets them.
+  from.overrides = {{"mapper.ekf.wheel_noise", "0.3"},
+                    {"mapper.ekf.slip_fraction", "0.05"},
+                    {"mapper.ekf.range_stddev", "0.1"}};
   const nlohmann::json recorded = RunMapCommand(from, log);
   EXPECT_EQ(recorded["scans"], live["scans"]);
   EXPECT_NEAR(F1(recorded), F1(live), 1e-3);
   EXPECT_NEAR(Ate(recorded), Ate(live), 1e-3);
   EXPECT_LE(Ate(recorded), 0.05);
-  // The EKF needs the beacon ranges, which map --from does not read yet: said, not ignored.
+  const nlohmann::json& ekf = recorded["pose_sources"]["ekf"];
+  const nlohmann::json& live_ekf = live["pose_sources"]["ekf"];
+  EXPECT_NEAR(Ate(ekf), Ate(live_ekf), 1e-3);
+  EXPECT_NEAR(F1(ekf), F1(live_ekf), 0.01);
+  // The same ranges, and the same ones gated out (but for a range on the gate's edge).
+  for (const char* count : {"used", "rejected"}) {
+    EXPECT_NEAR(ekf["beacon_ranges"][count].get<int>(), live_ekf["beacon_ranges"][count].get<int>(),
+                2)
+        << count;
+  }
+  EXPECT_GT(ekf["beacon_ranges"]["used"].get<int>(), 500);
+  EXPECT_NEAR(ekf["nees"]["in_bounds"].get<double>(), live_ekf["nees"]["in_bounds"].get<double>(),
+              0.01);
+  // The EKF is corrected by the ranges: without them (the odometry alone) it would drift a metre.
+  EXPECT_LT(Ate(ekf), Ate(recorded["pose_sources"]["scan_matching"]) + 1.0);
+}
+
+// The EKF from a recording: a recording without beacons.csv, and bad rows in one, each one
+// message naming the file, line and key.
+TEST(PoseSourcesTest, BadBeaconFilesAreNamed) {
+  const auto dir = odolab::testing::FreshDir();
+  DriveOptions drive;
+  drive.world = "turtlebot3_world";
+  drive.script_text = "steps:\n  - {wait_s: 0.5}\n  - {straight_m: 0.3, speed_mps: 0.2}\n";
+  drive.out_dir = (dir / "recording").string();
+  std::ostringstream log;
+  RunDrive(drive, log);
+  const std::filesystem::path csv = dir / "recording" / "beacons.csv";
+  const std::string good = Bytes(csv);
+  MapCommandOptions from;
+  from.from = drive.out_dir;
+  from.out_dir = (dir / "out").string();
   from.pose_source = "ekf";
-  EXPECT_THROW(RunMapCommand(from, log), base::InputError);
+  // The recording's own file maps.
+  const nlohmann::json ok = RunMapCommand(from, log);
+  EXPECT_GT(ok["pose_sources"]["ekf"]["beacon_ranges"]["used"].get<int>(), 20);
+  const std::size_t row2 = good.find('\n') + 1;  // the first data row
+  const std::string header = good.substr(0, row2);
+  for (const auto& [text, line, key, fragment] :
+       {std::tuple{std::string("t,anchor,range\n0,A0,1\n"), 1, "", "expected the header"},
+        std::tuple{header + "0.1,A0,1.0,1.0\n", 2, "", "expected 5 fields, got 4"},
+        std::tuple{header + "0.1,A0,x,1.0,1\n", 2, "range_m", "'x' is not a finite number"},
+        std::tuple{header + "0.1,A0,-1,1.0,1\n", 2, "range_m", "cannot be negative"},
+        std::tuple{header + "0.1,A0,1,1.0,2\n", 2, "line_of_sight", "expected 0 or 1"},
+        std::tuple{header + "0.2,A0,1,1,1\n0.1,A0,1,1,1\n", 3, "t_s", "time steps backwards"},
+        std::tuple{header + "0.1,pole,1,1,1\n", 2, "anchor", "has no anchor 'pole'"},
+        std::tuple{header + "0.1,A0,1,1,1\n0.1,A0,1,1,1\n", 3, "anchor", "ranged twice"},
+        std::tuple{std::string("t_s,anchor,range_m\n"), 0, "", "no ranges"}}) {
+    odolab::testing::WriteFile(csv, text);
+    try {
+      RunMapCommand(from, log);
+      ADD_FAILURE() << text;
+    } catch (const base::InputError& e) {
+      EXPECT_EQ(e.file(), csv.string()) << text;
+      EXPECT_EQ(e.line(), line) << text;
+      EXPECT_EQ(e.key(), key) << text;
+      EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+    }
+  }
+  // The three-column form a user's own code may write is read.
+  odolab::testing::WriteFile(csv, "t_s,anchor,range_m\n0.1,A0,\n0.2,A0,1.5\n");
+  EXPECT_NO_THROW(RunMapCommand(from, log));
+  // No beacons.csv: the EKF is refused, naming the recording.
+  std::filesystem::remove(csv);
+  try {
+    RunMapCommand(from, log);
+    ADD_FAILURE();
+  } catch (const base::InputError& e) {
+    EXPECT_EQ(e.file(), "--pose-source");
+    EXPECT_NE(std::string(e.what()).find("has no beacons.csv"), std::string::npos) << e.what();
+  }
 }
 
 // A pose source that is none of them, named twice, or needing beacons a world lacks; an EKF
