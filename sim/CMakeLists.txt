@@ -1,6 +1,7 @@
 # sim: the world as it really is (truth). Box2D lives here and only here, behind box2d_world.cc.
 add_library(odolab_sim
   beacon_sensor.cc
+  gyro_sensor.cc
   box2d_world.cc
   drive_dynamics.cc
   encoder_sensor.cc

@@ -111,7 +111,8 @@ RobotSpec RobotSpecFromYaml(const YamlValue& root) {
                    "casters",
                    "motor",
                    "encoder",
-                   "lidar"});
+                   "lidar",
+                   "imu"});
   RobotSpec robot;
   robot.source = root.file();
   robot.name = root["name"].String();
@@ -205,6 +206,24 @@ RobotSpec RobotSpecFromYaml(const YamlValue& root) {
     }
   }
   if (root.Has("lidar")) robot.lidar = ReadLidar(root["lidar"]);
+  if (root.Has("imu")) {
+    const YamlValue imu = root["imu"];
+    imu.RequireMap({"rate_hz", "gyro_noise_density", "gyro_bias_stddev"});
+    if (imu.Has("rate_hz")) {
+      robot.imu.rate_hz = imu["rate_hz"].Positive();
+      if (!(robot.imu.rate_hz >= 1.0 && robot.imu.rate_hz <= 200.0)) {
+        imu["rate_hz"].Fail(
+            "must lie in [1, 200] Hz (one sample per 5 ms physics step at most), got " +
+            imu["rate_hz"].String());
+      }
+    }
+    if (imu.Has("gyro_noise_density")) {
+      robot.imu.gyro_noise_density = imu["gyro_noise_density"].NonNegative();
+    }
+    if (imu.Has("gyro_bias_stddev")) {
+      robot.imu.gyro_bias_stddev = imu["gyro_bias_stddev"].NonNegative();
+    }
+  }
   if (robot.footprint.size() > 8) footprint.Fail("at most 8 points (a Box2D polygon)");
   // The key to blame: the tyre's own where the preset gives it, else what made it fail.
   const auto tyre_key = [&](const char* key, const char* otherwise) {

@@ -90,6 +90,16 @@ struct LidarSpec {
   double time_increment() const;   // s between consecutive beams: 1 / (rate_hz * beams)
 };
 
+// The IMU's gyro about the vertical axis (the OpenCR board's MPU-9250; IMU_PUBLISH_FREQUENCY
+// 200 Hz). A sample is the true mean yaw rate over its period plus a constant bias (the residual
+// of the firmware's start-up calibration, drawn once a run) plus white noise of the given density
+// (the datasheet's 0.01 deg/s/sqrt(Hz)): per sample, noise_density * sqrt(rate_hz).
+struct ImuSpec {
+  double rate_hz = 200.0;                // Hz
+  double gyro_noise_density = 1.745e-4;  // rad/s/sqrt(Hz)
+  double gyro_bias_stddev = 3.5e-4;      // rad/s (0.02 deg/s)
+};
+
 struct RobotSpec {
   std::string name;                   // the preset's name ("waffle_pi")
   std::string source;                 // the file it came from, for messages
@@ -115,6 +125,7 @@ struct RobotSpec {
   MotorSpec motor;
   EncoderSpec encoder;
   LidarSpec lidar;
+  ImuSpec imu;
 };
 
 // Parses the robot preset at 'path'. Throws base::InputError naming the file, line and key.

@@ -12,7 +12,8 @@
 
 namespace odolab::sim {
 
-// Returns the sensors of the robot of 'model': the wheel encoders, the ground-truth record and,
+// Returns the sensors of the robot of 'model': the gyro (if options.imu_enabled), the wheel
+// encoders, the ground-truth record and,
 // if options.lidar_enabled, the LiDAR, and the range beacons if the world has anchors; each draws
 // its noise from its own stream of 'seed'.
 std::vector<std::unique_ptr<Sensor>> MakeSensors(const Model& model, const SimOptions& options,

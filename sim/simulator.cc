@@ -39,9 +39,10 @@ Simulator::Simulator(std::shared_ptr<const Model> model, const SimOptions& optio
       sensors_(MakeSensors(*model_, options, seed)) {
   if (!(options_.dt_s > 0.0) || options_.dt_s > 1.0 / robot_.encoder.rate_hz ||
       options_.dt_s > 1.0 / options_.control_rate_hz ||
-      options_.dt_s > 1.0 / robot_.lidar.rate_hz) {
+      options_.dt_s > 1.0 / robot_.lidar.rate_hz ||
+      (options_.imu_enabled && options_.dt_s > 1.0 / robot_.imu.rate_hz)) {
     throw std::invalid_argument(
-        "dt must be positive and no longer than one encoder, control and LiDAR period");
+        "dt must be positive and no longer than one encoder, control, LiDAR and IMU period");
   }
   const base::Pose2 base = start.value_or(model_->world.spawn);
   RequireFreeStart(*model_, base, start.has_value());

@@ -58,6 +58,13 @@ struct EncoderSample {
   std::int32_t right_ticks = 0;
 };
 
+// The yaw rate a gyro measured at one instant (sensor_msgs/Imu's angular_velocity.z): the mean
+// rate over the sample period that ends at 'stamp_s', in base_link, counter-clockwise positive.
+struct GyroSample {
+  double stamp_s = 0.0;
+  double yaw_rate_radps = 0.0;
+};
+
 // A cmd_vel (geometry_msgs/Twist in base_link, planar): forward speed and yaw rate.
 struct Twist {
   double linear_mps = 0.0;

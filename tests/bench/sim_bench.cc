@@ -18,11 +18,14 @@ namespace {
 
 using namespace odolab;
 
-void BM_RealTimeFactor(benchmark::State& state, bool lidar) {
+// The mapping runs' sensors (LiDAR and gyro on), the same without the gyro (its cost), and the
+// calibration runs' (both off).
+void BM_RealTimeFactor(benchmark::State& state, bool lidar, bool imu) {
   const sim::WorldSpec world = sim::LoadWorldSpec(tools::ResolveWorld("turtlebot3_world"));
   const sim::RobotSpec robot = sim::LoadRobotSpec(tools::ResolveRobot("waffle_pi"));
   sim::SimOptions options;
   options.lidar_enabled = lidar;
+  options.imu_enabled = imu;
   constexpr double kSimulatedS = 60.0;
   for (auto _ : state) {
     sim::Simulator sim(world, robot, options, 1);
@@ -39,9 +42,11 @@ void BM_RealTimeFactor(benchmark::State& state, bool lidar) {
   state.counters["real_time_factor"] = benchmark::Counter(
       kSimulatedS * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
-BENCHMARK_CAPTURE(BM_RealTimeFactor, turtlebot3_world_with_lidar, true)
+BENCHMARK_CAPTURE(BM_RealTimeFactor, turtlebot3_world_with_lidar, true, true)
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_RealTimeFactor, turtlebot3_world_no_lidar, false)
+BENCHMARK_CAPTURE(BM_RealTimeFactor, turtlebot3_world_with_lidar_no_imu, true, false)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_RealTimeFactor, turtlebot3_world_no_lidar, false, false)
     ->Unit(benchmark::kMillisecond);
 
 // One simulated hour; the resident memory after 10 and after 60 simulated minutes.

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "sim/encoder_sensor.h"
+#include "sim/gyro_sensor.h"
 #include "sim/lidar_sensor.h"
 #include "sim/simulator.h"
 #include "sim/truth_sensor.h"
@@ -40,27 +41,34 @@ std::shared_ptr<const Model> Empty() {
 
 TEST(SensorsTest, TheRobotsSensorsEmitInTheirOrder) {
   Simulator sim(Empty(), SimOptions{}, 1);
-  int encoder = 0, truth = 0, lidar = 0;
+  int encoder = 0, truth = 0, lidar = 0, gyro = 0;
   while (sim.time_s() < 1.0 - 1e-9) {
     const StepEvents& events = sim.Step({0.1, 0.0});
+    // The gyro (every step at 200 Hz but the first), then the encoder, then truth (at the same
+    // instant), then a completed revolution.
+    const int gyro_first = events.Get<GyroReading>() != nullptr ? 1 : 0;
     int position = 0;
     for (const StepEvents::Entry& e : events.entries()) {
-      // Encoder, then truth (at the same instant), then a completed revolution.
-      if (e.type == MessageTypeOf<base::EncoderSample>()) {
+      if (e.type == MessageTypeOf<GyroReading>()) {
         EXPECT_EQ(position, 0);
       }
+      if (e.type == MessageTypeOf<base::EncoderSample>()) {
+        EXPECT_EQ(position, gyro_first);
+      }
       if (e.type == MessageTypeOf<TruthSample>()) {
-        EXPECT_EQ(position, 1);
+        EXPECT_EQ(position, gyro_first + 1);
       }
       ++position;
     }
+    gyro += gyro_first;
     encoder += events.Get<base::EncoderSample>() != nullptr;
     truth += events.Get<TruthSample>() != nullptr;
     lidar += events.Get<LidarRevolution>() != nullptr;
   }
   EXPECT_EQ(encoder, 30);  // 30 Hz
   EXPECT_EQ(truth, 30);
-  EXPECT_EQ(lidar, 5);  // 5 revolutions a second
+  EXPECT_EQ(lidar, 5);   // 5 revolutions a second
+  EXPECT_EQ(gyro, 199);  // 200 Hz, less the starting instant
 }
 
 TEST(SensorsTest, ANewSensorNeedsNoChangeToTheSimulatorOrItsConsumers) {

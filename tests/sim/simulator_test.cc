@@ -77,6 +77,7 @@ SimOptions NoLidar(double dt = 0.005) {
   SimOptions options;
   options.dt_s = dt;
   options.lidar_enabled = false;
+  options.imu_enabled = false;  // its 200 Hz would forbid the 10 ms steps
   return options;
 }
 

@@ -42,8 +42,9 @@ std::string BeaconsCsv(const DriveRecord& record) {
 
 const std::vector<std::string>& DriveFileNames() {
   // beacons.csv only for a world with range beacons (an earlier run's is removed).
-  static const std::vector<std::string> names = {"encoders.csv", "truth.csv",   "odometry.csv",
-                                                 "scans.jsonl",  "beacons.csv", "summary.json"};
+  static const std::vector<std::string> names = {"encoders.csv", "gyro.csv",    "truth.csv",
+                                                 "odometry.csv", "scans.jsonl", "beacons.csv",
+                                                 "summary.json"};
   return names;
 }
 
@@ -79,6 +80,14 @@ std::vector<std::pair<std::string, std::string>> DriveFiles(const DriveRecord& r
                   sample.right_ticks);
     encoders += row;
   }
+  // The gyro's rate and, as truth.csv is, the true mean rate over the sample's period.
+  std::string gyro = "t_s,yaw_rate_radps,true_yaw_rate_radps\n";
+  for (const sim::GyroReading& g : record.gyro) {
+    char row[96];
+    std::snprintf(row, sizeof row, "%.6f,%.9f,%.9f\n", g.sample.stamp_s, g.sample.yaw_rate_radps,
+                  g.true_yaw_rate_radps);
+    gyro += row;
+  }
   std::string truth = "t_s,x_m,y_m,yaw_rad\n";
   for (const sim::TruthSample& sample : record.truth) {
     WritePoseRow(truth, sample.stamp_s, sample.pose);
@@ -95,6 +104,7 @@ std::vector<std::pair<std::string, std::string>> DriveFiles(const DriveRecord& r
     scans += '\n';
   }
   std::vector<std::pair<std::string, std::string>> files = {{"encoders.csv", std::move(encoders)},
+                                                            {"gyro.csv", std::move(gyro)},
                                                             {"truth.csv", std::move(truth)},
                                                             {"odometry.csv", std::move(odometry)},
                                                             {"scans.jsonl", std::move(scans)}};
@@ -124,7 +134,8 @@ void RunDrive(const DriveOptions& options, std::ostream& log) {
                 result.end_truth.x_m, result.end_truth.y_m, result.end_truth.yaw_rad,
                 result.end_odometry.x_m, result.end_odometry.y_m, result.end_odometry.yaw_rad,
                 record.scans.size());
-  log << line << "wrote " << out.string() << "/{encoders.csv,truth.csv,odometry.csv,scans.jsonl,"
+  log << line << "wrote " << out.string()
+      << "/{encoders.csv,gyro.csv,truth.csv,odometry.csv,scans.jsonl,"
       << (record.setup.world.beacons.anchors.empty() ? "" : "beacons.csv,") << "summary.json}\n";
   if (!result.incidents.clean()) log << "warning: " << DescribeIncidents(result.incidents) << "\n";
   if (result.incidents.stuck) {

@@ -14,12 +14,13 @@ namespace odolab::tools {
 void RequirePhysicsStep(const sim::RobotSpec& robot, const sim::SimOptions& options,
                         const std::string& flag) {
   const double fastest_hz =
-      std::max({robot.encoder.rate_hz, robot.lidar.rate_hz, options.control_rate_hz});
+      std::max({robot.encoder.rate_hz, robot.lidar.rate_hz,
+                options.imu_enabled ? robot.imu.rate_hz : 0.0, options.control_rate_hz});
   if (options.dt_s > 1.0 / fastest_hz) {
     char text[160];
     std::snprintf(text, sizeof text,
                   "%g s is longer than one period of the fastest clock (%g Hz: the encoder, "
-                  "LiDAR or control loop)",
+                  "LiDAR, IMU or control loop)",
                   options.dt_s, fastest_hz);
     throw base::InputError(flag, 0, "", text);
   }
@@ -58,6 +59,7 @@ DriveRecord RecordDrive(const DriveOptions& options, const std::function<void()>
   sinks.On<CommandSample>([&](const CommandSample& sample) { record.commands.push_back(sample); });
   sinks.On<sim::BeaconRanges>(
       [&](const sim::BeaconRanges& ranges) { record.beacons.push_back(ranges); });
+  sinks.On<sim::GyroReading>([&](const sim::GyroReading& g) { record.gyro.push_back(g); });
   sinks.On<sim::LidarRevolution>([&](const sim::LidarRevolution& revolution) {
     record.scans.push_back({*revolution.scan, revolution.true_start_pose,
                             lidar_model.SensorPose(revolution.true_start_pose)});

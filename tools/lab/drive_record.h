@@ -12,6 +12,7 @@
 #include "mapper/base/messages.h"
 #include "mapper/odometry.h"
 #include "sim/beacon_sensor.h"
+#include "sim/gyro_sensor.h"
 #include "sim/robot_spec.h"
 #include "sim/sim_options.h"
 #include "sim/truth_sensor.h"
@@ -55,6 +56,7 @@ struct DriveRecord {
   std::vector<RecordedScan> scans;
   std::vector<CommandSample> commands;     // every command, as the control loop latched it
   std::vector<sim::BeaconRanges> beacons;  // the world's range beacons (none without anchors)
+  std::vector<sim::GyroReading> gyro;      // the IMU's gyro samples
   RunResult result;
   std::int64_t contact_steps = 0;
 };

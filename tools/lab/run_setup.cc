@@ -49,15 +49,17 @@ Target TargetOf(const Override& o) {
   if (parts.size() < 2 || empty_part != parts.end()) {
     throw InputError(kFlag, 0, o.key,
                      "unknown key (known: seed, robot.KEY, encoder.KEY, lidar.KEY, motor.KEY, "
-                     "floor.KEY)");
+                     "imu.KEY, floor.KEY)");
   }
   const std::string& head = parts.front();
   if (head == "robot") return {true, {parts.begin() + 1, parts.end()}};
-  if (head == "encoder" || head == "lidar" || head == "motor") return {true, parts};
+  if (head == "encoder" || head == "lidar" || head == "motor" || head == "imu") {
+    return {true, parts};
+  }
   if (head == "floor") return {false, parts};
   throw InputError(kFlag, 0, o.key,
                    "unknown key (known: seed, robot.KEY, encoder.KEY, lidar.KEY, motor.KEY, "
-                   "floor.KEY)");
+                   "imu.KEY, floor.KEY)");
 }
 
 std::string Join(const std::vector<std::string>& parts) {

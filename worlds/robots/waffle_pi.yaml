@@ -52,3 +52,7 @@ lidar:                         # LDS-01 (HLS-LFCD-LDS)
   noise: gaussian              # none | gaussian | datasheet
   noise_stddev: 0.01           # m, the Gazebo sensor's stddev
   no_return: inf               # inf (REP 117, Gazebo) | zero (the real LDS-01 driver)
+imu:                           # the OpenCR board's MPU-9250 gyro, about the vertical axis
+  rate_hz: 200                 # IMU_PUBLISH_FREQUENCY
+  gyro_noise_density: 1.745e-4 # rad/s/sqrt(Hz): the datasheet's 0.01 deg/s/sqrt(Hz)
+  gyro_bias_stddev: 3.5e-4     # rad/s: the residual after the firmware's start-up calibration (0.02 deg/s), drawn once a run

@@ -31,6 +31,7 @@ sim::SimOptions CalibrationSim(double dt_s) {
   sim::SimOptions options;
   options.dt_s = dt_s;
   options.lidar_enabled = false;  // the experiments need only the encoders and a tape
+  options.imu_enabled = false;
   return options;
 }
 

@@ -27,6 +27,7 @@ ReturnError RunSquare(const std::shared_ptr<const sim::Model>& model, const Umbm
   sim::SimOptions sim_options;
   sim_options.dt_s = options.dt_s;
   sim_options.lidar_enabled = false;
+  sim_options.imu_enabled = false;
   sim::Simulator sim(model, sim_options, seed);
   const base::Pose2 start = sim.pose();
   mapper::Odometry odometry(NominalOdometry(robot, options.integration), start);
