@@ -34,14 +34,8 @@ Eigen::Matrix3d PoseEkf::IncrementCovariance(const base::Pose2& increment) const
   const double ds = std::copysign(std::hypot(increment.x_m, increment.y_m), increment.x_m);
   const double ds_r = ds + dyaw * b / 2.0;
   const double ds_l = ds - dyaw * b / 2.0;
-  const auto wheel_variance = [&](double travel) {
-    const double k = options_.wheel_noise_m_per_sqrt_m;
-    const double f = options_.wheel_slip_fraction;
-    const double q = options_.tick_m;
-    return k * k * std::abs(travel) + f * f * travel * travel + q * q / 6.0;
-  };
   const Eigen::Matrix2d wheels =
-      Eigen::Vector2d(wheel_variance(ds_r), wheel_variance(ds_l)).asDiagonal();
+      Eigen::Vector2d(WheelVariance(ds_r), WheelVariance(ds_l)).asDiagonal();
   // (ds, dyaw) from (ds_r, ds_l).
   Eigen::Matrix2d to_motion;
   to_motion << 0.5, 0.5, 1.0 / b, -1.0 / b;
@@ -55,7 +49,35 @@ Eigen::Matrix3d PoseEkf::IncrementCovariance(const base::Pose2& increment) const
   return j * wheels * j.transpose();
 }
 
+double PoseEkf::WheelVariance(double travel_m) const {
+  const double k = options_.wheel_noise_m_per_sqrt_m;
+  const double f = options_.wheel_slip_fraction;
+  const double q = options_.tick_m;
+  return k * k * std::abs(travel_m) + f * f * travel_m * travel_m + q * q / 6.0;
+}
+
 void PoseEkf::Predict(const base::Pose2& increment) {
+  Move(increment, IncrementCovariance(increment));
+}
+
+void PoseEkf::PredictWithGyro(const base::Pose2& increment, double gyro_yaw_rad, double dt_s) {
+  const double b = options_.wheel_separation_m;
+  const double ds = std::copysign(std::hypot(increment.x_m, increment.y_m), increment.x_m);
+  const double ds_r = ds + increment.yaw_rad * b / 2.0;
+  const double ds_l = ds - increment.yaw_rad * b / 2.0;
+  // ds = (ds_r + ds_l) / 2 of independent wheels; the heading's walk from the gyro.
+  const double g = options_.gyro_noise_rad_per_sqrt_s;
+  const double ds_variance = (WheelVariance(ds_r) + WheelVariance(ds_l)) / 4.0;
+  const Eigen::Matrix2d motion = Eigen::Vector2d(ds_variance, g * g * dt_s).asDiagonal();
+  // The body-frame increment (midpoint rule) from (ds, dyaw), as in IncrementCovariance.
+  const double c = std::cos(gyro_yaw_rad / 2.0);
+  const double s = std::sin(gyro_yaw_rad / 2.0);
+  Eigen::Matrix<double, 3, 2> j;
+  j << c, -ds * s / 2.0, s, ds * c / 2.0, 0.0, 1.0;
+  Move({ds * c, ds * s, gyro_yaw_rad}, j * motion * j.transpose());
+}
+
+void PoseEkf::Move(const base::Pose2& increment, const Eigen::Matrix3d& noise) {
   const double c = std::cos(pose_.yaw_rad);
   const double s = std::sin(pose_.yaw_rad);
   // x' = x + R(yaw) d, yaw' = yaw + dyaw: the Jacobians in the state and in the increment.
@@ -64,8 +86,7 @@ void PoseEkf::Predict(const base::Pose2& increment) {
   f(1, 2) = c * increment.x_m - s * increment.y_m;
   Eigen::Matrix3d rotate = Eigen::Matrix3d::Identity();
   rotate.topLeftCorner<2, 2>() << c, -s, s, c;
-  covariance_ = f * covariance_ * f.transpose() +
-                rotate * IncrementCovariance(increment) * rotate.transpose();
+  covariance_ = f * covariance_ * f.transpose() + rotate * noise * rotate.transpose();
   pose_ = pose_.Compose(increment);
 }
 
@@ -95,7 +116,12 @@ CorrectionResult PoseEkf::CorrectRange(const Eigen::Vector2d& anchor, double ran
   const double innovation = range_m - predicted;
   const double s = (h * covariance_ * h.transpose())(0, 0) + variance;
   result.nis = innovation * innovation / s;
-  if (!(result.nis <= options_.range_gate_nis)) return result;
+  if (options_.ranges == RangeModel::kUpperBound) {
+    // Only a range shorter than predicted says something (a longer one may be non-line-of-sight).
+    if (innovation > 0.0) return result;
+  } else if (!(result.nis <= options_.range_gate_nis)) {
+    return result;
+  }
   Apply<1>(Eigen::Matrix<double, 1, 1>(innovation), h, Eigen::Matrix<double, 1, 1>(variance));
   result.accepted = true;
   return result;

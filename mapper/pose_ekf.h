@@ -14,10 +14,20 @@
 // travel (each step's count is off by the difference of two uniform quantization errors). The
 // wheel variances reach the pose through the midpoint rule's Jacobians.
 //
-// Range correction: z = |p - a| + v, v ~ N(0, sigma^2), with a chi-square gate on the normalized
-// innovation squared (NIS): a range whose NIS exceeds the gate is rejected, as non-line-of-sight
-// ranges (biased long) are. Updates use the Joseph form, so the covariance stays symmetric and
-// positive definite.
+// Range correction: z = |p - a| + v, v ~ N(0, sigma^2), in one of two models:
+//   two-sided     a chi-square gate on the normalized innovation squared (NIS): a range whose
+//                 NIS exceeds the gate is rejected, as non-line-of-sight ranges (biased long) are
+//   upper bound   a range is read as a bound: the distance is at most z (a non-line-of-sight
+//                 range is long, never short). It corrects only when it is shorter than predicted
+//                 (the bound is violated), as a measurement of variance sigma^2, and is ignored
+//                 otherwise: the active-set treatment of an inequality constraint (Simon,
+//                 "Kalman filtering with state constraints: a survey of linear and nonlinear
+//                 algorithms", IET Control Theory & Applications 4(8), 2010). It gives up half
+//                 of the line-of-sight ranges' information for immunity to the long ones.
+// Updates use the Joseph form, so the covariance stays symmetric and positive definite.
+//
+// Heading from a gyro (PredictWithGyro): the increment's heading change is the gyro's, its
+// distance the wheels', as the TurtleBot3 firmware's odometry takes its heading from the IMU.
 #ifndef ODOLAB_MAPPER_POSE_EKF_H_
 #define ODOLAB_MAPPER_POSE_EKF_H_
 
@@ -27,6 +37,8 @@
 
 namespace odolab::mapper {
 
+enum class RangeModel { kTwoSided, kUpperBound };
+
 struct PoseEkfOptions {
   double wheel_separation_m = 0.287;      // b: the robot software's nominal separation
   double wheel_noise_m_per_sqrt_m = 0.0;  // k
@@ -34,6 +46,10 @@ struct PoseEkfOptions {
   double tick_m = 0.0;                    // q: wheel travel of one encoder tick
   double range_stddev_m = 0.05;           // sigma of a beacon range
   double range_gate_nis = 6.635;          // chi-square(1) at 99 %: reject a range beyond it
+  RangeModel ranges = RangeModel::kTwoSided;
+  // The heading's random walk when a gyro gives it (PredictWithGyro), rad per sqrt(s): the
+  // gyro's white noise and what its bias adds over the run.
+  double gyro_noise_rad_per_sqrt_s = 0.0;
 };
 
 // The chi-square quantile of 'dof' (1, 2 or 3) degrees of freedom at probability 'p' (0.005,
@@ -56,8 +72,13 @@ class PoseEkf {
   // Moves the estimate by 'increment' (the odometry's motion over one step, in the body frame
   // at its start) and grows the covariance by the wheels' noise.
   void Predict(const base::Pose2& increment);
+  // The same with the heading from a gyro ("gyrodometry", as the TurtleBot3 firmware's odometry
+  // takes it from the IMU): the increment's distance is the wheels', its heading change
+  // 'gyro_yaw_rad' (the gyro's integral over the same 'dt_s'), the distance's variance from the
+  // wheels' model and the heading's gyro_noise^2 dt_s, independent.
+  void PredictWithGyro(const base::Pose2& increment, double gyro_yaw_rad, double dt_s);
   // Corrects with the range 'range_m' measured to an anchor at 'anchor' (map frame), unless
-  // the innovation fails the gate.
+  // the innovation fails the gate (two-sided) or is positive (upper bound).
   CorrectionResult CorrectRange(const Eigen::Vector2d& anchor, double range_m);
   // Corrects with a measurement 'z' of the whole pose with covariance 'r' (no gate).
   CorrectionResult CorrectPose(const base::Pose2& z, const Eigen::Matrix3d& r);
@@ -72,6 +93,10 @@ class PoseEkf {
   double Nees(const base::Pose2& truth) const;
 
  private:
+  // Moves the mean by 'increment' and adds its covariance 'noise' (body frame).
+  void Move(const base::Pose2& increment, const Eigen::Matrix3d& noise);
+  // A wheel's travel variance (see the header comment).
+  double WheelVariance(double travel_m) const;
   // Applies the correction of innovation 'nu' with measurement Jacobian 'h' and noise 'r'.
   template <int kRows>
   void Apply(const Eigen::Matrix<double, kRows, 1>& nu, const Eigen::Matrix<double, kRows, 3>& h,

@@ -119,6 +119,112 @@ TEST(PoseEkfTest, TheGateRejectsARangeBiasedByAnObstacle) {
   EXPECT_NEAR(ekf.pose().y_m, -0.8 * moved, 1e-12);
 }
 
+// With the heading from the gyro, the increment's heading is the gyro's and its distance the
+// wheels': the closed form of the midpoint step and of its covariance.
+TEST(PoseEkfTest, TheGyroGivesTheHeadingAndTheWheelsTheDistance) {
+  PoseEkfOptions options;
+  options.wheel_separation_m = kSeparation;
+  options.wheel_noise_m_per_sqrt_m = 0.1;
+  options.gyro_noise_rad_per_sqrt_s = 0.002;
+  PoseEkf ekf(options, {1.0, 2.0, 0.5}, Eigen::Matrix3d::Zero());
+  // The wheels say 0.1 m and a 0.3 rad turn (ds_r = 0.1 + 0.3 b / 2); the gyro says 0.1 rad.
+  const base::Pose2 wheels = IntegrateStep({}, 0.1 - 0.15 * kSeparation, 0.1 + 0.15 * kSeparation,
+                                           kSeparation, Integration::kMidpoint);
+  ekf.PredictWithGyro(wheels, 0.1, 0.04);
+  EXPECT_NEAR(ekf.pose().x_m, 1.0 + 0.1 * std::cos(0.5 + 0.05), 1e-12);
+  EXPECT_NEAR(ekf.pose().y_m, 2.0 + 0.1 * std::sin(0.5 + 0.05), 1e-12);
+  EXPECT_NEAR(ekf.pose().yaw_rad, 0.6, 1e-12);
+  // Yaw: the gyro's walk alone. Along the motion (at 0.55 rad): the mean of the two wheels'
+  // variances k^2 |ds_w|, halved; across it, the heading's lever arm ds / 2.
+  const Eigen::Matrix3d& p = ekf.covariance();
+  const double yaw_var = 0.002 * 0.002 * 0.04;
+  EXPECT_NEAR(p(2, 2), yaw_var, 1e-15);
+  const double ds_var = 0.01 * (0.1 + 0.15 * kSeparation + 0.1 - 0.15 * kSeparation) / 4.0;
+  const Eigen::Vector2d along(std::cos(0.55), std::sin(0.55));
+  const Eigen::Vector2d across(-std::sin(0.55), std::cos(0.55));
+  const Eigen::Matrix2d xy = p.topLeftCorner<2, 2>();
+  EXPECT_NEAR(along.dot(xy * along), ds_var, 1e-12);
+  EXPECT_NEAR(across.dot(xy * across), 0.05 * 0.05 * yaw_var, 1e-15);
+  // Wheels spinning in place (a 1 rad turn the robot did not make): the gyro keeps the heading.
+  PoseEkf spun(options, {}, Eigen::Matrix3d::Zero());
+  spun.PredictWithGyro({0.0, 0.0, 1.0}, 0.0, 0.1);
+  EXPECT_EQ(spun.pose(), (base::Pose2{0.0, 0.0, 0.0}));
+}
+
+// Ranges as upper bounds: a range longer than predicted (perhaps through a solid) changes
+// nothing however long; a shorter one corrects as a two-sided one would, however short.
+TEST(PoseEkfTest, AnUpperBoundRangeCorrectsOnlyWhenShorterThanPredicted) {
+  PoseEkfOptions options;
+  options.range_stddev_m = 0.05;
+  options.ranges = RangeModel::kUpperBound;
+  const Eigen::Matrix3d p = Eigen::Vector3d(1e-4, 1e-4, 1e-4).asDiagonal();
+  PoseEkf ekf(options, {1.0, 0.0, 0.0}, p);
+  const Eigen::Vector2d anchor(4.0, 4.0);  // 5 m away
+  for (const double longer : {5.001, 5.4, 50.0}) {
+    EXPECT_FALSE(ekf.CorrectRange(anchor, longer).accepted) << longer;
+    EXPECT_EQ(ekf.pose(), (base::Pose2{1.0, 0.0, 0.0}));
+    EXPECT_EQ(ekf.covariance(), p);
+  }
+  // 0.4 m short: NIS 61, far beyond the two-sided gate, and used. The same update as a
+  // two-sided filter without a gate makes.
+  options.ranges = RangeModel::kTwoSided;
+  options.range_gate_nis = 1e9;
+  PoseEkf two_sided(options, {1.0, 0.0, 0.0}, p);
+  const CorrectionResult shorter = ekf.CorrectRange(anchor, 4.6);
+  EXPECT_TRUE(shorter.accepted);
+  EXPECT_NEAR(shorter.nis, 0.16 / (1e-4 + 0.0025), 1e-9);
+  two_sided.CorrectRange(anchor, 4.6);
+  EXPECT_EQ(ekf.pose(), two_sided.pose());
+  EXPECT_EQ(ekf.covariance(), two_sided.covariance());
+  EXPECT_GT(ekf.pose().y_m, 0.0);  // towards the anchor
+}
+
+// A robot driving a figure of eight, its heading from a gyro of white noise: without any
+// correction the filter's errors are as large as it says (NEES mean 3), though the wheels'
+// heading would say otherwise.
+TEST(PoseEkfTest, TheGyroPredictionIsConsistentByMonteCarlo) {
+  PoseEkfOptions options;
+  options.wheel_separation_m = kSeparation;
+  options.wheel_noise_m_per_sqrt_m = 0.02;
+  options.gyro_noise_rad_per_sqrt_s = 0.01;
+  const double dt = 1.0 / 30.0;
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> unit(0.0, 1.0);
+  constexpr int kRuns = 400;
+  constexpr int kSteps = 600;
+  double nees_sum = 0.0;
+  int count = 0;
+  for (int run = 0; run < kRuns; ++run) {
+    PoseEkf ekf(options, {}, Eigen::Matrix3d::Identity() * 1e-12);
+    base::Pose2 truth, odometry;
+    for (int k = 0; k < kSteps; ++k) {
+      const double turn = (k / 300) % 2 == 0 ? 0.6 : -0.6;
+      const double ds = 0.2 * dt;
+      const double ds_r = ds + turn * dt * kSeparation / 2.0;
+      const double ds_l = ds - turn * dt * kSeparation / 2.0;
+      // Equal turns' wheel variances are close but not equal: each wheel errs by its own.
+      const double e_r = 0.02 * std::sqrt(std::abs(ds_r)) * unit(rng);
+      const double e_l = 0.02 * std::sqrt(std::abs(ds_l)) * unit(rng);
+      const base::Pose2 next =
+          IntegrateStep(odometry, ds_l, ds_r, kSeparation, Integration::kMidpoint);
+      const base::Pose2 moved =
+          IntegrateStep(truth, ds_l + e_l, ds_r + e_r, kSeparation, Integration::kMidpoint);
+      // The gyro reads the true heading change plus its noise; the true heading change is the
+      // wheels' own, but the filter's distance is theirs alone.
+      const double true_dyaw = base::WrapAngle(moved.yaw_rad - truth.yaw_rad);
+      const double gyro = true_dyaw + 0.01 * std::sqrt(dt) * unit(rng);
+      ekf.PredictWithGyro(odometry.Inverse().Compose(next), gyro, dt);
+      odometry = next;
+      truth = moved;
+      if (k % 30 == 29) {
+        nees_sum += ekf.Nees(truth);
+        ++count;
+      }
+    }
+  }
+  EXPECT_NEAR(nees_sum / count, 3.0, 0.25);
+}
+
 // A robot driving a figure of eight whose wheels err as the model says, ranged by four beacons
 // with Gaussian noise: the filter's errors must be as large as it says they are.
 TEST(PoseEkfTest, NeesAndNisAreConsistentByMonteCarlo) {

@@ -236,10 +236,16 @@ void RunDemo(const DemoOptions& options, std::ostream& log) {
       << "| ![](ground_truth.png) | ![](map_true_poses.png) | ![](map_odometry.png) | "
          "![](map_odometry_slippery.png) |\n\n"
       << "## 3. Correcting the drift (the same run on mu 0.1)\n\n"
-      << "Each estimator places the same scans: the EKF fuses the odometry with the world's "
-      << scene.world.beacons.anchors.size()
-      << " range beacons (UWB; non-line-of-sight ranges read long), the scan matcher matches "
-         "each scan against its own map so far, and the fused filter does both.\n\n"
+      << "Each estimator places the same scans: the EKF fuses the odometry"
+      << (slippery_options.estimator.gyro_heading ? " (its distance, with the IMU gyro's heading)"
+                                                  : "")
+      << " with the world's " << scene.world.beacons.anchors.size()
+      << " range beacons (UWB; non-line-of-sight ranges read long"
+      << (slippery_options.estimator.ekf.ranges == mapper::RangeModel::kUpperBound
+              ? ", so each range is read as an upper bound on the distance"
+              : "")
+      << "), the scan matcher matches each scan against its own map so far, and the fused "
+         "filter does both.\n\n"
       << "| scans placed at | occupied F1 (1 cell) | chamfer | ATE | final error | NEES in its "
          "95 % bounds |\n|---|---|---|---|---|---|\n"
       << "| odometry | " << Fixed(slippery.metrics_odometry.occupied_tol1.f1, 3) << " | "

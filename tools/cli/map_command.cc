@@ -225,6 +225,14 @@ nlohmann::json RunMapCommand(const MapCommandOptions& options, std::ostream& log
                                  " needs range beacons, and the recording '" + options.from +
                                  "' has no beacons.csv");
     }
+    if (from_recording && UsesBeacons(source) && scenario.run.estimator.gyro_heading &&
+        recording.gyro.empty()) {
+      throw base::InputError(named_in, 0, named_key,
+                             std::string(MapPosesName(source)) +
+                                 " with mapper.ekf.heading gyro needs the gyro, and the "
+                                 "recording '" +
+                                 options.from + "' has no gyro.csv");
+    }
     if (UsesBeacons(source) && !beacons) {
       throw base::InputError(named_in, 0, named_key,
                              std::string(MapPosesName(source)) +
@@ -324,6 +332,16 @@ nlohmann::json RunMapCommand(const MapCommandOptions& options, std::ostream& log
       {"obstacle_side",
        scenario.run.obstacle_side == mapper::ObstacleSide::kPastHit ? "past_hit" : "before_hit"},
       {"deskew", scenario.run.deskew}};
+  if (std::any_of(sources.begin(), sources.end(), UsesBeacons)) {
+    const EstimatorOptions& e = scenario.run.estimator;
+    metrics["mapper"]["ekf"] = {
+        {"wheel_noise", e.ekf.wheel_noise_m_per_sqrt_m},
+        {"slip_fraction", e.ekf.wheel_slip_fraction},
+        {"range_stddev", e.ekf.range_stddev_m},
+        {"ranges", e.ekf.ranges == mapper::RangeModel::kUpperBound ? "upper_bound" : "two_sided"},
+        {"heading", e.gyro_heading ? "gyro" : "wheels"},
+        {"gyro_noise", e.ekf.gyro_noise_rad_per_sqrt_s}};
+  }
   metrics["incidents"] = IncidentsJson(run.incidents);
   if (chosen != MapPoses::kTruth &&
       std::find(sources.begin(), sources.end(), MapPoses::kTruth) != sources.end()) {

@@ -184,6 +184,59 @@ std::vector<RecordedRange> ReadBeacons(const fs::path& path) {
   return rows;
 }
 
+// A gyro.csv: t_s,yaw_rate_radps and in a drive's recording the truth column
+// true_yaw_rate_radps, which is checked but not used.
+std::vector<base::GyroSample> ReadGyro(const fs::path& path) {
+  base::RequireRegularInput(path.string(), "gyro file", std::numeric_limits<std::uint64_t>::max());
+  std::ifstream in(path);
+  if (!in) throw base::InputError(path.string(), 0, "", "cannot open");
+  const char* names[] = {"t_s", "yaw_rate_radps", "true_yaw_rate_radps"};
+  std::string line;
+  std::getline(in, line);
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  std::size_t columns = 0;
+  if (line == "t_s,yaw_rate_radps") columns = 2;
+  if (line == "t_s,yaw_rate_radps,true_yaw_rate_radps") columns = 3;
+  if (columns == 0) {
+    throw base::InputError(path.string(), 1, "",
+                           "expected the header t_s,yaw_rate_radps (optionally followed by "
+                           ",true_yaw_rate_radps), got '" +
+                               line + "'");
+  }
+  std::vector<base::GyroSample> samples;
+  for (int number = 2; std::getline(in, line); ++number) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    double v[3];
+    std::size_t begin = 0, k = 0;
+    for (;; ++k) {
+      const std::size_t comma = line.find(',', begin);
+      if (k < columns) {
+        const std::string field = line.substr(begin, comma - begin);
+        char* end = nullptr;
+        v[k] = std::strtod(field.c_str(), &end);
+        if (field.empty() || end == field.c_str() || *end != '\0' || !std::isfinite(v[k])) {
+          throw base::InputError(path.string(), number, names[k],
+                                 "'" + field + "' is not a finite number");
+        }
+      }
+      if (comma == std::string::npos) break;
+      begin = comma + 1;
+    }
+    if (k + 1 != columns) {
+      throw base::InputError(
+          path.string(), number, "",
+          "expected " + std::to_string(columns) + " fields, got " + std::to_string(k + 1));
+    }
+    if (!samples.empty() && v[0] <= samples.back().stamp_s) {
+      throw base::InputError(path.string(), number, "t_s", "time must increase");
+    }
+    samples.push_back({v[0], v[1]});
+  }
+  if (samples.empty()) throw base::InputError(path.string(), 0, "", "no samples");
+  return samples;
+}
+
 }  // namespace
 
 Scenario ReadRecordingFolder(const std::string& dir, const std::string& world,
@@ -236,6 +289,7 @@ Scenario ReadRecordingFolder(const std::string& dir, const std::string& world,
   recording.scans = ReadScans(folder / "scans.jsonl");
   recording.odometry = ReadPoses(folder / "odometry.csv");
   if (fs::exists(folder / "truth.csv", ec)) recording.truth = ReadPoses(folder / "truth.csv");
+  if (fs::exists(folder / "gyro.csv", ec)) recording.gyro = ReadGyro(folder / "gyro.csv");
   if (fs::exists(folder / "beacons.csv", ec)) {
     recording.beacons_path = (folder / "beacons.csv").string();
     recording.beacons = ReadBeacons(folder / "beacons.csv");

@@ -7,6 +7,7 @@
 
 #include "mapper/odometry.h"
 #include "sim/beacon_sensor.h"
+#include "sim/gyro_sensor.h"
 #include "sim/simulator.h"
 #include "tools/lab/control/waypoint_follower.h"
 #include "tools/lab/drive_script.h"
@@ -98,6 +99,7 @@ MappingRunResult RunMapping(const MappingRunOptions& options) {
     insert_ready(false);
   });
   sinks.On<sim::BeaconRanges>([&](const sim::BeaconRanges& ranges) { maps.OnBeacons(ranges); });
+  sinks.On<sim::GyroReading>([&](const sim::GyroReading& g) { maps.OnGyro(g.sample); });
   sinks.On<sim::LidarRevolution>([&](const sim::LidarRevolution& revolution) {
     const base::LaserScan& scan = *revolution.scan;
     const double end = scan.stamp_s + scan.time_increment_s * (scan.ranges_m.size() - 1);

@@ -56,8 +56,34 @@ PoseEstimator::PoseEstimator(MapPoses source, const EstimatorOptions& options,
   }
 }
 
+double PoseEstimator::GyroYawAt(double stamp_s) {
+  std::size_t used = 0;
+  for (; used < gyro_pending_.size() && gyro_pending_[used].stamp_s <= stamp_s; ++used) {
+    const base::GyroSample& g = gyro_pending_[used];
+    // A sample is the mean rate since the one before (the first: since its own stamp).
+    if (gyro_started_) gyro_yaw_rad_ += g.yaw_rate_radps * (g.stamp_s - gyro_stamp_s_);
+    gyro_started_ = true;
+    gyro_stamp_s_ = g.stamp_s;
+    gyro_rate_radps_ = g.yaw_rate_radps;
+  }
+  gyro_pending_.erase(gyro_pending_.begin(), gyro_pending_.begin() + used);
+  if (!gyro_started_) return 0.0;
+  return gyro_yaw_rad_ + gyro_rate_radps_ * (stamp_s - gyro_stamp_s_);
+}
+
+void PoseEstimator::OnGyro(const base::GyroSample& sample) {
+  if (ekf_ && options_.gyro_heading) gyro_pending_.push_back(sample);
+}
+
 void PoseEstimator::OnOdometry(double stamp_s, const base::Pose2& odometry) {
-  if (ekf_) {
+  if (ekf_ && options_.gyro_heading) {
+    const double yaw = GyroYawAt(stamp_s);
+    if (!odometry_.empty()) {
+      ekf_->PredictWithGyro(odometry_.back().pose.Inverse().Compose(odometry),
+                            yaw - gyro_yaw_at_odometry_rad_, stamp_s - odometry_.back().stamp_s);
+    }
+    gyro_yaw_at_odometry_rad_ = yaw;
+  } else if (ekf_) {
     if (!odometry_.empty()) ekf_->Predict(odometry_.back().pose.Inverse().Compose(odometry));
   } else if (odometry_.empty()) {
     correction_ = correction_.Compose(odometry.Inverse());  // the first sample lands on the start

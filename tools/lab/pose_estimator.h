@@ -48,6 +48,9 @@ struct EstimatorOptions {
   // a normal floor (the tour: ATE 2.4 cm, NEES in its bounds on 68 % of the steps).
   mapper::PoseEkfOptions ekf = {.wheel_noise_m_per_sqrt_m = 0.01};
   mapper::ScanMatcherOptions matcher;
+  // The EKF's heading change from the gyro instead of the wheels (PoseEkf::PredictWithGyro;
+  // mapper.ekf.heading: gyro), its noise ekf.gyro_noise_rad_per_sqrt_s.
+  bool gyro_heading = false;
   // The start: the pose is known (the lab places the robot at its spawn) to about this.
   double start_stddev_m = 0.005;
   double start_stddev_rad = 0.005;
@@ -84,6 +87,10 @@ class PoseEstimator {
   void OnOdometry(double stamp_s, const base::Pose2& odometry);
   // Corrects with the beacon ranges of one instant (the EKF sources; ignored by the others).
   void OnBeacons(const std::vector<BeaconRange>& ranges);
+  // A gyro sample (used with options.gyro_heading; ignored otherwise). Samples come in time
+  // order, each before the first odometry sample of a later stamp; an odometry sample uses the
+  // ones up to its own stamp, the last one's rate carried on to it.
+  void OnGyro(const base::GyroSample& sample);
   // The sensor (base_scan) poses at the first and the last beam of 'scan', which fired
   // between odometry samples this estimator already has: interpolated on its path, or, for the
   // matching sources, matched against 'map' from that prediction (and the estimate corrected).
@@ -104,6 +111,14 @@ class PoseEstimator {
   // scan_matching: the estimate is correction_ * odometry.
   base::Pose2 correction_;
   std::vector<mapper::StampedPose> odometry_;  // the odometry samples received
+  // The gyro's heading integral: samples not yet used (newer than the last odometry sample),
+  // and the integral up to the last used one.
+  std::vector<base::GyroSample> gyro_pending_;
+  bool gyro_started_ = false;
+  double gyro_stamp_s_ = 0.0, gyro_rate_radps_ = 0.0, gyro_yaw_rad_ = 0.0;
+  double gyro_yaw_at_odometry_rad_ = 0.0;  // the integral at the last odometry sample
+  // The integral at 'stamp_s', after folding in the pending samples up to it.
+  double GyroYawAt(double stamp_s);
   std::vector<mapper::StampedPose> path_;
   std::vector<Eigen::Matrix3d> covariances_;
   EstimatorStats stats_;

@@ -64,7 +64,7 @@ MappingRunResult MapRecording(const Recording& recording, const MappingRunOption
   // The estimators see the odometry in time order, up to the last beam of each scan first, and
   // each beacon sample after the odometry samples of its stamp and before the later ones (as
   // a live run's step delivers its encoders' odometry first).
-  std::size_t fed = 0, fed_beacons = 0;
+  std::size_t fed = 0, fed_beacons = 0, fed_gyro = 0;
   const auto feed_beacons_before = [&](double stamp_s) {
     while (fed_beacons < beacons.size() && beacons[fed_beacons].stamp_s < stamp_s) {
       maps.OnBeacons(beacons[fed_beacons++]);
@@ -74,6 +74,10 @@ MappingRunResult MapRecording(const Recording& recording, const MappingRunOption
     while (fed < recording.odometry.size() &&
            (fed == 0 || recording.odometry[fed - 1].stamp_s < stamp_s)) {
       feed_beacons_before(recording.odometry[fed].stamp_s);
+      while (fed_gyro < recording.gyro.size() &&
+             recording.gyro[fed_gyro].stamp_s <= recording.odometry[fed].stamp_s) {
+        maps.OnGyro(recording.gyro[fed_gyro++]);
+      }
       maps.OnOdometry(recording.odometry[fed].stamp_s, recording.odometry[fed].pose);
       ++fed;
     }

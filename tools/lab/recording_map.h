@@ -30,6 +30,8 @@ struct Recording {
   // came from (empty: the recording has none).
   std::vector<RecordedRange> beacons;
   std::string beacons_path;
+  // The gyro's samples, in time order (empty: the recording has none; gyro.csv).
+  std::vector<base::GyroSample> gyro;
 };
 
 // Maps 'recording' in options.world with options.robot's LiDAR mount (after options.overrides),
@@ -37,9 +39,9 @@ struct Recording {
 // interpolated at its own time). map_odometry is at recording.odometry; with a truth track also
 // map_truth, the observable area (noise-free scans from the true poses; else the whole world)
 // and the trajectory error. The estimators (options.estimators) get the odometry and the beacon
-// ranges in time order, as a live run gives them (an odometry sample before a range of the same
-// stamp). Throws base::InputError on a bad world, robot or option, or a beacon row naming an
-// anchor the world does not have.
+// ranges and gyro samples in time order, as a live run gives them (an odometry sample before a
+// range of the same stamp, after a gyro sample of the same stamp). Throws base::InputError on a bad
+// world, robot or option, or a beacon row naming an anchor the world does not have.
 MappingRunResult MapRecording(const Recording& recording, const MappingRunOptions& options);
 
 }  // namespace odolab::tools

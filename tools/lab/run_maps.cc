@@ -113,6 +113,10 @@ void RunMaps::OnBeacons(const sim::BeaconRanges& ranges) {
   for (Estimated& e : estimated_) e.estimator.OnBeacons(valid);
 }
 
+void RunMaps::OnGyro(const base::GyroSample& sample) {
+  for (Estimated& e : estimated_) e.estimator.OnGyro(sample);
+}
+
 std::pair<base::Pose2, base::Pose2> RunMaps::Insert(
     const base::LaserScan& scan, const std::vector<mapper::StampedPose>& odometry,
     const std::vector<mapper::StampedPose>& truth) {

@@ -36,6 +36,7 @@ class RunMaps {
   // of the run, in time order, before the scans they precede are inserted.
   void OnOdometry(double stamp_s, const base::Pose2& odometry);
   void OnBeacons(const sim::BeaconRanges& ranges);
+  void OnGyro(const base::GyroSample& sample);
 
   // Inserts 'scan' (beam 0 at its stamp) at the poses of 'odometry' and, where 'truth' is not
   // empty, of 'truth', and at each estimator's (matched against its own map so far, for the

@@ -113,8 +113,25 @@ Scenario LoadScenario(const std::string& name_or_path) {
     }
     if (m.Has("ekf")) {
       const base::YamlValue e = m["ekf"];
-      e.RequireMap({"wheel_noise", "slip_fraction", "range_stddev"});
+      e.RequireMap(
+          {"wheel_noise", "slip_fraction", "range_stddev", "ranges", "heading", "gyro_noise"});
+      if (e.Has("ranges")) {
+        const std::string ranges = e["ranges"].String();
+        if (ranges != "two_sided" && ranges != "upper_bound") {
+          e["ranges"].Fail("must be two_sided or upper_bound, got '" + ranges + "'");
+        }
+        run.estimator.ekf.ranges = ranges == "upper_bound" ? mapper::RangeModel::kUpperBound
+                                                           : mapper::RangeModel::kTwoSided;
+      }
       mapper::PoseEkfOptions& ekf = run.estimator.ekf;
+      if (e.Has("heading")) {
+        const std::string heading = e["heading"].String();
+        if (heading != "wheels" && heading != "gyro") {
+          e["heading"].Fail("must be wheels or gyro, got '" + heading + "'");
+        }
+        run.estimator.gyro_heading = heading == "gyro";
+      }
+      if (e.Has("gyro_noise")) ekf.gyro_noise_rad_per_sqrt_s = e["gyro_noise"].NonNegative();
       if (e.Has("wheel_noise")) ekf.wheel_noise_m_per_sqrt_m = e["wheel_noise"].NonNegative();
       if (e.Has("slip_fraction")) ekf.wheel_slip_fraction = e["slip_fraction"].NonNegative();
       if (e.Has("range_stddev")) ekf.range_stddev_m = e["range_stddev"].Positive();
@@ -189,8 +206,16 @@ void ApplyMapperOverride(Scenario& scenario, const Override& o) {
     const std::optional<MapPoses> source = ParseMapPoses(o.value);
     if (!source) fail("must be " + MapPosesChoices());
     scenario.pose_source = *source;
+  } else if (o.key == "mapper.ekf.ranges") {
+    if (o.value != "two_sided" && o.value != "upper_bound")
+      fail("must be two_sided or upper_bound");
+    run.estimator.ekf.ranges =
+        o.value == "upper_bound" ? mapper::RangeModel::kUpperBound : mapper::RangeModel::kTwoSided;
+  } else if (o.key == "mapper.ekf.heading") {
+    if (o.value != "wheels" && o.value != "gyro") fail("must be wheels or gyro");
+    run.estimator.gyro_heading = o.value == "gyro";
   } else if (o.key == "mapper.ekf.wheel_noise" || o.key == "mapper.ekf.slip_fraction" ||
-             o.key == "mapper.ekf.range_stddev") {
+             o.key == "mapper.ekf.range_stddev" || o.key == "mapper.ekf.gyro_noise") {
     char* end = nullptr;
     const double value = std::strtod(o.value.c_str(), &end);
     const bool positive = o.key == "mapper.ekf.range_stddev";
@@ -201,6 +226,7 @@ void ApplyMapperOverride(Scenario& scenario, const Override& o) {
     mapper::PoseEkfOptions& ekf = run.estimator.ekf;
     (o.key == "mapper.ekf.wheel_noise"     ? ekf.wheel_noise_m_per_sqrt_m
      : o.key == "mapper.ekf.slip_fraction" ? ekf.wheel_slip_fraction
+     : o.key == "mapper.ekf.gyro_noise"    ? ekf.gyro_noise_rad_per_sqrt_s
                                            : ekf.range_stddev_m) = value;
   } else if (o.key == "mapper.integration") {
     const std::optional<mapper::Integration> integration = mapper::ParseIntegration(o.value);
@@ -211,7 +237,8 @@ void ApplyMapperOverride(Scenario& scenario, const Override& o) {
                            "unknown key (allowed here: mapper.preset, mapper.resolution, "
                            "mapper.obstacle_side, mapper.pose_source, mapper.integration, "
                            "mapper.ekf.wheel_noise, mapper.ekf.slip_fraction, "
-                           "mapper.ekf.range_stddev)");
+                           "mapper.ekf.range_stddev, mapper.ekf.ranges, mapper.ekf.heading, "
+                           "mapper.ekf.gyro_noise)");
   }
   scenario.mapper_overrides.push_back(o);
 }

@@ -23,7 +23,9 @@ struct Scenario {
 // the preset's), mapper.resolution (m), mapper.obstacle_side (before_hit | past_hit),
 // mapper.pose_source (odometry | truth | ekf | scan_matching | ekf+scan_matching),
 // mapper.integration (euler | midpoint | exact_arc), and the EKF's beliefs (mapper/pose_ekf.h):
-// mapper.ekf.wheel_noise (m per sqrt(m)), mapper.ekf.slip_fraction, mapper.ekf.range_stddev (m).
+// mapper.ekf.wheel_noise (m per sqrt(m)), mapper.ekf.slip_fraction, mapper.ekf.range_stddev (m),
+// mapper.ekf.ranges (two_sided | upper_bound), mapper.ekf.heading (wheels | gyro),
+// mapper.ekf.gyro_noise (rad per sqrt(s)).
 // Throws base::InputError naming --set and the key on an unknown key or a bad value.
 void ApplyMapperOverride(Scenario& scenario, const Override& o);
 

@@ -40,10 +40,11 @@ std::string Bytes(const std::filesystem::path& path) {
   return text.str();
 }
 
-// Issue 18's acceptance on the slippery floor (mu 0.1, the robot pinned against a wall for
+// Issue 18's acceptance on the slippery floor (mu 0.1, the robot pinned against a pillar for
 // 17.6 s with its wheels turning): odometry drifts by a metre; the scan-matched and the fused
-// maps score F1 (1 cell) >= 0.9 with ATE <= 5 cm. The EKF on the beacons alone corrects most of
-// the drift but not to 10 cm (README "Pose sources" says why): it must beat odometry four times.
+// maps score F1 (1 cell) >= 0.9 with ATE <= 5 cm; the EKF on the beacons alone (its heading from
+// the gyro, its ranges upper bounds) has ATE <= 10 cm with its NEES within the 95 % bounds on at
+// least 90 % of the steps.
 TEST(PoseSourcesTest, TheSlipperyFloorsDriftIsCorrected) {
   const auto dir = odolab::testing::FreshDir();
   const nlohmann::json m = Map("slippery", dir, "all");
@@ -56,9 +57,12 @@ TEST(PoseSourcesTest, TheSlipperyFloorsDriftIsCorrected) {
     EXPECT_LE(Ate(by[corrected]), 0.05) << corrected;
     EXPECT_GT(by[corrected]["scan_matches"]["matched"].get<int>(), 200) << corrected;
   }
-  EXPECT_LT(Ate(by["ekf"]), Ate(by["odometry"]) / 4.0);
-  EXPECT_GT(by["ekf"]["beacon_ranges"]["used"].get<int>(), 500);
-  EXPECT_GT(by["ekf"]["beacon_ranges"]["rejected"].get<int>(), 0);  // the NLOS ranges
+  EXPECT_LE(Ate(by["ekf"]), 0.10);
+  EXPECT_GE(by["ekf"]["nees"]["in_bounds"].get<double>(), 0.90);
+  EXPECT_GE(F1(by["ekf"]), 0.9);
+  // The ranges longer than predicted are not used (1711 valid ranges in all).
+  EXPECT_GT(by["ekf"]["beacon_ranges"]["used"].get<int>(), 300);
+  EXPECT_GT(by["ekf"]["beacon_ranges"]["rejected"].get<int>(), 1000);
   EXPECT_GT(by["ekf"]["nees"]["steps"].get<int>(), 1000);
   EXPECT_NEAR(by["ekf"]["nees"]["bounds_95"][0].get<double>(), 0.2158, 1e-4);
   EXPECT_NEAR(by["ekf"]["nees"]["bounds_95"][1].get<double>(), 9.3484, 1e-4);
@@ -118,10 +122,10 @@ TEST(PoseSourcesTest, EstimatorsOnARecordingMatchTheLiveRun) {
   from.from = drive.out_dir;
   from.out_dir = (dir / "from").string();
   from.pose_source = "scan_matching,ekf";
-  // The slippery scenario's beliefs about its wheels and beacons, as the user sets them.
-  from.overrides = {{"mapper.ekf.wheel_noise", "0.3"},
-                    {"mapper.ekf.slip_fraction", "0.05"},
-                    {"mapper.ekf.range_stddev", "0.1"}};
+  // The slippery scenario's beliefs about its wheels, gyro and beacons, as the user sets them.
+  from.overrides = {{"mapper.ekf.wheel_noise", "0.6"},  {"mapper.ekf.slip_fraction", "0.05"},
+                    {"mapper.ekf.range_stddev", "0.1"}, {"mapper.ekf.ranges", "upper_bound"},
+                    {"mapper.ekf.heading", "gyro"},     {"mapper.ekf.gyro_noise", "0.002"}};
   const nlohmann::json recorded = RunMapCommand(from, log);
   EXPECT_EQ(recorded["scans"], live["scans"]);
   EXPECT_NEAR(F1(recorded), F1(live), 1e-3);
@@ -137,16 +141,23 @@ TEST(PoseSourcesTest, EstimatorsOnARecordingMatchTheLiveRun) {
                 2)
         << count;
   }
-  EXPECT_GT(ekf["beacon_ranges"]["used"].get<int>(), 500);
+  EXPECT_GT(ekf["beacon_ranges"]["used"].get<int>(), 300);
   EXPECT_NEAR(ekf["nees"]["in_bounds"].get<double>(), live_ekf["nees"]["in_bounds"].get<double>(),
               0.01);
-  // The EKF is corrected by the ranges: without them (the odometry alone) it would drift a metre.
-  EXPECT_LT(Ate(ekf), Ate(recorded["pose_sources"]["scan_matching"]) + 1.0);
+  EXPECT_LE(Ate(ekf), 0.10);
+  // Without gyro.csv the gyro's heading is refused, naming the recording.
+  std::filesystem::remove(std::filesystem::path(drive.out_dir) / "gyro.csv");
+  try {
+    RunMapCommand(from, log);
+    ADD_FAILURE();
+  } catch (const base::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("has no gyro.csv"), std::string::npos) << e.what();
+  }
 }
 
-// The EKF from a recording: a recording without beacons.csv, and bad rows in one, each one
-// message naming the file, line and key.
-TEST(PoseSourcesTest, BadBeaconFilesAreNamed) {
+// The EKF from a recording: a recording without beacons.csv, and bad rows in it or in gyro.csv,
+// each one message naming the file, line and key.
+TEST(PoseSourcesTest, BadBeaconAndGyroFilesAreNamed) {
   const auto dir = odolab::testing::FreshDir();
   DriveOptions drive;
   drive.world = "turtlebot3_world";
@@ -186,6 +197,31 @@ TEST(PoseSourcesTest, BadBeaconFilesAreNamed) {
       EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
     }
   }
+  // gyro.csv's rows, read for mapper.ekf.heading gyro.
+  const std::filesystem::path gyro = dir / "recording" / "gyro.csv";
+  odolab::testing::WriteFile(csv, good);
+  from.overrides = {{"mapper.ekf.heading", "gyro"}};
+  EXPECT_GT(RunMapCommand(from, log)["pose_sources"]["ekf"]["beacon_ranges"]["used"].get<int>(),
+            20);
+  const std::string gyro_header = "t_s,yaw_rate_radps,true_yaw_rate_radps\n";
+  for (const auto& [text, line, key, fragment] :
+       {std::tuple{std::string("t,rate\n0.1,0\n"), 1, "", "expected the header"},
+        std::tuple{gyro_header + "0.1,0.2\n", 2, "", "expected 3 fields, got 2"},
+        std::tuple{gyro_header + "0.1,fast,0\n", 2, "yaw_rate_radps", "'fast' is not a finite"},
+        std::tuple{gyro_header + "0.1,0,0\n0.1,0,0\n", 3, "t_s", "time must increase"}}) {
+    odolab::testing::WriteFile(gyro, text);
+    try {
+      RunMapCommand(from, log);
+      ADD_FAILURE() << text;
+    } catch (const base::InputError& e) {
+      EXPECT_EQ(e.file(), gyro.string()) << text;
+      EXPECT_EQ(e.line(), line) << text;
+      EXPECT_EQ(e.key(), key) << text;
+      EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+    }
+  }
+  std::filesystem::remove(gyro);
+  from.overrides.clear();
   // The three-column form a user's own code may write is read.
   odolab::testing::WriteFile(csv, "t_s,anchor,range_m\n0.1,A0,\n0.2,A0,1.5\n");
   EXPECT_NO_THROW(RunMapCommand(from, log));
