@@ -109,6 +109,10 @@ def test_drive_arrays_equal_the_cli_files_byte_for_byte(cli, tmp_path):
     encoders = "t_s,left_ticks,right_ticks\n" + "".join(
         "%.6f,%d,%d\n" % (t, left, right) for t, left, right in rec.encoders)
     assert encoders == (out / "encoders.csv").read_text()
+    gyro = "t_s,yaw_rate_radps,true_yaw_rate_radps\n" + "".join(
+        "%.6f,%.9f,%.9f\n" % tuple(row) for row in rec.gyro)
+    assert gyro == (out / "gyro.csv").read_text()
+    assert rec.gyro.shape[1] == 3 and len(rec.gyro) > 6 * len(rec.encoders)  # 200 Hz, 30 Hz
     for name, table in (("truth.csv", rec.truth), ("odometry.csv", rec.odometry)):
         text = "t_s,x_m,y_m,yaw_rad\n" + "".join("%.6f,%.9f,%.9f,%.9f\n" % tuple(row)
                                                  for row in table)
@@ -136,6 +140,8 @@ def test_drive_determinism_hash_is_the_pinned_one_from_python(cli, tmp_path):
         h = fnv1a(data, h)
     assert h == PINNED_DRIVE_HASH, hex(h)
     assert (tmp_path / "py" / "summary.json").read_bytes() == (out / "summary.json").read_bytes()
+    for name in ("gyro.csv", "beacons.csv"):
+        assert (tmp_path / "py" / name).read_bytes() == (out / name).read_bytes(), name
     # A script file gives the same run as its steps; another seed another one.
     (tmp_path / "s.yaml").write_text(DRIVE_SCRIPT_YAML)
     again = odolab.drive("turtlebot3_world", tmp_path / "s.yaml", seed=3)

@@ -63,11 +63,12 @@ void SetScript(const py::handle& script, tools::DriveOptions& options) {
 const char* const kRecordingDoc = R"(What a drive recorded, as `odolab drive` writes it.
 
 encoders: numpy (N, 3) float64, columns t_s, left_ticks, right_ticks (the int32 counters of
-turtlebot3_msgs/SensorState at 30 Hz; they wrap around). truth: (N, 4), t_s, x_m, y_m, yaw_rad:
+turtlebot3_msgs/SensorState at 30 Hz; they wrap around). gyro: (M, 3), t_s, yaw_rate_radps,
+true_yaw_rate_radps (the IMU's gyro at 200 Hz, and the truth). truth: (N, 4), t_s, x_m, y_m, yaw_rad:
 the true base_link pose in the world at each encoder sample. odometry: (N, 4), the same columns:
 the robot software's wheel odometry (nominal radius and separation) in the world frame, starting
 at the true start pose. scans: list of LaserScan. summary: summary.json as a dict; config: the
-resolved configuration (its "config"). save(dir) writes the CLI's five files, byte for byte.)";
+resolved configuration (its "config"). save(dir) writes the CLI's files, byte for byte.)";
 
 }  // namespace
 
@@ -83,6 +84,16 @@ void BindDrive(py::module_& m) {
             });
           },
           "(N, 3): t_s, left_ticks, right_ticks")
+      .def_property_readonly(
+          "gyro",
+          [](const PyRecording& r) {
+            return Table(r.record->gyro, 3, [](const sim::GyroReading& g, double* row) {
+              row[0] = g.sample.stamp_s;
+              row[1] = g.sample.yaw_rate_radps;
+              row[2] = g.true_yaw_rate_radps;
+            });
+          },
+          "(M, 3): t_s, yaw_rate_radps, true_yaw_rate_radps (the IMU's gyro at 200 Hz)")
       .def_property_readonly(
           "truth", [](const PyRecording& r) { return PoseTable(r.record->truth); },
           "(N, 4): t_s, x_m, y_m, yaw_rad of base_link, true")
@@ -126,8 +137,9 @@ void BindDrive(py::module_& m) {
             files.Commit();
           },
           py::arg("dir"),
-          "Writes encoders.csv, truth.csv, odometry.csv, scans.jsonl and summary.json into dir, "
-          "as `odolab drive --out dir` does (all or none).")
+          "Writes encoders.csv, gyro.csv, truth.csv, odometry.csv, scans.jsonl, beacons.csv (a "
+          "world with beacons) and summary.json into dir, as `odolab drive --out dir` does (all "
+          "or none).")
       .def("__repr__", [](const PyRecording& r) {
         std::ostringstream text;
         text << "<odolab.Recording " << r.record->result.duration_s << " s, "
