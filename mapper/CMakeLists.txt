@@ -15,6 +15,7 @@ add_library(odolab_mapper
   ray_trace.cc
   scan_inserter.cc
   scan_matcher.cc
+  zero_pages.cc
 )
 target_link_libraries(odolab_mapper
   PUBLIC odolab_base Eigen3::Eigen

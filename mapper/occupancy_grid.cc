@@ -8,7 +8,7 @@
 namespace odolab::mapper {
 
 OccupancyGrid::OccupancyGrid(int width, int height, double resolution_m, const base::Pose2& origin,
-                             float min_log_odds, float max_log_odds)
+                             float min_log_odds, float max_log_odds, Storage storage)
     : width_(width),
       height_(height),
       resolution_m_(resolution_m),
@@ -17,8 +17,7 @@ OccupancyGrid::OccupancyGrid(int width, int height, double resolution_m, const b
       sin_(std::sin(origin.yaw_rad)),
       min_log_odds_(min_log_odds),
       max_log_odds_(max_log_odds),
-      log_odds_(static_cast<std::size_t>(width) * height, std::numeric_limits<float>::quiet_NaN()) {
-}
+      log_odds_(static_cast<std::size_t>(width) * height, storage) {}
 
 void OccupancyGrid::ToGrid(double x_m, double y_m, double& gx, double& gy) const {
   const double dx = x_m - origin_.x_m;

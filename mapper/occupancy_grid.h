@@ -3,25 +3,32 @@
 // Grid convention (as everywhere in odolab): cell (ix, iy) has ix along the grid's x axis and iy
 // along its y axis; 'origin' is the map-frame pose of the lower-left corner of cell (0, 0) (its
 // yaw turns the grid, as the lab's map is aligned with the robot's start heading); cells are
-// row-major from (0, 0). A cell that no beam has touched is unknown: its log-odds are NaN (one
-// array, so an update touches one cache line, not two).
+// row-major from (0, 0). A cell that no beam has touched is unknown (log_odds() returns NaN).
+//
+// Memory: the cells are one array (an update touches one cache line, not two) allocated on first
+// touch (mapper/zero_pages.h), so a grid costs memory for the pages its scans touched, not for
+// its bounding box. To that end an unknown cell is stored as +0.0, which an untouched page reads
+// as, and a known log-odds of zero as -0.0; every update stores -0.0 for a zero result.
 #ifndef ODOLAB_MAPPER_OCCUPANCY_GRID_H_
 #define ODOLAB_MAPPER_OCCUPANCY_GRID_H_
 
 #include <algorithm>
+#include <bit>
 #include <cstdint>
-#include <vector>
+#include <limits>
 
 #include "mapper/base/messages.h"
 #include "mapper/base/occupancy_values.h"
+#include "mapper/zero_pages.h"
 
 namespace odolab::mapper {
 
 class OccupancyGrid {
  public:
-  // A width x height grid of 'resolution_m' cells; log-odds are clamped to [min, max].
+  // A width x height grid of 'resolution_m' cells; log-odds are clamped to [min, max]. With
+  // Storage::kDense every page is touched at once (the reference: a plain array's memory).
   OccupancyGrid(int width, int height, double resolution_m, const base::Pose2& origin,
-                float min_log_odds, float max_log_odds);
+                float min_log_odds, float max_log_odds, Storage storage = Storage::kOnFirstTouch);
 
   int width() const { return width_; }
   int height() const { return height_; }
@@ -40,17 +47,26 @@ class OccupancyGrid {
   // Adds 'delta' to the log-odds of cell 'index' (0 if unobserved), clamped.
   void Update(int index, float delta) {
     float& l = log_odds_[index];
-    l = Clamp((l == l ? l : 0.0f) + delta);  // l != l: NaN, unobserved
+    l = Known(Clamp(l + delta));  // an unobserved +0.0 adds as 0
   }
+  // 'l', or -0.0 for a zero (+0.0 is "unobserved").
+  static float Known(float l) { return l == 0.0f ? -0.0f : l; }
   // Returns the log-odds of cell 'index'; NaN if no beam has touched it.
-  float log_odds(int index) const { return log_odds_[index]; }
-  bool observed(int index) const { return log_odds_[index] == log_odds_[index]; }
+  float log_odds(int index) const {
+    return observed(index) ? log_odds_[index] : std::numeric_limits<float>::quiet_NaN();
+  }
+  bool observed(int index) const { return !IsUnobservedBits(log_odds_[index]); }
+  static bool IsUnobservedBits(float stored) { return std::bit_cast<std::uint32_t>(stored) == 0; }
   float Clamp(float l) const { return std::min(std::max(l, min_log_odds_), max_log_odds_); }
   // Returns the probability of occupancy of cell 'index' (0.5 if unobserved).
   double Probability(int index) const;
 
-  // Raw cells for the scan inserter's fast path (Update's semantics, without the call).
+  // Raw cells for the scan inserter's fast path (Update's semantics and storage, without the
+  // call: +0.0 unobserved, -0.0 a known zero).
   float* log_odds_data() { return log_odds_.data(); }
+  // The bytes of the cells' pages in memory.
+  std::size_t ResidentBytes() const { return log_odds_.ResidentBytes(); }
+  Storage storage() const { return log_odds_.storage(); }
 
   // Returns nav_msgs/OccupancyGrid values: -1 unobserved, else round(100 p).
   base::OccupancyValues ToValues() const;
@@ -64,7 +80,7 @@ class OccupancyGrid {
   double sin_;
   float min_log_odds_;
   float max_log_odds_;
-  std::vector<float> log_odds_;
+  ZeroPages<float> log_odds_;
 };
 
 }  // namespace odolab::mapper

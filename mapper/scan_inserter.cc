@@ -62,11 +62,11 @@ void ScanInserter::PrepareScan(const base::LaserScan& scan, const base::Pose2& s
                                const OccupancyGrid& grid, const base::Pose2* sensor_end) {
   const std::size_t cell_count = static_cast<std::size_t>(grid.width()) * grid.height();
   if (stamp_.size() != cell_count) {
-    stamp_.assign(cell_count, 0);
+    stamp_ = ZeroPages<std::uint32_t>(cell_count, grid.storage());
     scan_id_ = 0;
   }
   if (++scan_id_ == 0) {  // wrapped: start the stamps afresh
-    std::fill(stamp_.begin(), stamp_.end(), 0);
+    stamp_.Zero();
     scan_id_ = 1;
   }
   const int n = static_cast<int>(scan.ranges_m.size());
@@ -299,9 +299,7 @@ void ScanInserter::UpdateCells(const Beam& beam, int count, int free_count, bool
     } else {
       ++updates;
     }
-    const float old = log_odds[index];
-    const float l = (old == old ? old : 0.0f) + delta;
-    log_odds[index] = std::min(std::max(l, lo), hi);
+    log_odds[index] = OccupancyGrid::Known(std::min(std::max(log_odds[index] + delta, lo), hi));
   };
   if (options_.ray_walk == RayWalk::kExact) {
     int ix = x0;

@@ -31,6 +31,7 @@
 #include "mapper/base/messages.h"
 #include "mapper/occupancy_grid.h"
 #include "mapper/ray_trace.h"
+#include "mapper/zero_pages.h"
 
 namespace odolab::mapper {
 
@@ -72,6 +73,8 @@ class ScanInserter {
   const ScanInserterOptions& options() const { return options_; }
   // Cell updates made so far (hits and misses).
   std::int64_t cell_updates() const { return cell_updates_; }
+  // The bytes of its per-cell stamps' pages in memory (allocated on first touch, as the grid's).
+  std::size_t ResidentBytes() const { return stamp_.ResidentBytes(); }
   // Cells the walks visited so far, updated or not (with once_per_scan, a cell another beam of
   // the scan already updated is visited but not updated again).
   std::int64_t cell_visits() const { return cell_visits_; }
@@ -108,7 +111,7 @@ class ScanInserter {
   std::vector<double> local_cos_, local_sin_;
   double cached_angle_min_ = 0.0, cached_increment_ = 0.0;
   std::vector<Cell> cells_;
-  std::vector<std::uint32_t> stamp_;  // per cell: the scan that last updated it
+  ZeroPages<std::uint32_t> stamp_;  // per cell: the scan that last updated it (0: none)
   std::uint32_t scan_id_ = 0;
   std::int64_t cell_updates_ = 0;
   std::int64_t cell_visits_ = 0;

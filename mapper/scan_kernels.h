@@ -31,13 +31,14 @@ namespace odolab::mapper::scan_kernels {
 using Lane = __m128;  // a float in lane 0
 inline Lane SetLane(float v) { return _mm_set_ss(v); }
 
-// OccupancyGrid::Update's arithmetic in SSE registers: clamp((NaN ? 0 : old) + delta), as
-// maxss + minss in std::min(std::max(l, lo), hi)'s operand order. (Left to itself the compiler
-// moves the NaN test through the integer unit and back.)
+// OccupancyGrid::Update's arithmetic in SSE registers: Known(clamp(old + delta)), an unobserved
+// cell's +0.0 adding as 0, as maxss + minss in std::min(std::max(l, lo), hi)'s operand order,
+// and a zero result stored as -0.0 (the sign bit or'ed in where the result equals zero).
 inline void AddClamped(float* cell, Lane delta, Lane lo, Lane hi) {
   const __m128 old = _mm_load_ss(cell);
-  const __m128 known = _mm_and_ps(old, _mm_cmpord_ss(old, old));
-  _mm_store_ss(cell, _mm_min_ss(_mm_max_ss(_mm_add_ss(known, delta), lo), hi));
+  const __m128 sum = _mm_min_ss(_mm_max_ss(_mm_add_ss(old, delta), lo), hi);
+  const __m128 zero = _mm_cmpeq_ss(sum, _mm_setzero_ps());
+  _mm_store_ss(cell, _mm_or_ps(sum, _mm_and_ps(zero, _mm_set_ss(-0.0f))));
 }
 
 // 'delta' if 'keep', else +0.0 (a mask, no branch).
@@ -52,11 +53,10 @@ inline Lane SetLane(float v) { return {v}; }
 
 // The same as the SSE build: maxss(a, b) is a > b ? a : b, minss(a, b) is a < b ? a : b.
 inline void AddClamped(float* cell, Lane delta, Lane lo, Lane hi) {
-  const float old = *cell;
-  const float known = old == old ? old : 0.0f;
-  const float sum = known + delta.v;
+  const float sum = *cell + delta.v;
   const float raised = sum > lo.v ? sum : lo.v;
-  *cell = raised < hi.v ? raised : hi.v;
+  const float clamped = raised < hi.v ? raised : hi.v;
+  *cell = clamped == 0.0f ? -0.0f : clamped;
 }
 
 inline Lane KeepIf(bool keep, Lane delta) { return {keep ? delta.v : 0.0f}; }

@@ -47,6 +47,7 @@ odolab_test(mapper_tests odolab_mapper
   mapper/grid_plan_test.cc
   mapper/odometry_test.cc
   mapper/pose_ekf_test.cc
+  mapper/zero_pages_test.cc
   mapper/relations_test.cc
   mapper/ray_trace_test.cc
   mapper/scan_inserter_test.cc

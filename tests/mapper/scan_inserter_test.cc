@@ -305,7 +305,10 @@ TEST(ScanInserterTest, MapsArePinnedInEveryBuild) {
     }
     std::uint64_t hash = 0xcbf29ce484222325ULL;
     for (int i = 0; i < 160 * 120; ++i) {
-      const float l = grid.log_odds(i);
+      // The log-odds as their value (NaN unobserved; a zero as +0.0, whatever the storage's
+      // sign): the pins date from before the grid stored a known zero as -0.0.
+      const float stored = grid.log_odds(i);
+      const float l = stored == 0.0f ? 0.0f : stored;
       unsigned char bytes[sizeof l];
       std::memcpy(bytes, &l, sizeof l);
       for (const unsigned char c : bytes) hash = (hash ^ c) * 0x100000001b3ULL;
