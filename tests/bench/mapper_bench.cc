@@ -142,12 +142,13 @@ void BM_MappingMemoryOverAnHour(benchmark::State& state) {
 BENCHMARK(BM_MappingMemoryOverAnHour)->Unit(benchmark::kSecond)->Iterations(1);
 
 // A sparse run on a square grid at 5 cm, 2 km on a side (1.6 G cells: 12.9 GB as plain arrays
-// of log-odds and stamps) or 500 m: the robot drives the perimeter of the square (a scan every
-// 0.5 m) down a corridor whose walls stand 2 m either side, scanned by the default preset's 360
-// beams to 3.5 m. Counters: the process's resident growth over the run, the pages the grid and
-// the inserter's stamps hold when done (mincore), the bytes of the cells the run observed, and
-// the plain arrays' size. Args: the side (m), and whether every page is touched up front (the
-// plain arrays the grid was before: the 2 km one only with ODOLAB_BENCH_BIG=1, as it needs
+// of log-odds and stamps) or 500 m: the robot drives a square loop of 0.8 of the side, centred
+// (so that no two stretches of it share the rows' pages), a scan every 0.5 m, down a corridor
+// whose walls stand 2 m either side, scanned by the default preset's 360 beams to 3.5 m.
+// Counters: the process's resident growth over the run, the pages the grid and the inserter's
+// stamps hold when done (mincore), the bytes (log-odds and stamp) of the cells the run observed,
+// and the plain arrays' size. Args: the side (m), and whether every page is touched up front
+// (the plain arrays the grid was before: the 2 km one only with ODOLAB_BENCH_BIG=1, as it needs
 // 13 GB).
 void BM_SparseRunGridBytes(benchmark::State& state) {
   const double side = static_cast<double>(state.range(0));
@@ -155,11 +156,12 @@ void BM_SparseRunGridBytes(benchmark::State& state) {
       state.range(1) == 0 ? mapper::Storage::kOnFirstTouch : mapper::Storage::kDense;
   const mapper::ScanInserterOptions options = mapper::ScanInserterOptions::Default();
   constexpr double kCell = 0.05, kHalfWidth = 2.0, kStep = 0.5;
-  const int cells = static_cast<int>(side / kCell) + 200;  // a 5 m margin each side
+  const int cells = static_cast<int>(side / kCell);
+  const double loop = 0.8 * side, margin = 0.1 * side;
   double grid_mb = 0.0, rss_growth_mb = 0.0, observed = 0.0;
   for (auto _ : state) {
     const double before_kb = tools::ResidentKb();
-    mapper::OccupancyGrid grid(cells, cells, kCell, {-5.0, -5.0, 0.0}, options.min_log_odds,
+    mapper::OccupancyGrid grid(cells, cells, kCell, {-margin, -margin, 0.0}, options.min_log_odds,
                                options.max_log_odds, storage);
     mapper::ScanInserter inserter(options);
     base::LaserScan scan;
@@ -172,11 +174,11 @@ void BM_SparseRunGridBytes(benchmark::State& state) {
       const double r = s > 0.0 ? kHalfWidth / s : INFINITY;
       scan.ranges_m[b] = r <= scan.range_max_m ? static_cast<float>(r) : INFINITY;
     }
-    const double corners[5][2] = {{0, 0}, {side, 0}, {side, side}, {0, side}, {0, 0}};
+    const double corners[5][2] = {{0, 0}, {loop, 0}, {loop, loop}, {0, loop}, {0, 0}};
     for (int k = 0; k < 4; ++k) {
       const double yaw =
           std::atan2(corners[k + 1][1] - corners[k][1], corners[k + 1][0] - corners[k][0]);
-      for (double d = 0.0; d < side; d += kStep) {
+      for (double d = 0.0; d < loop; d += kStep) {
         const base::Pose2 sensor{corners[k][0] + d * std::cos(yaw),
                                  corners[k][1] + d * std::sin(yaw), yaw};
         inserter.Insert(scan, sensor, grid);
@@ -188,11 +190,11 @@ void BM_SparseRunGridBytes(benchmark::State& state) {
     // its four bands only (reading the rest would map the zero page under all of it).
     observed = 0.0;
     const int band = static_cast<int>((scan.range_max_m + 0.2) / kCell);
-    const int lo = 100 - band, hi = cells - 100 + band;  // the perimeter at 100, cells - 100
-    for (int iy = lo; iy < hi; ++iy) {
-      const bool edge_row = iy < 100 + band || iy >= cells - 100 - band;
-      for (int ix = lo; ix < hi; ++ix) {
-        if (!edge_row && ix >= 100 + band && ix < cells - 100 - band) ix = cells - 100 - band;
+    const int near = static_cast<int>(margin / kCell), far = near + static_cast<int>(loop / kCell);
+    for (int iy = near - band; iy < far + band; ++iy) {
+      const bool edge_row = iy < near + band || iy >= far - band;
+      for (int ix = near - band; ix < far + band; ++ix) {
+        if (!edge_row && ix >= near + band && ix < far - band) ix = far - band;
         observed += grid.observed(grid.Index(ix, iy));
       }
     }
