@@ -5,8 +5,7 @@
 namespace odolab::sim {
 
 GyroSensor::GyroSensor(const ImuSpec& imu, std::uint64_t seed)
-    : imu_(imu),
-      rng_(seed, "gyro"),
+    : rng_(seed, "gyro"),
       clock_(imu.rate_hz),
       bias_radps_(imu.gyro_bias_stddev * rng_.Normal()),
       sample_stddev_radps_(imu.gyro_noise_density * std::sqrt(imu.rate_hz)) {}

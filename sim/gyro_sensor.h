@@ -27,7 +27,6 @@ class GyroSensor : public Sensor {
   double bias_radps() const { return bias_radps_; }
 
  private:
-  ImuSpec imu_;
   Rng rng_;
   SampleClock clock_;
   double bias_radps_;

@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -109,130 +110,116 @@ std::vector<base::LaserScan> ReadScans(const fs::path& path) {
   return scans;
 }
 
-// A beacons.csv: t_s,anchor,range_m (what an estimator reads), and in a drive's recording the
-// truth columns true_range_m,line_of_sight, which are checked but not used.
-std::vector<RecordedRange> ReadBeacons(const fs::path& path) {
-  base::RequireRegularInput(path.string(), "beacon file",
-                            std::numeric_limits<std::uint64_t>::max());
+std::vector<std::string> SplitCommas(const std::string& line) {
+  std::vector<std::string> fields;
+  std::size_t begin = 0;
+  while (true) {
+    const std::size_t comma = line.find(',', begin);
+    fields.push_back(line.substr(begin, comma - begin));
+    if (comma == std::string::npos) return fields;
+    begin = comma + 1;
+  }
+}
+
+// A CSV file whose header is 'header', optionally followed by the columns 'optional' (the truth
+// a drive's recording adds, checked but not used): calls 'row' with each non-empty row's fields
+// (as many as the header has), its line and the header's column names.
+using CsvRow = std::function<void(const std::vector<std::string>& fields, int line,
+                                  const std::vector<std::string>& columns)>;
+void ReadCsv(const fs::path& path, const char* what, const std::string& header,
+             const std::string& optional, const CsvRow& row) {
+  base::RequireRegularInput(path.string(), what, std::numeric_limits<std::uint64_t>::max());
   std::ifstream in(path);
   if (!in) throw base::InputError(path.string(), 0, "", "cannot open");
-  const std::vector<std::string> names = {"t_s", "anchor", "range_m", "true_range_m",
-                                          "line_of_sight"};
   std::string line;
   std::getline(in, line);
   if (!line.empty() && line.back() == '\r') line.pop_back();
-  std::size_t columns = 0;
-  if (line == "t_s,anchor,range_m") columns = 3;
-  if (line == "t_s,anchor,range_m,true_range_m,line_of_sight") columns = 5;
-  if (columns == 0) {
+  if (line != header && line != header + "," + optional) {
     throw base::InputError(path.string(), 1, "",
-                           "expected the header t_s,anchor,range_m (optionally followed by "
-                           ",true_range_m,line_of_sight), got '" +
-                               line + "'");
+                           "expected the header " + header + " (optionally followed by ," +
+                               optional + "), got '" + line + "'");
   }
-  std::vector<RecordedRange> rows;
+  const std::vector<std::string> columns = SplitCommas(line);
   for (int number = 2; std::getline(in, line); ++number) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty()) continue;
-    std::vector<std::string> fields;
-    std::size_t begin = 0;
-    while (true) {
-      const std::size_t comma = line.find(',', begin);
-      fields.push_back(line.substr(begin, comma - begin));
-      if (comma == std::string::npos) break;
-      begin = comma + 1;
+    const std::vector<std::string> fields = SplitCommas(line);
+    if (fields.size() != columns.size()) {
+      throw base::InputError(path.string(), number, "",
+                             "expected " + std::to_string(columns.size()) + " fields, got " +
+                                 std::to_string(fields.size()));
     }
-    if (fields.size() != columns) {
-      throw base::InputError(
-          path.string(), number, "",
-          "expected " + std::to_string(columns) + " fields, got " + std::to_string(fields.size()));
-    }
-    const auto number_at = [&](std::size_t k) {
-      char* end = nullptr;
-      const double v = std::strtod(fields[k].c_str(), &end);
-      if (fields[k].empty() || end == fields[k].c_str() || *end != '\0' || !std::isfinite(v)) {
-        throw base::InputError(path.string(), number, names[k],
-                               "'" + fields[k] + "' is not a finite number");
-      }
-      return v;
-    };
-    RecordedRange row;
-    row.line = number;
-    row.stamp_s = number_at(0);
-    row.anchor = fields[1];
-    if (row.anchor.empty()) throw base::InputError(path.string(), number, "anchor", "is empty");
-    if (!fields[2].empty()) {
-      row.range_m = number_at(2);
-      if (*row.range_m < 0.0) {
-        throw base::InputError(path.string(), number, "range_m",
-                               "a range cannot be negative, got " + fields[2]);
-      }
-    }
-    if (columns == 5) {
-      number_at(3);
-      if (fields[4] != "0" && fields[4] != "1") {
-        throw base::InputError(path.string(), number, "line_of_sight",
-                               "expected 0 or 1, got '" + fields[4] + "'");
-      }
-    }
-    if (!rows.empty() && row.stamp_s < rows.back().stamp_s) {
-      throw base::InputError(path.string(), number, "t_s", "time steps backwards");
-    }
-    rows.push_back(std::move(row));
+    row(fields, number, columns);
   }
+}
+
+// Field k of a CSV row as a finite number, else an error naming its column.
+double CsvNumber(const fs::path& path, int line, const std::vector<std::string>& fields,
+                 const std::vector<std::string>& columns, std::size_t k) {
+  char* end = nullptr;
+  const double v = std::strtod(fields[k].c_str(), &end);
+  if (fields[k].empty() || end == fields[k].c_str() || *end != '\0' || !std::isfinite(v)) {
+    throw base::InputError(path.string(), line, columns[k],
+                           "'" + fields[k] + "' is not a finite number");
+  }
+  return v;
+}
+
+// A beacons.csv: t_s,anchor,range_m (an empty range: no reading), and in a drive's recording
+// the truth columns true_range_m,line_of_sight.
+std::vector<RecordedRange> ReadBeacons(const fs::path& path) {
+  std::vector<RecordedRange> rows;
+  ReadCsv(path, "beacon file", "t_s,anchor,range_m", "true_range_m,line_of_sight",
+          [&](const std::vector<std::string>& fields, int number,
+              const std::vector<std::string>& columns) {
+            RecordedRange row;
+            row.line = number;
+            row.stamp_s = CsvNumber(path, number, fields, columns, 0);
+            row.anchor = fields[1];
+            if (row.anchor.empty()) {
+              throw base::InputError(path.string(), number, "anchor", "is empty");
+            }
+            if (!fields[2].empty()) {
+              row.range_m = CsvNumber(path, number, fields, columns, 2);
+              if (*row.range_m < 0.0) {
+                throw base::InputError(path.string(), number, "range_m",
+                                       "a range cannot be negative, got " + fields[2]);
+              }
+            }
+            if (fields.size() == 5) {
+              CsvNumber(path, number, fields, columns, 3);
+              if (fields[4] != "0" && fields[4] != "1") {
+                throw base::InputError(path.string(), number, "line_of_sight",
+                                       "expected 0 or 1, got '" + fields[4] + "'");
+              }
+            }
+            if (!rows.empty() && row.stamp_s < rows.back().stamp_s) {
+              throw base::InputError(path.string(), number, "t_s", "time steps backwards");
+            }
+            rows.push_back(std::move(row));
+          });
   if (rows.empty()) throw base::InputError(path.string(), 0, "", "no ranges");
   return rows;
 }
 
-// A gyro.csv: t_s,yaw_rate_radps and in a drive's recording the truth column
-// true_yaw_rate_radps, which is checked but not used.
+// A gyro.csv: t_s,yaw_rate_radps, and in a drive's recording the truth column
+// true_yaw_rate_radps.
 std::vector<base::GyroSample> ReadGyro(const fs::path& path) {
-  base::RequireRegularInput(path.string(), "gyro file", std::numeric_limits<std::uint64_t>::max());
-  std::ifstream in(path);
-  if (!in) throw base::InputError(path.string(), 0, "", "cannot open");
-  const char* names[] = {"t_s", "yaw_rate_radps", "true_yaw_rate_radps"};
-  std::string line;
-  std::getline(in, line);
-  if (!line.empty() && line.back() == '\r') line.pop_back();
-  std::size_t columns = 0;
-  if (line == "t_s,yaw_rate_radps") columns = 2;
-  if (line == "t_s,yaw_rate_radps,true_yaw_rate_radps") columns = 3;
-  if (columns == 0) {
-    throw base::InputError(path.string(), 1, "",
-                           "expected the header t_s,yaw_rate_radps (optionally followed by "
-                           ",true_yaw_rate_radps), got '" +
-                               line + "'");
-  }
   std::vector<base::GyroSample> samples;
-  for (int number = 2; std::getline(in, line); ++number) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty()) continue;
-    double v[3];
-    std::size_t begin = 0, k = 0;
-    for (;; ++k) {
-      const std::size_t comma = line.find(',', begin);
-      if (k < columns) {
-        const std::string field = line.substr(begin, comma - begin);
-        char* end = nullptr;
-        v[k] = std::strtod(field.c_str(), &end);
-        if (field.empty() || end == field.c_str() || *end != '\0' || !std::isfinite(v[k])) {
-          throw base::InputError(path.string(), number, names[k],
-                                 "'" + field + "' is not a finite number");
-        }
-      }
-      if (comma == std::string::npos) break;
-      begin = comma + 1;
-    }
-    if (k + 1 != columns) {
-      throw base::InputError(
-          path.string(), number, "",
-          "expected " + std::to_string(columns) + " fields, got " + std::to_string(k + 1));
-    }
-    if (!samples.empty() && v[0] <= samples.back().stamp_s) {
-      throw base::InputError(path.string(), number, "t_s", "time must increase");
-    }
-    samples.push_back({v[0], v[1]});
-  }
+  ReadCsv(path, "gyro file", "t_s,yaw_rate_radps", "true_yaw_rate_radps",
+          [&](const std::vector<std::string>& fields, int number,
+              const std::vector<std::string>& columns) {
+            base::GyroSample g;
+            for (std::size_t k = 0; k < fields.size(); ++k) {
+              const double v = CsvNumber(path, number, fields, columns, k);
+              if (k == 0) g.stamp_s = v;
+              if (k == 1) g.yaw_rate_radps = v;
+            }
+            if (!samples.empty() && g.stamp_s <= samples.back().stamp_s) {
+              throw base::InputError(path.string(), number, "t_s", "time must increase");
+            }
+            samples.push_back(g);
+          });
   if (samples.empty()) throw base::InputError(path.string(), 0, "", "no samples");
   return samples;
 }

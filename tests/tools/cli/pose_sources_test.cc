@@ -133,7 +133,7 @@ TEST(PoseSourcesTest, EstimatorsOnARecordingMatchTheLiveRun) {
   EXPECT_LE(Ate(recorded), 0.05);
   const nlohmann::json& ekf = recorded["pose_sources"]["ekf"];
   const nlohmann::json& live_ekf = live["pose_sources"]["ekf"];
-  EXPECT_NEAR(Ate(ekf), Ate(live_ekf), 1e-3);
+  EXPECT_NEAR(Ate(ekf), Ate(live_ekf), 1e-6);
   EXPECT_NEAR(F1(ekf), F1(live_ekf), 0.01);
   // The same ranges, and the same ones gated out (but for a range on the gate's edge).
   for (const char* count : {"used", "rejected"}) {
