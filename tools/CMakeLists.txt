@@ -52,6 +52,7 @@ target_link_libraries(odolab_render
 add_library(odolab_bench
   bench/bench.cc
   bench/match_scans.cc
+  bench/sparse_run.cc
   bench/walk_limits.cc
 )
 target_link_libraries(odolab_bench PUBLIC odolab_lab nlohmann_json::nlohmann_json)

@@ -14,6 +14,7 @@
 #include "mapper/scan_inserter.h"
 #include "tools/bench/bench.h"
 #include "tools/bench/match_scans.h"
+#include "tools/bench/sparse_run.h"
 #include "tools/bench/walk_limits.h"
 #include "tools/lab/mapping_run.h"
 
@@ -141,69 +142,19 @@ void BM_MappingMemoryOverAnHour(benchmark::State& state) {
 }
 BENCHMARK(BM_MappingMemoryOverAnHour)->Unit(benchmark::kSecond)->Iterations(1);
 
-// A sparse run on a square grid at 5 cm, 2 km on a side (1.6 G cells: 12.9 GB as plain arrays
-// of log-odds and stamps) or 500 m: the robot drives a square loop of 0.8 of the side, centred
-// (so that no two stretches of it share the rows' pages), a scan every 0.5 m, down a corridor
-// whose walls stand 2 m either side, scanned by the default preset's 360 beams to 3.5 m.
-// Counters: the process's resident growth over the run, the pages the grid and the inserter's
-// stamps hold when done (mincore), the bytes (log-odds and stamp) of the cells the run observed,
-// and the plain arrays' size. Args: the side (m), and whether every page is touched up front
-// (the plain arrays the grid was before: the 2 km one only with ODOLAB_BENCH_BIG=1, as it needs
-// 13 GB).
+// The sparse run of tools/bench/sparse_run.h (the grid's memory growing with what was seen), on
+// a grid 2 km on a side (1.6 G cells: 12.8 GB as plain arrays of log-odds and stamps) or 500 m.
+// Args: the side (m), and whether every page is touched up front (the plain arrays the grid was
+// before: the 2 km one only with ODOLAB_BENCH_BIG=1, as it needs 13 GB).
 void BM_SparseRunGridBytes(benchmark::State& state) {
-  const double side = static_cast<double>(state.range(0));
   const mapper::Storage storage =
       state.range(1) == 0 ? mapper::Storage::kOnFirstTouch : mapper::Storage::kDense;
-  const mapper::ScanInserterOptions options = mapper::ScanInserterOptions::Default();
-  constexpr double kCell = 0.05, kHalfWidth = 2.0, kStep = 0.5;
-  const int cells = static_cast<int>(side / kCell);
-  const double loop = 0.8 * side, margin = 0.1 * side;
-  double grid_mb = 0.0, rss_growth_mb = 0.0, observed = 0.0;
-  for (auto _ : state) {
-    const double before_kb = tools::ResidentKb();
-    mapper::OccupancyGrid grid(cells, cells, kCell, {-margin, -margin, 0.0}, options.min_log_odds,
-                               options.max_log_odds, storage);
-    mapper::ScanInserter inserter(options);
-    base::LaserScan scan;
-    scan.angle_increment_rad = 2 * M_PI / 360;
-    scan.range_min_m = 0.12;
-    scan.range_max_m = 3.5;
-    scan.ranges_m.resize(360);
-    for (int b = 0; b < 360; ++b) {  // the corridor's walls, seen from its centre line
-      const double s = std::abs(std::sin(b * scan.angle_increment_rad));
-      const double r = s > 0.0 ? kHalfWidth / s : INFINITY;
-      scan.ranges_m[b] = r <= scan.range_max_m ? static_cast<float>(r) : INFINITY;
-    }
-    const double corners[5][2] = {{0, 0}, {loop, 0}, {loop, loop}, {0, loop}, {0, 0}};
-    for (int k = 0; k < 4; ++k) {
-      const double yaw =
-          std::atan2(corners[k + 1][1] - corners[k][1], corners[k + 1][0] - corners[k][0]);
-      for (double d = 0.0; d < loop; d += kStep) {
-        const base::Pose2 sensor{corners[k][0] + d * std::cos(yaw),
-                                 corners[k][1] + d * std::sin(yaw), yaw};
-        inserter.Insert(scan, sensor, grid);
-      }
-    }
-    rss_growth_mb = (tools::ResidentKb() - before_kb) / 1e3;
-    grid_mb = static_cast<double>(grid.ResidentBytes() + inserter.ResidentBytes()) / 1e6;
-    // The observed cells lie within the LiDAR's 3.5 m (and a cell) of the perimeter: counted in
-    // its four bands only (reading the rest would map the zero page under all of it).
-    observed = 0.0;
-    const int band = static_cast<int>((scan.range_max_m + 0.2) / kCell);
-    const int near = static_cast<int>(margin / kCell), far = near + static_cast<int>(loop / kCell);
-    for (int iy = near - band; iy < far + band; ++iy) {
-      const bool edge_row = iy < near + band || iy >= far - band;
-      for (int ix = near - band; ix < far + band; ++ix) {
-        if (!edge_row && ix >= near + band && ix < far - band) ix = far - band;
-        observed += grid.observed(grid.Index(ix, iy));
-      }
-    }
-    benchmark::DoNotOptimize(grid.log_odds(0));
-  }
-  state.counters["rss_growth_mb"] = rss_growth_mb;
-  state.counters["grid_and_stamps_mb"] = grid_mb;
-  state.counters["observed_cells_mb"] = 8.0 * observed / 1e6;  // their log-odds and stamps
-  state.counters["plain_arrays_mb"] = 8.0 * cells * static_cast<double>(cells) / 1e6;
+  tools::SparseRunBytes bytes;
+  for (auto _ : state) bytes = tools::RunSparseGrid(static_cast<double>(state.range(0)), storage);
+  state.counters["rss_growth_mb"] = bytes.rss_growth / 1e6;
+  state.counters["grid_and_stamps_mb"] = bytes.resident / 1e6;
+  state.counters["observed_cells_mb"] = bytes.observed / 1e6;
+  state.counters["plain_arrays_mb"] = bytes.plain_arrays / 1e6;
 }
 BENCHMARK(BM_SparseRunGridBytes)
     ->Args({2000, 0})

@@ -21,6 +21,7 @@
 #include "sim/simulator.h"
 #include "sim/world_spec.h"
 #include "tools/bench/match_scans.h"
+#include "tools/bench/sparse_run.h"
 #include "tools/bench/walk_limits.h"
 #include "tools/lab/calibration/experiments.h"
 #include "tools/lab/control/waypoint_follower.h"
@@ -341,6 +342,23 @@ BenchResult RunBench(const BenchOptions& options, std::ostream& progress) {
     }
   }
 
+  // The grid's memory on a sparse run: allocated on first touch, and every page touched. Not
+  // scaled: a smaller grid's rows span too few pages to be sparse (1024 cells, 51 m, per page),
+  // and the run takes under a second.
+  {
+    result.sparse_run_side_m = 500.0;
+    const SparseRunBytes lazy =
+        RunSparseGrid(result.sparse_run_side_m, mapper::Storage::kOnFirstTouch);
+    const SparseRunBytes dense = RunSparseGrid(result.sparse_run_side_m, mapper::Storage::kDense);
+    result.sparse_run_resident_bytes = lazy.resident;
+    result.sparse_run_dense_bytes = dense.resident;
+    result.sparse_run_observed_bytes = lazy.observed;
+    progress << "grid memory, sparse run " << result.sparse_run_side_m
+             << " m on a side: " << Figure(lazy.resident) << "B allocated on first touch, "
+             << Figure(dense.resident) << "B as plain arrays, " << Figure(lazy.observed)
+             << "B observed\n";
+  }
+
   // Scan matcher: the fast search and the plain one, on the same scans.
   {
     const int matches = scaled(256);
@@ -405,6 +423,10 @@ nlohmann::json BenchToJson(const BenchResult& r) {
       {"scan_match_recovered", r.scan_match_recovered},
       {"calibration_trials_per_s", r.calibration_trials_per_s},
       {"calibration_threads", r.calibration_threads},
+      {"sparse_run_side_m", r.sparse_run_side_m},
+      {"sparse_run_resident_bytes", r.sparse_run_resident_bytes},
+      {"sparse_run_dense_bytes", r.sparse_run_dense_bytes},
+      {"sparse_run_observed_bytes", r.sparse_run_observed_bytes},
       {"machine", r.machine},
       {"repetitions", r.repetitions},
   };
@@ -450,7 +472,15 @@ std::string BenchToMarkdown(const BenchResult& r) {
   std::snprintf(hours, sizeof hours, "%.2g",
                 SweepCoreHoursPerMillion(r.calibration_trials_per_s, r.calibration_threads));
   md << "| a 10^6-trial radius sweep, core-hours | " << hours << " | - | - |\n";
-  md << "\nMedians of " << r.repetitions << " runs of `odolab bench` on " << r.machine << ".\n";
+  char side[32];
+  std::snprintf(side, sizeof side, "%.0f", r.sparse_run_side_m);
+  md << "| mapper grid memory, a sparse run " << side << " m on a side at 5 cm ("
+     << Figure(r.sparse_run_observed_bytes) << "B of cells observed) | "
+     << Figure(r.sparse_run_resident_bytes) << "B | plain arrays, every page touched "
+     << Figure(r.sparse_run_dense_bytes) << "B | "
+     << ratio(r.sparse_run_dense_bytes, r.sparse_run_resident_bytes) << " less |\n";
+  md << "\nMedians of " << r.repetitions << " runs of `odolab bench` on " << r.machine
+     << " (the memory row: one run of each).\n";
   return md.str();
 }
 

@@ -16,6 +16,10 @@
 //   scan_match_scans_per_s    ScanMatcher::Match (window +-0.1 m, +-0.2 rad, 5 cm) on the same
 //                             scans against their map (match_scans.h); and the plain search
 //   calibration_trials_per_s  10 m radius trials on calibration_hall on all cores
+//   sparse_run_*_bytes        the grid's memory on a sparse run (sparse_run.h, 500 m on a
+//                             side): resident when its pages are allocated on first touch,
+//                             against the plain arrays (every page touched) in the same run, and
+//                             the observed cells' own bytes; one run each (memory is not noisy)
 // The workloads are also what the Google Benchmark programs in tests/bench time.
 #ifndef ODOLAB_TOOLS_BENCH_BENCH_H_
 #define ODOLAB_TOOLS_BENCH_BENCH_H_
@@ -83,7 +87,11 @@ struct BenchResult {
   double scan_match_recovered = 0.0;  // the share matched back to 1 cm and 5 mrad
   double calibration_trials_per_s = 0.0;
   int calibration_threads = 0;
-  std::string machine;  // CPU model and core count
+  double sparse_run_side_m = 0.0;
+  double sparse_run_resident_bytes = 0.0;  // allocated on first touch
+  double sparse_run_dense_bytes = 0.0;     // every page touched: the plain arrays
+  double sparse_run_observed_bytes = 0.0;  // the log-odds and stamps of the cells observed
+  std::string machine;                     // CPU model and core count
   int repetitions = 0;
 };
 

@@ -825,7 +825,7 @@ Command AddBench(CLI::App& app) {
   bench_cmd->add_option("--repetitions", bench.repetitions, "timed runs per figure (median)")
       ->check(CLI::Range(1, 100))
       ->capture_default_str();
-  bench_cmd->add_option("--scale", bench.scale, "scale every workload (1: full)")
+  bench_cmd->add_option("--scale", bench.scale, "scale every timed workload (1: full)")
       ->check(CLI::Range(0.001, 100.0))
       ->capture_default_str();
   return {bench_cmd, [flags] {

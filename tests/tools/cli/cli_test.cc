@@ -403,9 +403,23 @@ TEST(CliTest, BenchPrintsEveryFigureAsJson) {
                   bench["calibration_trials_per_s"].get<double>() / 3600.0,
               1e-9);
   EXPECT_NE(bench["machine"].get<std::string>().find("cores"), std::string::npos);
+  // The sparse run's grid: every page touched holds exactly the plain arrays (log-odds and
+  // stamps of every cell, rounded up to whole pages); on first touch it holds at least the
+  // observed cells' own bytes and less than the plain arrays.
+  const double side_cells = bench["sparse_run_side_m"].get<double>() / 0.05;
+  const double plain = 8.0 * side_cells * side_cells;
+  const double dense = bench["sparse_run_dense_bytes"].get<double>();
+  EXPECT_GE(dense, plain);
+  EXPECT_LE(dense, plain + 2 * 4096.0);
+  const double lazy = bench["sparse_run_resident_bytes"].get<double>();
+  EXPECT_GE(lazy, bench["sparse_run_observed_bytes"].get<double>());
+  EXPECT_GT(bench["sparse_run_observed_bytes"].get<double>(), 0.0);
+  EXPECT_LT(lazy, 0.9 * dense);
   const CliRun table = OdolabStdout("bench --scale 0.02 --repetitions 1");
   ASSERT_EQ(table.status, 0);
   EXPECT_NE(table.out.find("| LiDAR rays/s"), std::string::npos) << table.out;
+  EXPECT_NE(table.out.find("| mapper grid memory, a sparse run 500 m on a side"), std::string::npos)
+      << table.out;
   EXPECT_NE(table.out.find(bench["machine"].get<std::string>()), std::string::npos) << table.out;
 }
 
