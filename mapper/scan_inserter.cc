@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 
@@ -394,6 +395,95 @@ void ScanInserter::MissTwoExactWalks(const Beam& a, int count_a, const Beam& b, 
   cell_updates_ += updates;
 }
 
+bool ScanInserter::InsertByMarks(OccupancyGrid& grid) {
+  if (!options_.once_per_scan || options_.ray_walk != RayWalk::kExact || beams_.empty()) {
+    return false;
+  }
+  int min_x = beams_[0].ix0, max_x = min_x, min_y = beams_[0].iy0, max_y = min_y;
+  std::int64_t walked = 0;
+  for (const Beam& beam : beams_) {
+    if (!Inside(beam, grid)) return false;
+    min_x = std::min({min_x, beam.ix0, beam.ix1});
+    max_x = std::max({max_x, beam.ix0, beam.ix1});
+    min_y = std::min({min_y, beam.iy0, beam.iy1});
+    max_y = std::max({max_y, beam.iy0, beam.iy1});
+    walked += std::abs(beam.ix1 - beam.ix0) + std::abs(beam.iy1 - beam.iy0) + 1;
+  }
+  // The box is read once in the second pass: worth it while it is not much larger than the
+  // cells walked (a 3.5 m scan at 5 cm: 141 x 141 cells against about 15,000 walked).
+  const int box_w = max_x - min_x + 1;
+  const int box_h = max_y - min_y + 1;
+  const std::int64_t box = static_cast<std::int64_t>(box_w) * box_h;
+  if (box > 4 * walked) return false;
+  const int stride = box_w;
+  const std::size_t bytes = static_cast<std::size_t>(stride) * box_h;
+  if (marks_.size() < bytes + 1) marks_.resize(bytes + 1, 0);  // and a spare byte for idle lanes
+  std::uint8_t* marks = marks_.data();
+  const auto local = [&](int ix, int iy) { return (iy - min_y) * stride + (ix - min_x); };
+  const auto walk_of = [&](const Beam& b) {
+    ExactWalk walk(b.x0, b.y0, b.x1, b.y1, b.ix0, b.iy0, stride);
+    walk.index = local(b.ix0, b.iy0);
+    return walk;
+  };
+  const int k = options_.obstacle_cells;
+  const auto cell_count = [](const Beam& b) {
+    return std::abs(b.ix1 - b.ix0) + std::abs(b.iy1 - b.iy0) + 1;
+  };
+  // The free cells, four walks at a time (each border choice waits on the last, so one walk
+  // alone would leave the core idle).
+  {
+    const int idle = static_cast<int>(bytes);  // a spare byte past the box
+    std::size_t next = 0;
+    MarkExactWalks(marks, idle, 1, [&](ExactWalk& walk, int& count) {
+      for (; next < beams_.size(); ++next) {
+        const Beam& beam = beams_[next];
+        const int n = cell_count(beam);
+        const int free_count = beam.hit ? std::max(0, n - k) : n;
+        cell_visits_ += free_count;
+        if (free_count <= 0) continue;
+        walk = walk_of(beam);
+        count = free_count;
+        ++next;
+        return true;
+      }
+      return false;
+    });
+    marks[idle] = 0;
+  }
+  // The obstacle cells, after: occupied wins.
+  for (const Beam& beam : beams_) {
+    if (!beam.hit) continue;
+    if (k == 1) {
+      cell_visits_ += 1;
+      marks[local(beam.ix1, beam.iy1)] = 2;
+      continue;
+    }
+    const int n = cell_count(beam);
+    cell_visits_ += n;
+    ExactWalk walk = walk_of(beam);
+    for (int i = 0; i < n; ++i) {
+      if (i >= n - k) marks[walk.index] = 2;
+      if (i + 1 < n) walk.Step();
+    }
+  }
+  // Each marked cell once, clearing the map behind.
+  const int w = grid.width();
+  float* log_odds = grid.log_odds_data();
+  const Lane lo = SetLane(grid.min_log_odds());
+  const Lane hi = SetLane(grid.max_log_odds());
+  const Lane delta[3] = {SetLane(0.0f), SetLane(options_.miss_log_odds),
+                         SetLane(options_.hit_log_odds)};
+  std::int64_t updates = 0;
+  for (int r = 0; r < box_h; ++r) {
+    std::uint8_t* row = marks + static_cast<std::size_t>(r) * stride;
+    float* cells = log_odds + static_cast<std::size_t>(min_y + r) * w + min_x;
+    updates += ApplyMarkedRow(cells, row, box_w, delta, lo, hi);
+  }
+  cell_updates_ += updates;
+  ++scans_by_marks_;
+  return true;
+}
+
 void ScanInserter::Insert(const base::LaserScan& scan, const base::Pose2& sensor,
                           OccupancyGrid& grid, const base::Pose2* sensor_end) {
   PrepareScan(scan, sensor, grid, sensor_end);
@@ -405,6 +495,7 @@ void ScanInserter::Insert(const base::LaserScan& scan, const base::Pose2& sensor
     const int dy = std::abs(b.iy1 - b.iy0);
     return options_.ray_walk == RayWalk::kExact ? dx + dy + 1 : std::max(dx, dy) + 1;
   };
+  if (InsertByMarks(grid)) return;
   if (options_.once_per_scan) {
     // Occupied first: with one obstacle cell it is the end cell itself, no walk needed.
     for (const Beam& beam : beams_) {

@@ -78,6 +78,9 @@ class ScanInserter {
   // Cells the walks visited so far, updated or not (with once_per_scan, a cell another beam of
   // the scan already updated is visited but not updated again).
   std::int64_t cell_visits() const { return cell_visits_; }
+  // Scans inserted in two passes through a byte map (see InsertByMarks), of all inserted by
+  // Insert: the exact walk once per scan, every beam inside the grid.
+  std::int64_t scans_by_marks() const { return scans_by_marks_; }
 
  private:
   // A beam in grid units, from the sensor to its end point.
@@ -105,8 +108,16 @@ class ScanInserter {
   void MissTwoExactWalks(const Beam& a, int count_a, const Beam& b, int count_b,
                          OccupancyGrid& grid);
 
+  // The once-per-scan updates of an exact-walk scan whose beams all lie inside the grid, in two
+  // passes: the walks mark their cells in a byte map of the scan's bounding box (a plain store,
+  // the same whichever beam comes first: 1 free, then 2 for the obstacle cells, which win), then
+  // each marked cell is updated once, in raster order. Returns false, having done nothing, where
+  // that does not apply or would not pay (a box much larger than the cells walked).
+  bool InsertByMarks(OccupancyGrid& grid);
+
   ScanInserterOptions options_;
   std::vector<Beam> beams_;
+  std::vector<std::uint8_t> marks_;  // InsertByMarks' byte map, all zero between scans
   // Beam directions in the sensor frame, for the last angle_min / increment / count seen.
   std::vector<double> local_cos_, local_sin_;
   double cached_angle_min_ = 0.0, cached_increment_ = 0.0;
@@ -115,6 +126,7 @@ class ScanInserter {
   std::uint32_t scan_id_ = 0;
   std::int64_t cell_updates_ = 0;
   std::int64_t cell_visits_ = 0;
+  std::int64_t scans_by_marks_ = 0;
 };
 
 }  // namespace odolab::mapper

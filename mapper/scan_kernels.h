@@ -5,9 +5,11 @@
 #ifndef ODOLAB_MAPPER_SCAN_KERNELS_H_
 #define ODOLAB_MAPPER_SCAN_KERNELS_H_
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <limits>
 
 #if !defined(ODOLAB_PORTABLE) && defined(__SSE2__)
@@ -123,6 +125,183 @@ struct ExactWalk {
     index += (step_x & x_mask) | (step_y & ~x_mask);
   }
 };
+
+// The marked cells of one row of a scan's byte map, each updated once: cell j gets
+// AddClamped(delta[marks[j]]) where marks[j] is 1 (free) or 2 (occupied), and is left alone where
+// it is 0; the marks are cleared. Returns the cells updated. The SSE2 build updates four cells at
+// a time (the same arithmetic lane by lane), on 16-byte aligned groups, so that rewriting an
+// unmarked cell's own bits never touches a page no marked cell is on.
+inline int ApplyMarkedRow(float* cells, std::uint8_t* marks, int count, const Lane delta[3],
+                          Lane lo, Lane hi) {
+  int updates = 0;
+  int j = 0;
+  const auto one = [&](int i) {
+    const std::uint8_t m = marks[i];
+    if (m == 0) return;
+    AddClamped(cells + i, delta[m], lo, hi);
+    marks[i] = 0;
+    ++updates;
+  };
+#if ODOLAB_SCAN_INSERTER_SSE2
+  for (; j < count && (reinterpret_cast<std::uintptr_t>(cells + j) & 15) != 0; ++j) one(j);
+  const __m128 miss = _mm_shuffle_ps(delta[1], delta[1], 0);
+  const __m128 hit = _mm_shuffle_ps(delta[2], delta[2], 0);
+  const __m128 low = _mm_shuffle_ps(lo, lo, 0);
+  const __m128 high = _mm_shuffle_ps(hi, hi, 0);
+  const __m128i ones = _mm_set1_epi32(1), twos = _mm_set1_epi32(2), zero = _mm_setzero_si128();
+  const auto four = [&](int i) {
+    std::uint32_t word;
+    std::memcpy(&word, marks + i, sizeof word);
+    if (word == 0) return;
+    const __m128i m = _mm_unpacklo_epi16(
+        _mm_unpacklo_epi8(_mm_cvtsi32_si128(static_cast<int>(word)), zero), zero);
+    const __m128 is_miss = _mm_castsi128_ps(_mm_cmpeq_epi32(m, ones));
+    const __m128 is_hit = _mm_castsi128_ps(_mm_cmpeq_epi32(m, twos));
+    const __m128 marked = _mm_or_ps(is_miss, is_hit);
+    const __m128 d = _mm_or_ps(_mm_and_ps(is_miss, miss), _mm_and_ps(is_hit, hit));
+    const __m128 old = _mm_load_ps(cells + i);
+    const __m128 sum = _mm_min_ps(_mm_max_ps(_mm_add_ps(old, d), low), high);
+    const __m128 signed_zero =
+        _mm_or_ps(sum, _mm_and_ps(_mm_cmpeq_ps(sum, _mm_setzero_ps()), _mm_set1_ps(-0.0f)));
+    _mm_store_ps(cells + i, _mm_or_ps(_mm_and_ps(marked, signed_zero), _mm_andnot_ps(marked, old)));
+    // The marked lanes' count: a 4-bit mask's population (no POPCNT in baseline x86-64).
+    updates += (0x4332322132212110ULL >> (4 * _mm_movemask_ps(marked))) & 0xF;
+    std::memset(marks + i, 0, sizeof word);
+  };
+  // Sixteen marks at a time skip the box's empty stretches.
+  for (; j + 16 <= count; j += 16) {
+    const __m128i group = _mm_loadu_si128(reinterpret_cast<const __m128i*>(marks + j));
+    if (_mm_movemask_epi8(_mm_cmpeq_epi8(group, zero)) == 0xFFFF) continue;
+    four(j);
+    four(j + 4);
+    four(j + 8);
+    four(j + 12);
+  }
+  for (; j + 4 <= count; j += 4) four(j);
+#endif
+  for (; j < count; ++j) one(j);
+  return updates;
+}
+
+// Four exact walks stepped together (ExactWalk's arithmetic lane by lane, so each the same cells
+// as on its own), for walks whose cells only need marking: in SSE2 two lanes to a register, so a
+// step of four costs two comparisons and the four border choices' latencies overlap. A lane
+// whose walk is done is refilled with the next one; an idle lane stands still at 'idle_index'.
+struct ExactWalks4 {
+#if ODOLAB_SCAN_INSERTER_SSE2
+  __m128d t_max_x[2], t_max_y[2], t_delta_x[2], t_delta_y[2];
+  __m128i index[2], step_x[2], step_y[2];
+#endif
+  // The lanes' state in memory, between Load and Store.
+  double lane_t_max_x[4], lane_t_max_y[4], lane_t_delta_x[4], lane_t_delta_y[4];
+  std::int64_t lane_index[4], lane_step_x[4], lane_step_y[4];
+
+  void Set(int lane, const ExactWalk& walk) {
+#if ODOLAB_SCAN_INSERTER_SSE2
+    lane_t_max_x[lane] = _mm_cvtsd_f64(walk.t_max);
+    lane_t_max_y[lane] = _mm_cvtsd_f64(_mm_unpackhi_pd(walk.t_max, walk.t_max));
+    lane_t_delta_x[lane] = _mm_cvtsd_f64(walk.t_delta);
+    lane_t_delta_y[lane] = _mm_cvtsd_f64(_mm_unpackhi_pd(walk.t_delta, walk.t_delta));
+#else
+    lane_t_max_x[lane] = walk.t_max_x;
+    lane_t_max_y[lane] = walk.t_max_y;
+    lane_t_delta_x[lane] = walk.t_delta_x;
+    lane_t_delta_y[lane] = walk.t_delta_y;
+#endif
+    lane_index[lane] = walk.index;
+    lane_step_x[lane] = walk.step_x;
+    lane_step_y[lane] = walk.step_y;
+  }
+  void SetIdle(int lane, int idle_index) {
+    lane_t_max_x[lane] = lane_t_max_y[lane] = 0.0;
+    lane_t_delta_x[lane] = lane_t_delta_y[lane] = 0.0;
+    lane_index[lane] = idle_index;
+    lane_step_x[lane] = lane_step_y[lane] = 0;
+  }
+#if ODOLAB_SCAN_INSERTER_SSE2
+  void Load() {
+    for (int p = 0; p < 2; ++p) {
+      t_max_x[p] = _mm_loadu_pd(lane_t_max_x + 2 * p);
+      t_max_y[p] = _mm_loadu_pd(lane_t_max_y + 2 * p);
+      t_delta_x[p] = _mm_loadu_pd(lane_t_delta_x + 2 * p);
+      t_delta_y[p] = _mm_loadu_pd(lane_t_delta_y + 2 * p);
+      index[p] = _mm_loadu_si128(reinterpret_cast<const __m128i*>(lane_index + 2 * p));
+      step_x[p] = _mm_loadu_si128(reinterpret_cast<const __m128i*>(lane_step_x + 2 * p));
+      step_y[p] = _mm_loadu_si128(reinterpret_cast<const __m128i*>(lane_step_y + 2 * p));
+    }
+  }
+  void Store() {
+    for (int p = 0; p < 2; ++p) {
+      _mm_storeu_pd(lane_t_max_x + 2 * p, t_max_x[p]);
+      _mm_storeu_pd(lane_t_max_y + 2 * p, t_max_y[p]);
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(lane_index + 2 * p), index[p]);
+    }
+  }
+  // Marks the four lanes' cells with 'value', then steps each lane once.
+  void MarkAndStep(std::uint8_t* marks, std::uint8_t value) {
+    for (int p = 0; p < 2; ++p) {
+      marks[_mm_cvtsi128_si64(index[p])] = value;
+      marks[_mm_cvtsi128_si64(_mm_unpackhi_epi64(index[p], index[p]))] = value;
+      const __m128d across = _mm_cmplt_pd(t_max_x[p], t_max_y[p]);
+      t_max_x[p] = _mm_add_pd(t_max_x[p], _mm_and_pd(across, t_delta_x[p]));
+      t_max_y[p] = _mm_add_pd(t_max_y[p], _mm_andnot_pd(across, t_delta_y[p]));
+      const __m128i x = _mm_castpd_si128(across);
+      index[p] = _mm_add_epi64(
+          index[p], _mm_or_si128(_mm_and_si128(x, step_x[p]), _mm_andnot_si128(x, step_y[p])));
+    }
+  }
+#else
+  void Load() {}
+  void Store() {}
+  void MarkAndStep(std::uint8_t* marks, std::uint8_t value) {
+    for (int lane = 0; lane < 4; ++lane) {
+      marks[lane_index[lane]] = value;
+      const bool across = lane_t_max_x[lane] < lane_t_max_y[lane];
+      lane_t_max_x[lane] += across ? lane_t_delta_x[lane] : 0.0;
+      lane_t_max_y[lane] += across ? 0.0 : lane_t_delta_y[lane];
+      lane_index[lane] += across ? lane_step_x[lane] : lane_step_y[lane];
+    }
+  }
+#endif
+};
+
+// Marks with 'value' every cell of a sequence of exact walks, four at a time, a lane whose walk
+// ends taking the next: 'next(walk, count)' sets the next walk and its cell count (at least 1)
+// and returns true, or returns false when there are no more. An idle lane marks
+// marks[idle_index], which is left as it was found only if the caller clears it.
+template <typename Next>
+void MarkExactWalks(std::uint8_t* marks, int idle_index, std::uint8_t value, Next&& next) {
+  constexpr int kNone = std::numeric_limits<int>::max();
+  ExactWalks4 walks;
+  int remaining[4];
+  const auto refill = [&](int lane) {
+    ExactWalk walk(0.0, 0.0, 0.0, 0.0, 0, 0, 0);
+    int count = 0;
+    if (next(walk, count)) {
+      walks.Set(lane, walk);
+      remaining[lane] = count;
+      return true;
+    }
+    walks.SetIdle(lane, idle_index);
+    remaining[lane] = kNone;
+    return false;
+  };
+  int active = 0;
+  for (int lane = 0; lane < 4; ++lane) active += refill(lane);
+  walks.Load();
+  while (active > 0) {
+    const int steps =
+        std::min(std::min(remaining[0], remaining[1]), std::min(remaining[2], remaining[3]));
+    for (int i = 0; i < steps; ++i) walks.MarkAndStep(marks, value);
+    walks.Store();
+    for (int lane = 0; lane < 4; ++lane) {
+      if (remaining[lane] == kNone) continue;
+      remaining[lane] -= steps;
+      if (remaining[lane] == 0 && !refill(lane)) --active;
+    }
+    walks.Load();
+  }
+}
 
 }  // namespace odolab::mapper::scan_kernels
 

@@ -43,50 +43,44 @@ void BM_InsertScan(benchmark::State& state, const char* preset) {
 BENCHMARK_CAPTURE(BM_InsertScan, default_exact_once_per_scan, "default");
 BENCHMARK_CAPTURE(BM_InsertScan, lab_bresenham, "lab");
 
-// The `default` preset's two limits, each alone on the same scans' walks (tools/bench/
-// walk_limits.h): the walk's dependency chain, one walk at a time and two interleaved as the
-// inserter does, and the cell updates with no walk. README "Benchmarks".
+// The `default` preset's two passes, each alone on the same scans' walks (tools/bench/
+// walk_limits.h): the walks marking their cells, four at a time, and the raster pass updating the
+// marked cells. README "Benchmarks".
 mapper::OccupancyGrid BenchGrid() {
   const mapper::ScanInserterOptions options = mapper::ScanInserterOptions::Default();
   return mapper::OccupancyGrid(200, 200, 0.05, {-5.0, -5.0, 0.0}, options.min_log_odds,
                                options.max_log_odds);
 }
 
-void BM_DefaultLimitWalkChain(benchmark::State& state) {
+void BM_DefaultLimitMarkingWalks(benchmark::State& state) {
   const mapper::OccupancyGrid grid = BenchGrid();
   const auto walks = tools::FreeWalks(tools::TurtlebotScans(), grid);
-  const int at_once = static_cast<int>(state.range(0));
+  std::vector<std::uint8_t> marks(static_cast<std::size_t>(grid.width()) * grid.height() + 1, 0);
   std::int64_t visits = 0;
-  std::uint32_t sink = 0;
   std::size_t k = 0;
-  for (auto _ : state) {
-    visits += tools::StepWalks(walks[k++ % walks.size()], grid.width(), at_once, sink);
-  }
-  benchmark::DoNotOptimize(sink);
+  for (auto _ : state) visits += tools::MarkWalks(walks[k++ % walks.size()], grid.width(), marks);
+  benchmark::DoNotOptimize(marks.data());
   state.counters["visits_per_s"] =
       benchmark::Counter(static_cast<double>(visits), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_DefaultLimitWalkChain)->Arg(1)->Arg(2)->ArgName("walks_at_once");
+BENCHMARK(BM_DefaultLimitMarkingWalks);
 
-void BM_DefaultLimitCellUpdates(benchmark::State& state) {
+void BM_DefaultLimitRasterPass(benchmark::State& state) {
   mapper::OccupancyGrid grid = BenchGrid();
-  std::vector<std::vector<int>> cells;
+  std::vector<tools::ScanMarks> scans;
   for (const auto& walks : tools::FreeWalks(tools::TurtlebotScans(), grid)) {
-    cells.push_back(tools::WalkCells(walks, grid.width()));
+    scans.push_back(tools::MarksOf(walks, grid.width()));
   }
-  std::vector<std::uint32_t> stamp(static_cast<std::size_t>(grid.width()) * grid.height(), 0);
   const float miss = mapper::ScanInserterOptions::Default().miss_log_odds;
-  std::int64_t visits = 0;
-  std::uint32_t id = 0;
-  for (auto _ : state) {
-    visits += tools::ApplyMisses(cells[id % cells.size()], id + 1, miss, stamp, grid);
-    ++id;
-  }
+  std::vector<std::uint8_t> scratch;
+  std::int64_t updates = 0;
+  std::size_t k = 0;
+  for (auto _ : state) updates += tools::ApplyMarks(scans[k++ % scans.size()], miss, scratch, grid);
   benchmark::DoNotOptimize(grid.log_odds(0));
-  state.counters["visits_per_s"] =
-      benchmark::Counter(static_cast<double>(visits), benchmark::Counter::kIsRate);
+  state.counters["cells_per_s"] =
+      benchmark::Counter(static_cast<double>(updates), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_DefaultLimitCellUpdates);
+BENCHMARK(BM_DefaultLimitRasterPass);
 
 // The scan matcher's workload (tools/bench/match_scans.h): 'fast' is ScanMatcher::Match,
 // 'reference' the same with the plain correlative search. Counters: scans/s, and the share

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <string>
 
 #include "mapper/log_odds.h"
 
@@ -224,52 +225,70 @@ TEST(ScanInserterTest, FastPathEqualsTheReference) {
   ScanInserterOptions exact_past_hit = mixed;
   exact_past_hit.obstacle_side = ObstacleSide::kPastHit;
   variants.push_back(exact_past_hit);
-  for (std::size_t v = 0; v < variants.size(); ++v) {
-    const ScanInserterOptions& options = variants[v];
-    OccupancyGrid fast(120, 90, 0.05, {-3.0, -2.0, 0.3}, options.min_log_odds,
-                       options.max_log_odds);
-    OccupancyGrid plain = fast;
-    ScanInserter fast_inserter(options), plain_inserter(options);
-    std::uint64_t state = 12345;
-    const auto uniform = [&] {
-      state = state * 6364136223846793005ULL + 1442695040888963407ULL;
-      return static_cast<double>(state >> 11) * 0x1.0p-53;
-    };
-    for (int s = 0; s < 60; ++s) {
-      base::LaserScan scan;
-      scan.angle_min_rad = 0.0;
-      scan.angle_increment_rad = 2 * M_PI / 360;
-      scan.range_min_m = 0.12;
-      scan.range_max_m = 3.5;
-      for (int b = 0; b < 360; ++b) {
-        const double u = uniform();
-        scan.ranges_m.push_back(
-            u < 0.05 ? INFINITY : (u < 0.08 ? 0.0f : static_cast<float>(0.1 + 3.6 * uniform())));
+  // The small grid: most scans have beams that leave it (each beam walked with bounds checks
+  // where it does). The large one holds every scan: an exact-walk scan once per scan then goes
+  // in two passes through a byte map.
+  struct GridShape {
+    int width, height;
+    base::Pose2 origin;
+  };
+  for (const GridShape& shape :
+       {GridShape{120, 90, {-3.0, -2.0, 0.3}}, GridShape{600, 600, {-15.0, -15.0, 0.3}}}) {
+    const bool holds_all = shape.width == 600;
+    for (std::size_t v = 0; v < variants.size(); ++v) {
+      const ScanInserterOptions& options = variants[v];
+      OccupancyGrid fast(shape.width, shape.height, 0.05, shape.origin, options.min_log_odds,
+                         options.max_log_odds);
+      OccupancyGrid plain = fast;
+      ScanInserter fast_inserter(options), plain_inserter(options);
+      std::uint64_t state = 12345;
+      const auto uniform = [&] {
+        state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+        return static_cast<double>(state >> 11) * 0x1.0p-53;
+      };
+      for (int s = 0; s < 60; ++s) {
+        base::LaserScan scan;
+        scan.angle_min_rad = 0.0;
+        scan.angle_increment_rad = 2 * M_PI / 360;
+        scan.range_min_m = 0.12;
+        scan.range_max_m = 3.5;
+        for (int b = 0; b < 360; ++b) {
+          const double u = uniform();
+          scan.ranges_m.push_back(
+              u < 0.05 ? INFINITY : (u < 0.08 ? 0.0f : static_cast<float>(0.1 + 3.6 * uniform())));
+        }
+        const base::Pose2 sensor{-3.5 + 7.0 * uniform(), -2.5 + 5.0 * uniform(),
+                                 2 * M_PI * uniform()};
+        const base::Pose2 end{sensor.x_m + 0.05, sensor.y_m - 0.02, sensor.yaw_rad + 0.1};
+        const base::Pose2* deskew = s % 3 == 0 ? &end : nullptr;
+        fast_inserter.Insert(scan, sensor, fast, deskew);
+        plain_inserter.InsertReference(scan, sensor, plain, deskew);
       }
-      const base::Pose2 sensor{-3.5 + 7.0 * uniform(), -2.5 + 5.0 * uniform(),
-                               2 * M_PI * uniform()};
-      const base::Pose2 end{sensor.x_m + 0.05, sensor.y_m - 0.02, sensor.yaw_rad + 0.1};
-      const base::Pose2* deskew = s % 3 == 0 ? &end : nullptr;
-      fast_inserter.Insert(scan, sensor, fast, deskew);
-      plain_inserter.InsertReference(scan, sensor, plain, deskew);
-    }
-    EXPECT_EQ(fast_inserter.cell_updates(), plain_inserter.cell_updates()) << "variant " << v;
-    // Both paths did real work: 60 scans of 360 beams touch many cells, and some of them
-    // end up each way (occupied and free), so equal grids are not two empty ones.
-    EXPECT_GT(plain_inserter.cell_updates(), 100000) << "variant " << v;
-    int observed = 0, occupied = 0, free = 0;
-    for (int i = 0; i < 120 * 90; ++i) {
-      ASSERT_EQ(fast.observed(i), plain.observed(i)) << "variant " << v << " cell " << i;
-      if (plain.observed(i)) {
-        ASSERT_EQ(fast.log_odds(i), plain.log_odds(i)) << "variant " << v << " cell " << i;
-        ++observed;
-        occupied += plain.log_odds(i) > 0.0f;
-        free += plain.log_odds(i) < 0.0f;
+      const std::string where =
+          "variant " + std::to_string(v) + (holds_all ? " (large grid)" : " (small grid)");
+      EXPECT_EQ(fast_inserter.cell_updates(), plain_inserter.cell_updates()) << where;
+      const bool by_marks = options.once_per_scan && options.ray_walk == RayWalk::kExact;
+      EXPECT_EQ(fast_inserter.scans_by_marks(), holds_all && by_marks ? 60 : 0) << where;
+      // Both paths did real work: 60 scans of 360 beams touch many cells, and some of them
+      // end up each way (occupied and free), so equal grids are not two empty ones.
+      EXPECT_GT(plain_inserter.cell_updates(), 100000) << where;
+      int observed = 0, occupied = 0, free = 0;
+      const int cells = shape.width * shape.height;
+      for (int i = 0; i < cells; ++i) {
+        ASSERT_EQ(fast.observed(i), plain.observed(i)) << where << " cell " << i;
+        if (plain.observed(i)) {
+          ASSERT_EQ(fast.log_odds(i), plain.log_odds(i)) << where << " cell " << i;
+          ASSERT_EQ(std::signbit(fast.log_odds_data()[i]), std::signbit(plain.log_odds_data()[i]))
+              << where << " cell " << i;
+          ++observed;
+          occupied += plain.log_odds(i) > 0.0f;
+          free += plain.log_odds(i) < 0.0f;
+        }
       }
+      EXPECT_GT(observed, holds_all ? 20000 : cells / 2) << where;
+      EXPECT_GT(occupied, 0) << where;
+      EXPECT_GT(free, 1000) << where;
     }
-    EXPECT_GT(observed, 120 * 90 / 2) << "variant " << v;
-    EXPECT_GT(occupied, 0) << "variant " << v;
-    EXPECT_GT(free, 1000) << "variant " << v;
   }
 }
 

@@ -298,36 +298,36 @@ BenchResult RunBench(const BenchOptions& options, std::ostream& progress) {
     result.mapper_lab_scans_per_s = insert_rate("lab", nullptr, nullptr);
     progress << "mapper: " << Figure(result.mapper_scans_per_s) << " scans/s (default), "
              << Figure(result.mapper_lab_scans_per_s) << " scans/s (lab walk)\n";
-    // The default preset's two limits, each alone on the same walks (walk_limits.h).
+    // The default preset's two passes, each alone on the same walks (walk_limits.h).
     {
       const mapper::ScanInserterOptions defaults = mapper::ScanInserterOptions::Default();
       mapper::OccupancyGrid grid(200, 200, 0.05, {-5.0, -5.0, 0.0}, defaults.min_log_odds,
                                  defaults.max_log_odds);
       const std::vector<std::vector<FreeWalk>> walks = FreeWalks(scans, grid);
-      std::uint32_t sink = 0;
-      result.walk_chain_visits_per_s = MedianRate(reps, [&] {
+      std::vector<std::uint8_t> marks(static_cast<std::size_t>(grid.width()) * grid.height() + 1);
+      result.marking_walk_visits_per_s = MedianRate(reps, [&] {
         std::int64_t visits = 0;
         for (int p = 0; p < passes; ++p) {
-          for (const auto& w : walks) visits += StepWalks(w, grid.width(), 2, sink);
+          for (const auto& w : walks) visits += MarkWalks(w, grid.width(), marks);
         }
         return static_cast<double>(visits);
       });
-      std::vector<std::vector<int>> cells;
-      for (const auto& w : walks) cells.push_back(WalkCells(w, grid.width()));
-      std::vector<std::uint32_t> stamp(static_cast<std::size_t>(grid.width()) * grid.height(), 0);
-      std::uint32_t id = 0;
-      result.cell_update_visits_per_s = MedianRate(reps, [&] {
-        std::int64_t visits = 0;
+      std::vector<ScanMarks> scan_marks;
+      for (const auto& w : walks) scan_marks.push_back(MarksOf(w, grid.width()));
+      std::vector<std::uint8_t> scratch;
+      result.raster_pass_cells_per_s = MedianRate(reps, [&] {
+        std::int64_t updates = 0;
         for (int p = 0; p < passes; ++p) {
-          for (const auto& c : cells)
-            visits += ApplyMisses(c, ++id, defaults.miss_log_odds, stamp, grid);
+          for (const auto& m : scan_marks) {
+            updates += ApplyMarks(m, defaults.miss_log_odds, scratch, grid);
+          }
         }
-        return static_cast<double>(visits);
+        return static_cast<double>(updates);
       });
-      progress << "mapper limits: " << Figure(result.mapper_visits_per_s)
-               << " visits/s (default), walk chain alone " << Figure(result.walk_chain_visits_per_s)
-               << ", cell updates alone " << Figure(result.cell_update_visits_per_s)
-               << (sink == 1 ? " " : "") << "\n";
+      progress << "mapper passes: " << Figure(result.mapper_visits_per_s)
+               << " visits/s (default), its marking walks alone "
+               << Figure(result.marking_walk_visits_per_s) << " visits/s, its raster pass alone "
+               << Figure(result.raster_pass_cells_per_s) << " cells/s\n";
     }
     if (HaveOctomap()) {
       const int octomap_passes = std::max(1, passes / 20);
@@ -412,8 +412,8 @@ nlohmann::json BenchToJson(const BenchResult& r) {
       {"mapper_cells_per_s", r.mapper_cells_per_s},
       {"mapper_lab_scans_per_s", r.mapper_lab_scans_per_s},
       {"mapper_visits_per_s", r.mapper_visits_per_s},
-      {"walk_chain_visits_per_s", r.walk_chain_visits_per_s},
-      {"cell_update_visits_per_s", r.cell_update_visits_per_s},
+      {"marking_walk_visits_per_s", r.marking_walk_visits_per_s},
+      {"raster_pass_cells_per_s", r.raster_pass_cells_per_s},
       {"sweep_core_hours_per_million_trials",
        SweepCoreHoursPerMillion(r.calibration_trials_per_s, r.calibration_threads)},
       {"octomap_scans_per_s",
@@ -455,12 +455,13 @@ std::string BenchToMarkdown(const BenchResult& r) {
      << " | OctoMap insertPointCloud " << octomap << " | "
      << (r.octomap_scans_per_s ? ratio(r.mapper_lab_scans_per_s, *r.octomap_scans_per_s) : "-")
      << " |\n";
+  // The share of the inserter's time its two passes alone would take for the same work.
+  const double passes_share = r.mapper_visits_per_s / r.marking_walk_visits_per_s +
+                              r.mapper_cells_per_s / r.raster_pass_cells_per_s;
   md << "| mapper cell visits/s, `default` preset | " << Figure(r.mapper_visits_per_s)
-     << " | its limits alone: the walk's dependency chain " << Figure(r.walk_chain_visits_per_s)
-     << ", the cell updates " << Figure(r.cell_update_visits_per_s) << " | "
-     << Percent(r.mapper_visits_per_s /
-                std::min(r.walk_chain_visits_per_s, r.cell_update_visits_per_s))
-     << " of the slower |\n";
+     << " | its two passes alone: the marking walks " << Figure(r.marking_walk_visits_per_s)
+     << " visits/s, the raster pass " << Figure(r.raster_pass_cells_per_s) << " cells/s | "
+     << Percent(passes_share) << " of its time |\n";
   md << "| scan matcher scans/s (5 cm, window +-0.1 m +-0.2 rad; "
      << Percent(r.scan_match_recovered) << " matched to 1 cm and 5 mrad) | "
      << Figure(r.scan_match_scans_per_s) << " | the plain correlative search "

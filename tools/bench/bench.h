@@ -10,7 +10,8 @@
 //                             turtlebot3_world's lanes for 60 s
 //   mapper_scans_per_s        ScanInserter, `default` preset (exact walk, once per scan), 256
 //                             LDS-01 scans of turtlebot3_world into a 5 cm grid; and the `lab`
-//                             walk (Bresenham, every beam) on the same scans
+//                             walk (Bresenham, every beam) on the same scans; the default
+//                             preset's two passes alone on the same walks (walk_limits.h)
 //   octomap_scans_per_s       OctoMap's insertPointCloud on the same scans at 5 cm and 3.5 m
 //                             (only when built with liboctomap-dev; else null)
 //   scan_match_scans_per_s    ScanMatcher::Match (window +-0.1 m, +-0.2 rad, 5 cm) on the same
@@ -78,9 +79,9 @@ struct BenchResult {
   double mapper_scans_per_s = 0.0;
   double mapper_cells_per_s = 0.0;
   double mapper_lab_scans_per_s = 0.0;
-  double mapper_visits_per_s = 0.0;       // default preset: cells walked, updated or not
-  double walk_chain_visits_per_s = 0.0;   // its walks stepped alone, two at a time
-  double cell_update_visits_per_s = 0.0;  // its updates alone, on the same cells
+  double mapper_visits_per_s = 0.0;        // default preset: cells walked, updated or not
+  double marking_walk_visits_per_s = 0.0;  // its first pass alone: the walks marking cells
+  double raster_pass_cells_per_s = 0.0;    // its second pass alone: the marked cells updated
   std::optional<double> octomap_scans_per_s;
   double scan_match_scans_per_s = 0.0;
   double scan_match_reference_scans_per_s = 0.0;
@@ -90,7 +91,7 @@ struct BenchResult {
   double sparse_run_side_m = 0.0;
   double sparse_run_resident_bytes = 0.0;  // allocated on first touch
   double sparse_run_dense_bytes = 0.0;     // every page touched: the plain arrays
-  double sparse_run_observed_bytes = 0.0;  // the log-odds and stamps of the cells observed
+  double sparse_run_observed_bytes = 0.0;  // the log-odds of the cells observed
   std::string machine;                     // CPU model and core count
   int repetitions = 0;
 };

@@ -55,8 +55,11 @@ SparseRunBytes RunSparseGrid(double side_m, mapper::Storage storage) {
       observed += grid.observed(grid.Index(ix, iy));
     }
   }
+  // The map is the log-odds; the inserter's per-cell stamps are scratch, which its two-pass
+  // insertion of a scan inside the grid does not write (a page of them is backed only when a
+  // beam leaves the grid).
+  bytes.observed = sizeof(float) * observed;
   constexpr double kBytesPerCell = sizeof(float) + sizeof(std::uint32_t);  // log-odds, stamp
-  bytes.observed = kBytesPerCell * observed;
   bytes.plain_arrays = kBytesPerCell * cells * static_cast<double>(cells);
   return bytes;
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 
 #include "mapper/base/messages.h"
 #include "mapper/scan_kernels.h"
@@ -11,40 +12,6 @@ namespace odolab::tools {
 namespace {
 
 using mapper::scan_kernels::ExactWalk;
-
-ExactWalk Start(const FreeWalk& w, int width) {
-  return ExactWalk(w.x0, w.y0, w.x1, w.y1, w.ix0, w.iy0, width);
-}
-
-// Calls visit(index) for every cell of the walks, in the inserter's order; returns the count.
-template <typename Visit>
-std::int64_t Walk(const std::vector<FreeWalk>& walks, int width, int at_once, Visit&& visit) {
-  std::int64_t visits = 0;
-  std::size_t i = 0;
-  for (; at_once == 2 && i + 1 < walks.size(); i += 2) {
-    const FreeWalk& a = walks[i];
-    const FreeWalk& b = walks[i + 1];
-    ExactWalk wa = Start(a, width);
-    ExactWalk wb = Start(b, width);
-    const int both = std::min(a.count, b.count);
-    int j = 0;
-    for (; j < both; ++j) {
-      visit(wa.index);
-      wa.Step();
-      visit(wb.index);
-      wb.Step();
-    }
-    for (int m = j; m < a.count; ++m, wa.Step()) visit(wa.index);
-    for (int m = j; m < b.count; ++m, wb.Step()) visit(wb.index);
-    visits += a.count + b.count;
-  }
-  for (; i < walks.size(); ++i) {
-    ExactWalk wa = Start(walks[i], width);
-    for (int m = 0; m < walks[i].count; ++m, wa.Step()) visit(wa.index);
-    visits += walks[i].count;
-  }
-  return visits;
-}
 
 }  // namespace
 
@@ -75,31 +42,65 @@ std::vector<std::vector<FreeWalk>> FreeWalks(const ScanSet& scans,
   return all;
 }
 
-std::int64_t StepWalks(const std::vector<FreeWalk>& walks, int width, int at_once,
-                       std::uint32_t& sink) {
-  std::uint32_t sum = 0;  // wraps: only kept, never read
-  const std::int64_t visits =
-      Walk(walks, width, at_once, [&](int index) { sum += static_cast<std::uint32_t>(index); });
-  sink += sum;
+std::int64_t MarkWalks(const std::vector<FreeWalk>& walks, int width,
+                       std::vector<std::uint8_t>& marks) {
+  std::int64_t visits = 0;
+  std::size_t next = 0;
+  mapper::scan_kernels::MarkExactWalks(
+      marks.data(), static_cast<int>(marks.size()) - 1, 1, [&](ExactWalk& walk, int& count) {
+        if (next == walks.size()) return false;
+        const FreeWalk& w = walks[next++];
+        walk = ExactWalk(w.x0, w.y0, w.x1, w.y1, w.ix0, w.iy0, width);
+        count = w.count;
+        visits += count;
+        return true;
+      });
   return visits;
 }
 
-std::vector<int> WalkCells(const std::vector<FreeWalk>& walks, int width) {
+ScanMarks MarksOf(const std::vector<FreeWalk>& walks, int grid_width) {
+  ScanMarks scan;
+  if (walks.empty()) return scan;
+  int max_x = walks[0].ix0, max_y = walks[0].iy0;
+  scan.min_x = max_x;
+  scan.min_y = max_y;
   std::vector<int> cells;
-  Walk(walks, width, 2, [&](int index) { cells.push_back(index); });
-  return cells;
+  for (const FreeWalk& w : walks) {
+    ExactWalk walk(w.x0, w.y0, w.x1, w.y1, w.ix0, w.iy0, grid_width);
+    for (int i = 0; i < w.count; ++i, walk.Step()) cells.push_back(walk.index);
+  }
+  for (const int index : cells) {
+    scan.min_x = std::min(scan.min_x, index % grid_width);
+    max_x = std::max(max_x, index % grid_width);
+    scan.min_y = std::min(scan.min_y, index / grid_width);
+    max_y = std::max(max_y, index / grid_width);
+  }
+  scan.width = max_x - scan.min_x + 1;
+  scan.height = max_y - scan.min_y + 1;
+  scan.marks.assign(static_cast<std::size_t>(scan.width) * scan.height, 0);
+  for (const int index : cells) {
+    scan.marks[static_cast<std::size_t>(index / grid_width - scan.min_y) * scan.width +
+               (index % grid_width - scan.min_x)] = 1;
+  }
+  return scan;
 }
 
-std::int64_t ApplyMisses(const std::vector<int>& cells, std::uint32_t id, float miss_log_odds,
-                         std::vector<std::uint32_t>& stamp, mapper::OccupancyGrid& grid) {
+std::int64_t ApplyMarks(const ScanMarks& scan, float miss_log_odds,
+                        std::vector<std::uint8_t>& scratch, mapper::OccupancyGrid& grid) {
   using namespace mapper::scan_kernels;  // NOLINT(google-build-using-namespace)
-  const Lane miss = SetLane(miss_log_odds);
+  scratch.resize(scan.marks.size());
+  std::memcpy(scratch.data(), scan.marks.data(), scan.marks.size());
+  const Lane delta[3] = {SetLane(0.0f), SetLane(miss_log_odds), SetLane(0.0f)};
   const Lane lo = SetLane(grid.min_log_odds());
   const Lane hi = SetLane(grid.max_log_odds());
   float* log_odds = grid.log_odds_data();
-  std::uint32_t* stamps = stamp.data();
-  for (const int index : cells) AddOncePerScan(log_odds, stamps, id, index, miss, lo, hi);
-  return static_cast<std::int64_t>(cells.size());
+  std::int64_t updates = 0;
+  for (int r = 0; r < scan.height; ++r) {
+    float* cells = log_odds + static_cast<std::size_t>(scan.min_y + r) * grid.width() + scan.min_x;
+    updates += ApplyMarkedRow(cells, scratch.data() + static_cast<std::size_t>(r) * scan.width,
+                              scan.width, delta, lo, hi);
+  }
+  return updates;
 }
 
 }  // namespace odolab::tools

@@ -1,8 +1,12 @@
-// The `default` preset's two limits (README "Benchmarks"), each measured alone on the free-cell
-// walks of the benchmark's scans: the exact walk's dependency chain (the walks stepped with
-// nothing written: each border choice waits on the last) and the once-per-scan cell updates
-// (the walks' cells listed beforehand, then the stamp test, log-odds add and clamp, with no
-// walk). The inserter, which does both, can go no faster than the slower of the two.
+// The `default` preset's limits (README "Benchmarks"), each of its two passes measured alone on
+// the free-cell walks of the benchmark's scans (ScanInserter inserts a scan in two: its walks
+// mark their cells in a byte map, then the marked cells are updated once each, row by row):
+//   the marking walks: the exact walks, four at a time, each cell's mark a plain store, so the
+//     pass is bound by the walks' dependency chains (each border choice waits on the last) and
+//     the steps' instruction throughput;
+//   the raster pass: the scan's byte map read over its bounding box and the marked cells' log-
+//     odds updated (add and clamp), with the marks copied in beforehand, as the pass clears them.
+// The inserter, which does both and prepares the beams, takes at least their two times.
 #ifndef ODOLAB_TOOLS_BENCH_WALK_LIMITS_H_
 #define ODOLAB_TOOLS_BENCH_WALK_LIMITS_H_
 
@@ -26,18 +30,24 @@ struct FreeWalk {
 std::vector<std::vector<FreeWalk>> FreeWalks(const ScanSet& scans,
                                              const mapper::OccupancyGrid& grid);
 
-// Steps every walk of one scan, 'at_once' (1 or 2) interleaved as the inserter does, writing
-// nothing; returns the cells visited and adds their indices to 'sink' (so the steps are kept).
-std::int64_t StepWalks(const std::vector<FreeWalk>& walks, int width, int at_once,
-                       std::uint32_t& sink);
+// The first pass alone: marks every cell of one scan's walks in 'marks' (one byte per cell of a
+// grid 'width' wide, and a spare byte at its end), four walks at a time as the inserter does.
+// Returns the cells visited.
+std::int64_t MarkWalks(const std::vector<FreeWalk>& walks, int width,
+                       std::vector<std::uint8_t>& marks);
 
-// One scan's visited cells in the inserter's order (pairs of walks interleaved).
-std::vector<int> WalkCells(const std::vector<FreeWalk>& walks, int width);
+// One scan's byte map, as the first pass leaves it: its bounding box in the grid, and a mark of
+// 1 for each cell its walks visit.
+struct ScanMarks {
+  int min_x = 0, min_y = 0, width = 0, height = 0;
+  std::vector<std::uint8_t> marks;  // width x height, row by row
+};
+ScanMarks MarksOf(const std::vector<FreeWalk>& walks, int grid_width);
 
-// The once-per-scan miss on 'cells' (scan 'id' in 'stamp'): the inserter's own update
-// (AddOncePerScan) without its walk. Returns the cells visited.
-std::int64_t ApplyMisses(const std::vector<int>& cells, std::uint32_t id, float miss_log_odds,
-                         std::vector<std::uint32_t>& stamp, mapper::OccupancyGrid& grid);
+// The second pass alone: copies 'scan' into 'scratch' and applies the miss to its marked cells
+// of 'grid' (the inserter's raster pass). Returns the cells updated.
+std::int64_t ApplyMarks(const ScanMarks& scan, float miss_log_odds,
+                        std::vector<std::uint8_t>& scratch, mapper::OccupancyGrid& grid);
 
 }  // namespace odolab::tools
 

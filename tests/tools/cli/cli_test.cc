@@ -385,7 +385,7 @@ TEST(CliTest, BenchPrintsEveryFigureAsJson) {
   for (const char* key :
        {"lidar_rays_per_s", "box2d_rays_per_s", "sim_real_time_factor", "mapper_scans_per_s",
         "mapper_lab_scans_per_s", "mapper_cells_per_s", "mapper_visits_per_s",
-        "walk_chain_visits_per_s", "cell_update_visits_per_s", "calibration_trials_per_s",
+        "marking_walk_visits_per_s", "raster_pass_cells_per_s", "calibration_trials_per_s",
         "sweep_core_hours_per_million_trials"}) {
     ASSERT_TRUE(bench.contains(key)) << key;
     EXPECT_GT(bench[key].get<double>(), 0.0) << key;
