@@ -130,8 +130,9 @@ TrajectoryError CompareTrajectories(const std::vector<StampedPose>& estimate,
     const StampedPose& b = truth[std::min(j + 1, truth.size() - 1)];
     const double span = b.stamp_s - a.stamp_s;
     const double f = span > 0.0 ? std::clamp((e.stamp_s - a.stamp_s) / span, 0.0, 1.0) : 0.0;
-    const double x = a.pose.x_m + f * (b.pose.x_m - a.pose.x_m);
-    const double y = a.pose.y_m + f * (b.pose.y_m - a.pose.y_m);
+    // Exact at both samples (a + 1 * (b - a) can miss b by a rounding).
+    const double x = f == 1.0 ? b.pose.x_m : a.pose.x_m + f * (b.pose.x_m - a.pose.x_m);
+    const double y = f == 1.0 ? b.pose.y_m : a.pose.y_m + f * (b.pose.y_m - a.pose.y_m);
     const double d = std::hypot(e.pose.x_m - x, e.pose.y_m - y);
     sum_squared += d * d;
     error.final_position_error_m = d;

@@ -53,7 +53,7 @@ Vector5 Accelerations(const DriveModel& model, const Vector5& u, const DriveInpu
     // hard clamp would put a kink in the forces that Newton's method cannot cross.
     const double demand =
         model.servo_gain * (inputs.wheel_setpoint[w] - u[3 + w]) + inputs.servo_integral_nm[w];
-    const double motor = model.max_torque_nm * std::tanh(demand / model.max_torque_nm);
+    const double motor = demand * TanhOverX(demand / model.max_torque_nm);
     const double rolling = (model.tyre_rolling_resistance + inputs.wheel_rolling[w]) * normal * r *
                            std::tanh(r * u[3 + w] / model.stiction_speed_mps);
     acceleration[3 + w] = (motor - rolling - r * force.x()) / model.wheel_inertia_kgm2;
@@ -96,11 +96,24 @@ double EffectiveRadius(double unloaded_radius_m, double normal_n, double radial_
   return unloaded_radius_m - normal_n / radial_stiffness / 3.0;
 }
 
+double TanhOverX(double x) {
+  const double z = x * x;
+  if (z < 1.0 / 64.0) {
+    // tanh(x) / x = sum of 2^(2n+2) (2^(2n+2) - 1) B_(2n+2) x^(2n) / (2n+2)!, by Horner in x^2.
+    constexpr double c[] = {
+        1.0,           -1.0 / 3.0,         2.0 / 15.0,          -17.0 / 315.0,
+        62.0 / 2835.0, -1382.0 / 155925.0, 21844.0 / 6081075.0, -929569.0 / 638512875.0};
+    double sum = c[7];
+    for (int k = 6; k >= 0; --k) sum = sum * z + c[k];
+    return sum;
+  }
+  return std::tanh(x) / x;
+}
+
 Vec2 RegularizedFriction(const Vec2& sliding_velocity, double max_force, double stiction_speed) {
   const double speed = sliding_velocity.norm();
   // tanh(x) / x -> 1 as x -> 0: the linear (viscous) regime below the stiction speed.
-  const double x = speed / stiction_speed;
-  const double scale = x < 1e-8 ? 1.0 / stiction_speed : std::tanh(x) / speed;
+  const double scale = TanhOverX(speed / stiction_speed) / stiction_speed;
   return -max_force * scale * sliding_velocity;
 }
 
@@ -112,10 +125,8 @@ Vec2 TyreForce(const Vec2& contact_velocity, double rim_speed, double normal_n, 
                 stiction_speed * stiction_speed);
   const Vec2 demand(longitudinal_stiffness * sliding_x / d,
                     cornering_stiffness * contact_velocity.y() / d);
-  const double magnitude = demand.norm();
   // tanh(x) / x -> 1 as x -> 0: the linear regime, F = -N k.
-  const double x = magnitude / mu;
-  const double scale = x < 1e-8 ? 1.0 : std::tanh(x) / x;
+  const double scale = TanhOverX(demand.norm() / mu);
   return -normal_n * scale * demand;
 }
 
@@ -186,11 +197,9 @@ DriveState StepDrive(const DriveModel& model, const DriveState& state, const Dri
   // 0.1 m), so one tolerance serves all.
   Vector5 scale;
   scale << 1.0, 1.0, 0.1, model.wheel_radius_m[0], model.wheel_radius_m[1];
-  // 1e-9 m/s: a velocity error that lasts one step moves the robot by 5e-12 m at 5 ms, a tenth
-  // of a micron over a 10 m run even if every step erred the same way (the encoders resolve
-  // 50 um). The chord iterations cut the residual about a thousandfold each, so a step of real
+  // The chord iterations cut the residual tens to a thousand times each, so a step of real
   // dynamics (the servos' noise, the floor's relief) takes two or three.
-  constexpr double kToleranceMps = 1e-9;
+  constexpr double kToleranceMps = kDriveToleranceMps;
   constexpr int kMaxIterations = 50;
   Vector5 u = u0;
   Vector5 f = Accelerations(model, u, inputs, c, s, nullptr);

@@ -28,8 +28,8 @@
 // transfer: the floor is flat and the robot is light and slow).
 //
 // The forces are stiff (C_x N / v_s near rest against a light wheel: an explicit step would need
-// under 0.1 ms), so each step is backward Euler, u = u0 + dt f(u), solved to 1e-9 m/s by damped
-// Newton iterations: stable for any dt, and a robot at rest stays exactly at rest.
+// under 0.1 ms), so each step is backward Euler, u = u0 + dt f(u), solved to kDriveToleranceMps
+// by damped Newton iterations: stable for any dt, and a robot at rest stays exactly at rest.
 #ifndef ODOLAB_SIM_DRIVE_DYNAMICS_H_
 #define ODOLAB_SIM_DRIVE_DYNAMICS_H_
 
@@ -44,6 +44,14 @@ namespace odolab::sim {
 
 inline constexpr int kLeft = 0;
 inline constexpr int kRight = 1;
+
+// The tolerance each step's velocities are solved to (the residual's largest component, wheel
+// speeds times their radius, yaw rate times 0.1 m): 1e-7 m/s. An error that lasts one step moves
+// the robot by 5e-10 m at 5 ms, 5 um over a 10 m run even if every step erred the same way, a
+// tenth of an encoder tick (50 um); backward Euler's own error is some 1e-4 m/s a step while the
+// servos' noise drives the wheels. 1e-9 made the same ticks and tape readings but for rounding
+// (the radius experiment's bias agreed to 2.5e-8 of itself over 200 trials) at 1.2x the cost.
+inline constexpr double kDriveToleranceMps = 1e-7;
 
 // The fixed physical model of one robot, derived from its RobotSpec.
 struct DriveModel {
@@ -122,6 +130,11 @@ DriveState StepDrive(const DriveModel& model, const DriveState& state, const Dri
 // Returns the forces at 'state' (explicit; for tests and diagnostics).
 DriveForces EvaluateForces(const DriveModel& model, const DriveState& state,
                            const DriveInputs& inputs);
+
+// Returns tanh(x) / x (1 at 0), the friction curves' shape: for |x| < 1/8 (a tyre's creep, a
+// servo's torque far from its limit: nearly every evaluation) by its Taylor series to the x^14
+// term, whose remainder is below 2e-18; else std::tanh(x) / x.
+double TanhOverX(double x);
 
 // Returns mu N tanh(|v| / v_s) along -v/|v|: regularised Coulomb friction against sliding 'v'.
 Vec2 RegularizedFriction(const Vec2& sliding_velocity, double max_force, double stiction_speed);

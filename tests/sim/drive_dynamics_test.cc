@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "sim/robot_spec.h"
@@ -98,29 +99,58 @@ TEST_F(DriveDynamicsTest, OnIceTheWheelsSpinUp) {
 namespace odolab::sim {
 namespace {
 
-// The cached Newton matrix is a speed-up only: a run with it agrees with one without to the
-// solver's tolerance, through acceleration, cruise, a turn and a stop on ice and on tile.
+// The series agrees with std::tanh(x) / x to rounding on its side of 1/8, and meets it there.
+TEST(TanhOverXTest, TheSeriesIsTanhOverXToRounding) {
+  EXPECT_EQ(TanhOverX(0.0), 1.0);
+  double worst = 0.0;
+  for (int i = -20000; i <= 20000; ++i) {
+    const double x = i * 1e-5;  // to +-0.2, across the switch at 1/8 both ways
+    if (x == 0.0) continue;
+    const double reference = std::tanh(x) / x;
+    worst = std::max(worst, std::abs(TanhOverX(x) - reference) / reference);
+  }
+  EXPECT_LT(worst, 4.5e-16);  // two units in the last place
+  const double below = std::nextafter(0.125, 0.0);
+  EXPECT_NEAR(TanhOverX(below), TanhOverX(0.125), 1e-15);
+  EXPECT_NEAR(TanhOverX(-below), std::tanh(-below) / -below, 3e-16);
+  EXPECT_EQ(TanhOverX(1e300), 1e-300);  // tanh saturates: 1 / x
+  EXPECT_EQ(TanhOverX(INFINITY), 0.0);
+}
+
+// The cached Newton matrix is a speed-up only: from the same state, a step with it agrees with
+// one without to the solver's tolerance, through acceleration, cruise, a turn and a stop on ice
+// and on tile (each solve is within the tolerance of the same root; a whole run's differences
+// would grow on ice, whose weak damping carries them from step to step).
 TEST_F(DriveDynamicsTest, NewtonCacheChangesNothingButSpeed) {
   for (const double mu : {0.8, 0.05}) {
     inputs_.wheel_mu = {mu, mu};
     inputs_.caster_mu.assign(robot_.casters.size(), mu);
-    DriveState plain;
-    DriveState cached;
+    DriveState state;
     NewtonCache cache;
+    int reused = 0;
     for (int i = 0; i < 1200; ++i) {
       const double t = i * 0.005;
       inputs_.wheel_setpoint =
           t < 2.0 ? std::array<double, 2>{6.0, 6.0}
                   : (t < 4.0 ? std::array<double, 2>{-3.0, 3.0} : std::array<double, 2>{0.0, 0.0});
-      plain = StepDrive(model_, plain, inputs_, 0.005);
-      cached = StepDrive(model_, cached, inputs_, 0.005, &cache);
-      ASSERT_NEAR(cached.com_velocity.x(), plain.com_velocity.x(), 1e-8)
+      const DriveState plain = StepDrive(model_, state, inputs_, 0.005);
+      reused += cache.valid && cache.age > 0;
+      const DriveState cached = StepDrive(model_, state, inputs_, 0.005, &cache);
+      // Twice the tolerance in each velocity's units (the yaw rate's per 0.1 m, a wheel's per
+      // its radius): both solves lie within the tolerance of the root.
+      constexpr double tol = kDriveToleranceMps;
+      ASSERT_NEAR(cached.com_velocity.x(), plain.com_velocity.x(), 2 * tol)
           << "mu " << mu << " step " << i;
-      ASSERT_NEAR(cached.com_velocity.y(), plain.com_velocity.y(), 1e-8);
-      ASSERT_NEAR(cached.yaw_rate, plain.yaw_rate, 1e-7);
-      ASSERT_NEAR(cached.wheel_speed[kLeft], plain.wheel_speed[kLeft], 1e-6);
-      ASSERT_NEAR(cached.wheel_speed[kRight], plain.wheel_speed[kRight], 1e-6);
+      ASSERT_NEAR(cached.com_velocity.y(), plain.com_velocity.y(), 2 * tol);
+      ASSERT_NEAR(cached.yaw_rate, plain.yaw_rate, 2 * tol / 0.1);
+      ASSERT_NEAR(cached.wheel_speed[kLeft], plain.wheel_speed[kLeft],
+                  2 * tol / model_.wheel_radius_m[kLeft]);
+      ASSERT_NEAR(cached.wheel_speed[kRight], plain.wheel_speed[kRight],
+                  2 * tol / model_.wheel_radius_m[kRight]);
+      state = cached;
     }
+    // The cache was in use for most steps (else the comparison says nothing).
+    EXPECT_GT(reused, 600) << "mu " << mu;
   }
 }
 

@@ -156,7 +156,7 @@ TEST(DriveTest, RunsAreDeterministicAndThePinnedHashHolds) {
   }
   EXPECT_EQ(hash_a, hash_b);
   constexpr std::uint64_t kPinned =
-      0x183b1a2add2ed9f6ULL;  // the CSVs and scans.jsonl self-describing
+      0x646cf14f7f2d95a8ULL;  // the drive solved to 1e-7 m/s, tanh(x) / x by its series
   EXPECT_EQ(hash_a, kPinned) << "actual 0x" << std::hex << hash_a;
   // Another seed changes the LiDAR noise.
   DriveOptions other = Options(dir, "c");
