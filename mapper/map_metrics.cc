@@ -131,8 +131,11 @@ TrajectoryError CompareTrajectories(const std::vector<StampedPose>& estimate,
     const double span = b.stamp_s - a.stamp_s;
     const double f = span > 0.0 ? std::clamp((e.stamp_s - a.stamp_s) / span, 0.0, 1.0) : 0.0;
     // Exact at both samples (a + 1 * (b - a) can miss b by a rounding).
-    const double x = f == 1.0 ? b.pose.x_m : a.pose.x_m + f * (b.pose.x_m - a.pose.x_m);
-    const double y = f == 1.0 ? b.pose.y_m : a.pose.y_m + f * (b.pose.y_m - a.pose.y_m);
+    const auto lerp = [f](double from, double to) {
+      return f == 1.0 ? to : from + f * (to - from);
+    };
+    const double x = lerp(a.pose.x_m, b.pose.x_m);
+    const double y = lerp(a.pose.y_m, b.pose.y_m);
     const double d = std::hypot(e.pose.x_m - x, e.pose.y_m - y);
     sum_squared += d * d;
     error.final_position_error_m = d;

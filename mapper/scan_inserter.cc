@@ -50,6 +50,12 @@ ScanInserterOptions ScanInserterOptions::Preset(const std::string& name) {
 
 ScanInserter::ScanInserter(const ScanInserterOptions& options) : options_(options) {}
 
+int ScanInserter::CellCount(const Beam& beam) const {
+  const int dx = std::abs(beam.ix1 - beam.ix0);
+  const int dy = std::abs(beam.iy1 - beam.iy0);
+  return options_.ray_walk == RayWalk::kExact ? dx + dy + 1 : std::max(dx, dy) + 1;
+}
+
 void ScanInserter::Walk(const Beam& beam) {
   cells_.clear();
   if (options_.ray_walk == RayWalk::kExact) {
@@ -407,7 +413,7 @@ bool ScanInserter::InsertByMarks(OccupancyGrid& grid) {
     max_x = std::max({max_x, beam.ix0, beam.ix1});
     min_y = std::min({min_y, beam.iy0, beam.iy1});
     max_y = std::max({max_y, beam.iy0, beam.iy1});
-    walked += std::abs(beam.ix1 - beam.ix0) + std::abs(beam.iy1 - beam.iy0) + 1;
+    walked += CellCount(beam);
   }
   // The box is read once in the second pass: worth it while it is not much larger than the
   // cells walked (a 3.5 m scan at 5 cm: 141 x 141 cells against about 15,000 walked).
@@ -426,9 +432,6 @@ bool ScanInserter::InsertByMarks(OccupancyGrid& grid) {
     return walk;
   };
   const int k = options_.obstacle_cells;
-  const auto cell_count = [](const Beam& b) {
-    return std::abs(b.ix1 - b.ix0) + std::abs(b.iy1 - b.iy0) + 1;
-  };
   // The free cells, four walks at a time (each border choice waits on the last, so one walk
   // alone would leave the core idle).
   {
@@ -437,7 +440,7 @@ bool ScanInserter::InsertByMarks(OccupancyGrid& grid) {
     MarkExactWalks(marks, idle, 1, [&](ExactWalk& walk, int& count) {
       for (; next < beams_.size(); ++next) {
         const Beam& beam = beams_[next];
-        const int n = cell_count(beam);
+        const int n = CellCount(beam);
         const int free_count = beam.hit ? std::max(0, n - k) : n;
         cell_visits_ += free_count;
         if (free_count <= 0) continue;
@@ -458,7 +461,7 @@ bool ScanInserter::InsertByMarks(OccupancyGrid& grid) {
       marks[local(beam.ix1, beam.iy1)] = 2;
       continue;
     }
-    const int n = cell_count(beam);
+    const int n = CellCount(beam);
     cell_visits_ += n;
     ExactWalk walk = walk_of(beam);
     for (int i = 0; i < n; ++i) {
@@ -488,19 +491,12 @@ void ScanInserter::Insert(const base::LaserScan& scan, const base::Pose2& sensor
                           OccupancyGrid& grid, const base::Pose2* sensor_end) {
   PrepareScan(scan, sensor, grid, sensor_end);
   const int k = options_.obstacle_cells;
-  // A beam's cell count follows from its end cells: |dx| + |dy| + 1 for the exact walk,
-  // max(|dx|, |dy|) + 1 for Bresenham.
-  const auto cell_count = [&](const Beam& b) {
-    const int dx = std::abs(b.ix1 - b.ix0);
-    const int dy = std::abs(b.iy1 - b.iy0);
-    return options_.ray_walk == RayWalk::kExact ? dx + dy + 1 : std::max(dx, dy) + 1;
-  };
   if (InsertByMarks(grid)) return;
   if (options_.once_per_scan) {
     // Occupied first: with one obstacle cell it is the end cell itself, no walk needed.
     for (const Beam& beam : beams_) {
       if (!beam.hit) continue;
-      cell_visits_ += k == 1 ? 1 : cell_count(beam);
+      cell_visits_ += k == 1 ? 1 : CellCount(beam);
       if (k == 1) {
         Beam end = beam;
         end.x0 = beam.x1;
@@ -509,7 +505,7 @@ void ScanInserter::Insert(const base::LaserScan& scan, const base::Pose2& sensor
         end.iy0 = beam.iy1;
         UpdateCells<true>(end, 1, 0, /*hits_only=*/true, grid);
       } else {
-        const int n = cell_count(beam);
+        const int n = CellCount(beam);
         UpdateCells<true>(beam, n, std::max(0, n - k), /*hits_only=*/true, grid);
       }
     }
@@ -520,7 +516,7 @@ void ScanInserter::Insert(const base::LaserScan& scan, const base::Pose2& sensor
     int pending = pending_none, pending_count = 0;
     for (int b = 0; b < static_cast<int>(beams_.size()); ++b) {
       const Beam& beam = beams_[b];
-      const int n = cell_count(beam);
+      const int n = CellCount(beam);
       const int free_count = beam.hit ? std::max(0, n - k) : n;
       cell_visits_ += free_count;
       if (options_.ray_walk != RayWalk::kExact || free_count <= 0 || !Inside(beam, grid)) {
@@ -539,7 +535,7 @@ void ScanInserter::Insert(const base::LaserScan& scan, const base::Pose2& sensor
     return;
   }
   for (const Beam& beam : beams_) {
-    const int n = cell_count(beam);
+    const int n = CellCount(beam);
     cell_visits_ += n;
     UpdateCells<false>(beam, n, beam.hit ? std::max(0, n - k) : n, /*hits_only=*/false, grid);
   }

@@ -89,6 +89,9 @@ class ScanInserter {
     int ix0, iy0, ix1, iy1;  // the cells of the two ends: floor of the above
     bool hit;
   };
+  // The cells of 'beam''s walk: |dx| + |dy| + 1 for the exact walk, max(|dx|, |dy|) + 1 for
+  // Bresenham.
+  int CellCount(const Beam& beam) const;
   // Fills beams_ with the scan's usable beams; starts a new scan's stamps.
   void PrepareScan(const base::LaserScan& scan, const base::Pose2& sensor,
                    const OccupancyGrid& grid, const base::Pose2* sensor_end);

@@ -49,8 +49,8 @@ inline constexpr int kRight = 1;
 // speeds times their radius, yaw rate times 0.1 m): 1e-7 m/s. An error that lasts one step moves
 // the robot by 5e-10 m at 5 ms, 5 um over a 10 m run even if every step erred the same way, a
 // tenth of an encoder tick (50 um); backward Euler's own error is some 1e-4 m/s a step while the
-// servos' noise drives the wheels. 1e-9 made the same ticks and tape readings but for rounding
-// (the radius experiment's bias agreed to 2.5e-8 of itself over 200 trials) at 1.2x the cost.
+// servos' noise drives the wheels. 1e-9 cost 1.2x as much for the same results but for rounding
+// (the radius experiment's bias over 200 trials agreed to 2.5e-8 of itself).
 inline constexpr double kDriveToleranceMps = 1e-7;
 
 // The fixed physical model of one robot, derived from its RobotSpec.
