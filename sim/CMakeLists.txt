@@ -3,6 +3,7 @@ add_library(odolab_sim
   beacon_sensor.cc
   gyro_sensor.cc
   box2d_world.cc
+  contact_queries.cc
   drive_dynamics.cc
   encoder_sensor.cc
   error_sources.cc

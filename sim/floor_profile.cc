@@ -75,7 +75,8 @@ double FloorProfile::Height(const Vec2& point, bool joints) const {
   return height;
 }
 
-double FloorProfile::Slope(const Vec2& point, const Vec2& direction, bool joints) const {
+double FloorProfile::Slope(const Vec2& point, const Vec2& direction, bool joints,
+                           std::array<LatticeSquare, 2>* squares) const {
   if (flat_) return 0.0;
   Vec2 gradient;
   Features(point, joints, &gradient);
@@ -86,10 +87,12 @@ double FloorProfile::Slope(const Vec2& point, const Vec2& direction, bool joints
     const double h = 1e-3 * relief.roughness_scale_m;
     const Vec2 ahead = (point + h * direction) / relief.roughness_scale_m;
     const Vec2 behind = (point - h * direction) / relief.roughness_scale_m;
-    slope +=
-        relief.roughness_stddev_m *
-        (ValueNoise2(seed_, ahead.x(), ahead.y()) - ValueNoise2(seed_, behind.x(), behind.y())) /
-        (2.0 * h);
+    std::array<LatticeSquare, 2> local;
+    std::array<LatticeSquare, 2>& s = squares != nullptr ? *squares : local;
+    slope += relief.roughness_stddev_m *
+             (ValueNoise2(seed_, ahead.x(), ahead.y(), s[0]) -
+              ValueNoise2(seed_, behind.x(), behind.y(), s[1])) /
+             (2.0 * h);
   }
   return slope;
 }

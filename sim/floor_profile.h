@@ -16,9 +16,11 @@
 #ifndef ODOLAB_SIM_FLOOR_PROFILE_H_
 #define ODOLAB_SIM_FLOOR_PROFILE_H_
 
+#include <array>
 #include <cstdint>
 
 #include "sim/geometry.h"
+#include "sim/value_noise.h"
 #include "sim/world_spec.h"
 
 namespace odolab::sim {
@@ -32,7 +34,9 @@ class FloorProfile {
   double Height(const Vec2& point, bool joints) const;
 
   // Returns the slope dh/ds (dimensionless) at 'point' along the unit vector 'direction'.
-  double Slope(const Vec2& point, const Vec2& direction, bool joints) const;
+  // 'squares' (optional, one pair per moving point) keep the roughness's last lattice squares.
+  double Slope(const Vec2& point, const Vec2& direction, bool joints,
+               std::array<LatticeSquare, 2>* squares = nullptr) const;
 
   // Whether the floor has any relief at all (a flat floor skips the evaluation).
   bool flat() const { return flat_; }

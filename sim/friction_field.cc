@@ -13,12 +13,14 @@ FrictionField::FrictionField(const WorldSpec& world, std::uint64_t seed) : world
   lattice_seed_ = rng.NextU64();
 }
 
-double FrictionField::Vary(double surface_mu, const Vec2& point) const {
+double FrictionField::Vary(double surface_mu, const Vec2& point, LatticeSquare* square) const {
   double mu = surface_mu * trial_factor_;
   if (world_.mu_spatial_stddev > 0.0) {
-    mu *= 1.0 + world_.mu_spatial_stddev * ValueNoise2(lattice_seed_,
-                                                       point.x() / world_.mu_spatial_scale_m,
-                                                       point.y() / world_.mu_spatial_scale_m);
+    const double x = point.x() / world_.mu_spatial_scale_m;
+    const double y = point.y() / world_.mu_spatial_scale_m;
+    LatticeSquare local;
+    mu *= 1.0 + world_.mu_spatial_stddev *
+                    ValueNoise2(lattice_seed_, x, y, square != nullptr ? *square : local);
   }
   return std::max(mu, kMinMu);
 }

@@ -11,6 +11,7 @@
 #include <cstdint>
 
 #include "sim/geometry.h"
+#include "sim/value_noise.h"
 #include "sim/world_spec.h"
 
 namespace odolab::sim {
@@ -26,8 +27,9 @@ class FrictionField {
   // Returns the friction coefficient at 'point' (world frame).
   double MuAt(const Vec2& point) const { return Vary(FrictionAt(world_, point), point); }
 
-  // Returns the coefficient at 'point' of a surface whose nominal coefficient is 'surface_mu'.
-  double Vary(double surface_mu, const Vec2& point) const;
+  // Returns the coefficient at 'point' of a surface whose nominal coefficient is 'surface_mu';
+  // 'square' (optional, one per moving point) keeps the noise's last lattice square.
+  double Vary(double surface_mu, const Vec2& point, LatticeSquare* square = nullptr) const;
 
   double trial_factor() const { return trial_factor_; }
 

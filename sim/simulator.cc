@@ -36,6 +36,10 @@ Simulator::Simulator(std::shared_ptr<const Model> model, const SimOptions& optio
       encoder_phase_(EncoderPhase(model_->robot.encoder, seed)),
       servo_rng_(seed, "servo"),
       lidar_(robot_.lidar, *model_->ray_caster),
+      clearance_(*model_->ray_caster),
+      wheel_surface_{SurfaceLookup(model_->world), SurfaceLookup(model_->world)},
+      caster_surface_(model_->robot.casters.size(), SurfaceLookup(model_->world)),
+      caster_mu_square_(model_->robot.casters.size()),
       sensors_(MakeSensors(*model_, options, seed)) {
   if (!(options_.dt_s > 0.0) || options_.dt_s > 1.0 / robot_.encoder.rate_hz ||
       options_.dt_s > 1.0 / options_.control_rate_hz ||
@@ -172,16 +176,17 @@ const StepEvents& Simulator::Step(const base::Twist& command) {
   for (int w = 0; w < 2; ++w) {
     const Vec2 contact =
         chassis.Apply(drive_model_.wheel_contact_body[w] + Vec2(0.0, inputs_.wheel_lateral_m[w]));
-    const Surface surface = SurfaceAt(model_->world, contact);
-    inputs_.wheel_mu[w] = friction_.Vary(surface.mu, contact);
+    const Surface surface = wheel_surface_[w].At(contact);
+    inputs_.wheel_mu[w] = friction_.Vary(surface.mu, contact, &wheel_mu_square_[w]);
     inputs_.wheel_rolling[w] = surface.rolling_resistance;
-    const double slope = floor_.Slope(contact, heading, surface.tile_joints);
+    const double slope =
+        floor_.Slope(contact, heading, surface.tile_joints, &wheel_slope_squares_[w]);
     inputs_.wheel_slope_cos[w] = 1.0 / std::sqrt(1.0 + slope * slope);
   }
   for (std::size_t k = 0; k < robot_.casters.size(); ++k) {
     const Vec2 contact = chassis.Apply(robot_.casters[k]);
-    const Surface surface = SurfaceAt(model_->world, contact);
-    inputs_.caster_mu[k] = friction_.Vary(surface.mu, contact);
+    const Surface surface = caster_surface_[k].At(contact);
+    inputs_.caster_mu[k] = friction_.Vary(surface.mu, contact, &caster_mu_square_[k]);
     inputs_.caster_rolling[k] = surface.rolling_resistance;
   }
   inputs_.yaw_rad = yaw_rad_;
@@ -209,7 +214,7 @@ const StepEvents& Simulator::Step(const base::Twist& command) {
   yaw_rad_ += drive_.yaw_rate * dt;
   const double reach =
       model_->footprint_radius_m + drive_.com_velocity.norm() * dt + kContactMarginM;
-  if (model_->ray_caster->AnySolidNear({pose0.x_m, pose0.y_m}, reach)) {
+  if (clearance_.AnySolidNear({pose0.x_m, pose0.y_m}, reach)) {
     const Box2dWorld::RobotBodyState after =
         box2d().StepRobot({pose0, drive_.com_velocity, drive_.yaw_rate}, dt);
     if (after.touching) {

@@ -30,6 +30,7 @@
 
 #include "mapper/base/messages.h"
 #include "sim/box2d_world.h"
+#include "sim/contact_queries.h"
 #include "sim/drive_dynamics.h"
 #include "sim/floor_profile.h"
 #include "sim/friction_field.h"
@@ -132,6 +133,15 @@ class Simulator {
   std::array<std::uint64_t, 2> wander_seed_{};
   Rng servo_rng_;
   Lidar lidar_;  // the LiDAR's measurement model, for lidar() (the LidarSensor has its own)
+  // The per-step world queries' exact shortcuts (sim/contact_queries.h, sim/value_noise.h): the
+  // chassis' clearance, and under each wheel and caster its surface, its friction noise's lattice
+  // square and (wheels) the roughness slope's two.
+  SolidClearance clearance_;
+  std::array<SurfaceLookup, 2> wheel_surface_;
+  std::vector<SurfaceLookup> caster_surface_;
+  std::array<LatticeSquare, 2> wheel_mu_square_;
+  std::vector<LatticeSquare> caster_mu_square_;
+  std::array<std::array<LatticeSquare, 2>, 2> wheel_slope_squares_;
   std::vector<std::unique_ptr<Sensor>> sensors_;
   StepEvents events_;
 

@@ -28,16 +28,26 @@ double ValueNoise1(std::uint64_t seed, double t) {
 }
 
 double ValueNoise2(std::uint64_t seed, double x, double y) {
+  LatticeSquare square;
+  return ValueNoise2(seed, x, y, square);
+}
+
+double ValueNoise2(std::uint64_t seed, double x, double y, LatticeSquare& square) {
   const double fx = std::floor(x);
   const double fy = std::floor(y);
   const auto i = static_cast<std::int64_t>(fx);
   const auto j = static_cast<std::int64_t>(fy);
+  if (!square.valid || square.i != i || square.j != j) {
+    square = {true,
+              i,
+              j,
+              {LatticeValue(seed, i, j), LatticeValue(seed, i + 1, j), LatticeValue(seed, i, j + 1),
+               LatticeValue(seed, i + 1, j + 1)}};
+  }
   const double wx = Smoothstep(x - fx);
   const double wy = Smoothstep(y - fy);
-  const double blend = (1 - wx) * (1 - wy) * LatticeValue(seed, i, j) +
-                       wx * (1 - wy) * LatticeValue(seed, i + 1, j) +
-                       (1 - wx) * wy * LatticeValue(seed, i, j + 1) +
-                       wx * wy * LatticeValue(seed, i + 1, j + 1);
+  const double blend = (1 - wx) * (1 - wy) * square.values[0] + wx * (1 - wy) * square.values[1] +
+                       (1 - wx) * wy * square.values[2] + wx * wy * square.values[3];
   const double norm_x = (1 - wx) * (1 - wx) + wx * wx;
   const double norm_y = (1 - wy) * (1 - wy) + wy * wy;
   return blend / std::sqrt(norm_x * norm_y);

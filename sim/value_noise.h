@@ -23,6 +23,19 @@ double ValueNoise1(std::uint64_t seed, double t);
 // Returns the noise at (x, y) in lattice units.
 double ValueNoise2(std::uint64_t seed, double x, double y);
 
+// The four node values of the last lattice square one caller sampled, so that a point that moves
+// slowly (a wheel's contact, a few mm a step against a lattice of 20 cm or more) hashes them once
+// per square, not per sample. One per sampled point; it belongs to one seed.
+struct LatticeSquare {
+  bool valid = false;
+  std::int64_t i = 0, j = 0;
+  double values[4] = {0.0, 0.0, 0.0, 0.0};  // (i, j), (i+1, j), (i, j+1), (i+1, j+1)
+};
+
+// Returns ValueNoise2(seed, x, y), bit for bit, reusing 'square''s node values where (x, y) lies
+// in the same square (and refilling it otherwise).
+double ValueNoise2(std::uint64_t seed, double x, double y, LatticeSquare& square);
+
 }  // namespace odolab::sim
 
 #endif  // ODOLAB_SIM_VALUE_NOISE_H_

@@ -17,6 +17,7 @@ endfunction()
 
 odolab_test(sim_tests odolab_sim
   sim/beacon_sensor_test.cc
+  sim/contact_queries_test.cc
   sim/gyro_sensor_test.cc
   sim/friction_field_test.cc
   sim/non_systematic_test.cc

@@ -1,0 +1,50 @@
+#include "sim/contact_queries.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace odolab::sim {
+
+bool SolidClearance::AnySolidNear(const Vec2& center, double radius_m) {
+  if (clear_ && (center - clear_center_).norm() + radius_m <= clear_radius_m_ - kQueryDiscMarginM) {
+    ++answered_from_disc_;
+    return false;
+  }
+  clear_ = false;
+  if (retry_in_ > 0) {
+    --retry_in_;
+    return caster_->AnySolidNear(center, radius_m);
+  }
+  const double larger = radius_m + kSlackM;
+  if (!caster_->AnySolidNear(center, larger)) {
+    clear_ = true;
+    clear_center_ = center;
+    clear_radius_m_ = larger;
+    return false;
+  }
+  retry_in_ = kRetrySteps;
+  return caster_->AnySolidNear(center, radius_m);
+}
+
+Surface SurfaceLookup::At(const Vec2& point) {
+  if (valid_ && (point - center_).norm() < radius_m_ - kQueryDiscMarginM) {
+    ++answered_from_disc_;
+    return surface_;
+  }
+  surface_ = SurfaceAt(*world_, point);
+  double nearest_squared = std::numeric_limits<double>::infinity();
+  for (const FrictionZone& zone : world_->surfaces) {
+    const Polygon& polygon = zone.polygon;
+    for (std::size_t i = 0, n = polygon.size(), j = n - 1; i < n; j = i++) {
+      nearest_squared =
+          std::min(nearest_squared, PointSegmentDistanceSquared(point, polygon[j], polygon[i]));
+    }
+  }
+  valid_ = true;
+  center_ = point;
+  radius_m_ = std::sqrt(nearest_squared);
+  return surface_;
+}
+
+}  // namespace odolab::sim
