@@ -15,9 +15,11 @@ Vec2 Rotate(const Vec2& v, double c, double s) {
   return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
 }
 
-// The accelerations [dvx, dvy, dyaw_rate, dwheel_l, dwheel_r] at velocity 'u'.
-Vector5 Accelerations(const DriveModel& model, const Vector5& u, const DriveInputs& inputs,
-                      double c, double s, DriveForces* forces) {
+// The accelerations [dvx, dvy, dyaw_rate, dwheel_l, dwheel_r] at velocity 'u', plainly: each
+// contact's lever arm and velocity in the world frame, each force turned back into it. The
+// reference the fast evaluation below is tested against (DriveAccelerationsReference).
+Vector5 AccelerationsReference(const DriveModel& model, const Vector5& u, const DriveInputs& inputs,
+                               double c, double s, DriveForces* forces) {
   const Vec2 velocity(u[0], u[1]);
   const double yaw_rate = u[2];
   Vec2 total_force(0.0, 0.0);  // world
@@ -83,6 +85,104 @@ Vector5 Accelerations(const DriveModel& model, const Vector5& u, const DriveInpu
   return acceleration;
 }
 
+// What the evaluations of one step share, computed once per step: the heading's rotation, each
+// contact's lever arm about the centre of mass (base_link axes) and its coefficients.
+struct StepTerms {
+  double c = 1.0, s = 0.0;
+  struct Wheel {
+    Vec2 arm{0.0, 0.0};     // contact point minus centre of mass, base_link
+    double rim = 0.0;       // r cos(phi): the rim's horizontal speed per rad/s
+    double normal = 0.0;    // N
+    double inv_mu = 0.0;    // 1 / mu
+    double rolling = 0.0;   // (c_rr + the floor's) N r
+    double setpoint = 0.0;  // servo goal, rad/s
+    double integral = 0.0;  // servo integral torque
+  };
+  std::array<Wheel, 2> wheels;
+};
+
+StepTerms MakeStepTerms(const DriveModel& model, const DriveInputs& inputs, double c, double s) {
+  StepTerms terms;
+  terms.c = c;
+  terms.s = s;
+  for (int w = 0; w < 2; ++w) {
+    StepTerms::Wheel& wheel = terms.wheels[w];
+    const double r = model.wheel_radius_m[w];
+    wheel.arm = model.wheel_contact_body[w] + Vec2(0.0, inputs.wheel_lateral_m[w]) - model.com_body;
+    wheel.rim = r * inputs.wheel_slope_cos[w];
+    wheel.normal = model.wheel_normal_n[w];
+    wheel.inv_mu = 1.0 / inputs.wheel_mu[w];
+    wheel.rolling = (model.tyre_rolling_resistance + inputs.wheel_rolling[w]) * wheel.normal * r;
+    wheel.setpoint = inputs.wheel_setpoint[w];
+    wheel.integral = inputs.servo_integral_nm[w];
+  }
+  return terms;
+}
+
+// TyreForce's force (see the header), from the slip's two components and 1 / mu: the speed scale
+// d's square root and reciprocal run alongside the demand's norm, so the chain to the friction
+// curve is one square root, one division and two products.
+[[gnu::always_inline]] inline Vec2 TyreForceKernel(double vx, double vy, double rim_speed,
+                                                   double normal_n, double inv_mu, double cx,
+                                                   double cy, double stiction_speed) {
+  const double sliding_x = vx - rim_speed;
+  const double inv_d =
+      1.0 / std::sqrt(0.5 * (vx * vx + rim_speed * rim_speed) + stiction_speed * stiction_speed);
+  const double kx = cx * sliding_x;
+  const double ky = cy * vy;
+  const double scale = TanhOverX(std::sqrt(kx * kx + ky * ky) * (inv_d * inv_mu));
+  const double f = -normal_n * scale * inv_d;
+  return {f * kx, f * ky};
+}
+
+// The accelerations at velocity 'u' (AccelerationsReference's), in base_link axes: the chassis
+// velocity is turned into them once, each contact's velocity is that plus the yaw rate across its
+// arm, the forces and torques sum there (a cross product does not change under a rotation), and
+// the total force is turned back once.
+Vector5 Accelerations(const DriveModel& model, const StepTerms& terms, const Vector5& u,
+                      const DriveInputs& inputs) {
+  const double c = terms.c, s = terms.s;
+  const double yaw_rate = u[2];
+  const Vec2 v(c * u[0] + s * u[1], -s * u[0] + c * u[1]);  // the chassis, base_link axes
+  Vec2 force(0.0, 0.0);                                     // base_link axes
+  double torque = 0.0;
+  Vector5 acceleration;
+  for (int w = 0; w < 2; ++w) {
+    const StepTerms::Wheel& wheel = terms.wheels[w];
+    const double vx = v.x() - yaw_rate * wheel.arm.y();
+    const double vy = v.y() + yaw_rate * wheel.arm.x();
+    const double omega = u[3 + w];
+    const Vec2 f = TyreForceKernel(vx, vy, wheel.rim * omega, wheel.normal, wheel.inv_mu,
+                                   model.longitudinal_stiffness, model.cornering_stiffness,
+                                   model.stiction_speed_mps);
+    force += f;
+    torque += Cross(wheel.arm, f);
+    const double demand = model.servo_gain * (wheel.setpoint - omega) + wheel.integral;
+    const double motor = demand * TanhOverX(demand / model.max_torque_nm);
+    const double rolling =
+        wheel.rolling * std::tanh(model.wheel_radius_m[w] * omega / model.stiction_speed_mps);
+    acceleration[3 + w] =
+        (motor - rolling - model.wheel_radius_m[w] * f.x()) / model.wheel_inertia_kgm2;
+  }
+  for (std::size_t k = 0; k < model.caster_body.size(); ++k) {
+    const Vec2 arm = model.caster_body[k] - model.com_body;
+    const Vec2 v_contact(v.x() - yaw_rate * arm.y(), v.y() + yaw_rate * arm.x());
+    const double coefficient =
+        model.caster_type == CasterType::kBall
+            ? std::min(model.caster_rolling_resistance + inputs.caster_rolling[k],
+                       inputs.caster_mu[k])
+            : std::min(model.caster_friction, inputs.caster_mu[k]);
+    const Vec2 f = RegularizedFriction(v_contact, coefficient * model.caster_normal_n,
+                                       model.stiction_speed_mps);
+    force += f;
+    torque += Cross(arm, f);
+  }
+  acceleration[0] = (c * force.x() - s * force.y()) / model.mass_kg;
+  acceleration[1] = (s * force.x() + c * force.y()) / model.mass_kg;
+  acceleration[2] = torque / model.yaw_inertia_kgm2;
+  return acceleration;
+}
+
 Vector5 Pack(const DriveState& state) {
   Vector5 u;
   u << state.com_velocity.x(), state.com_velocity.y(), state.yaw_rate, state.wheel_speed[0],
@@ -96,38 +196,25 @@ double EffectiveRadius(double unloaded_radius_m, double normal_n, double radial_
   return unloaded_radius_m - normal_n / radial_stiffness / 3.0;
 }
 
-double TanhOverX(double x) {
-  const double z = x * x;
-  if (z < 1.0 / 64.0) {
-    // tanh(x) / x = sum of 2^(2n+2) (2^(2n+2) - 1) B_(2n+2) x^(2n) / (2n+2)!, by Horner in x^2.
-    constexpr double c[] = {
-        1.0,           -1.0 / 3.0,         2.0 / 15.0,          -17.0 / 315.0,
-        62.0 / 2835.0, -1382.0 / 155925.0, 21844.0 / 6081075.0, -929569.0 / 638512875.0};
-    double sum = c[7];
-    for (int k = 6; k >= 0; --k) sum = sum * z + c[k];
-    return sum;
-  }
-  return std::tanh(x) / x;
-}
-
-Vec2 RegularizedFriction(const Vec2& sliding_velocity, double max_force, double stiction_speed) {
-  const double speed = sliding_velocity.norm();
-  // tanh(x) / x -> 1 as x -> 0: the linear (viscous) regime below the stiction speed.
-  const double scale = TanhOverX(speed / stiction_speed) / stiction_speed;
-  return -max_force * scale * sliding_velocity;
-}
-
 Vec2 TyreForce(const Vec2& contact_velocity, double rim_speed, double normal_n, double mu,
                double longitudinal_stiffness, double cornering_stiffness, double stiction_speed) {
-  const double sliding_x = contact_velocity.x() - rim_speed;
-  const double d =
-      std::sqrt(0.5 * (contact_velocity.x() * contact_velocity.x() + rim_speed * rim_speed) +
-                stiction_speed * stiction_speed);
-  const Vec2 demand(longitudinal_stiffness * sliding_x / d,
-                    cornering_stiffness * contact_velocity.y() / d);
-  // tanh(x) / x -> 1 as x -> 0: the linear regime, F = -N k.
-  const double scale = TanhOverX(demand.norm() / mu);
-  return -normal_n * scale * demand;
+  return TyreForceKernel(contact_velocity.x(), contact_velocity.y(), rim_speed, normal_n, 1.0 / mu,
+                         longitudinal_stiffness, cornering_stiffness, stiction_speed);
+}
+
+std::array<double, 5> DriveAccelerations(const DriveModel& model, const DriveState& state,
+                                         const DriveInputs& inputs) {
+  const double c = std::cos(inputs.yaw_rad);
+  const double s = std::sin(inputs.yaw_rad);
+  const Vector5 a = Accelerations(model, MakeStepTerms(model, inputs, c, s), Pack(state), inputs);
+  return {a[0], a[1], a[2], a[3], a[4]};
+}
+
+std::array<double, 5> DriveAccelerationsReference(const DriveModel& model, const DriveState& state,
+                                                  const DriveInputs& inputs) {
+  const Vector5 a = AccelerationsReference(model, Pack(state), inputs, std::cos(inputs.yaw_rad),
+                                           std::sin(inputs.yaw_rad), nullptr);
+  return {a[0], a[1], a[2], a[3], a[4]};
 }
 
 DriveModel MakeDriveModel(const RobotSpec& robot, double gravity_mps2) {
@@ -180,8 +267,8 @@ DriveModel MakeDriveModel(const RobotSpec& robot, double gravity_mps2) {
 DriveForces EvaluateForces(const DriveModel& model, const DriveState& state,
                            const DriveInputs& inputs) {
   DriveForces forces;
-  Accelerations(model, Pack(state), inputs, std::cos(inputs.yaw_rad), std::sin(inputs.yaw_rad),
-                &forces);
+  AccelerationsReference(model, Pack(state), inputs, std::cos(inputs.yaw_rad),
+                         std::sin(inputs.yaw_rad), &forces);
   return forces;
 }
 
@@ -190,6 +277,7 @@ DriveState StepDrive(const DriveModel& model, const DriveState& state, const Dri
   const double c = std::cos(inputs.yaw_rad);
   const double s = std::sin(inputs.yaw_rad);
   const Vector5 u0 = Pack(state);
+  const StepTerms terms = MakeStepTerms(model, inputs, c, s);
   // Backward Euler, u = u0 + dt f(u), solved by Newton's method from u0. Friction that opposes
   // sliding and a servo that opposes its error are dissipative, so backward Euler is stable for
   // any dt; a robot at rest with no command stays exactly at rest (g(u0) = 0, no iteration).
@@ -202,7 +290,7 @@ DriveState StepDrive(const DriveModel& model, const DriveState& state, const Dri
   constexpr double kToleranceMps = kDriveToleranceMps;
   constexpr int kMaxIterations = 50;
   Vector5 u = u0;
-  Vector5 f = Accelerations(model, u, inputs, c, s, nullptr);
+  Vector5 f = Accelerations(model, terms, u, inputs);
   Vector5 residual = u - u0 - dt_s * f;
   // The Jacobian of f by forward differences, each velocity perturbed by a small fraction of the
   // stiction speed (the scale on which the forces change).
@@ -231,7 +319,7 @@ DriveState StepDrive(const DriveModel& model, const DriveState& state, const Dri
         const double step = h / scale[k];
         Vector5 plus = u;
         plus[k] += step;
-        jacobian.col(k) = (Accelerations(model, plus, inputs, c, s, nullptr) - f) / step;
+        jacobian.col(k) = (Accelerations(model, terms, plus, inputs) - f) / step;
       }
       const Matrix5 matrix = Matrix5::Identity() - dt_s * jacobian;
       system->compute(matrix);
@@ -248,7 +336,7 @@ DriveState StepDrive(const DriveModel& model, const DriveState& state, const Dri
     bool reduced = false;
     for (int halving = 0; halving < 30 && !reduced; ++halving, fraction *= 0.5) {
       const Vector5 trial = u + fraction * delta;
-      const Vector5 trial_f = Accelerations(model, trial, inputs, c, s, nullptr);
+      const Vector5 trial_f = Accelerations(model, terms, trial, inputs);
       const Vector5 trial_residual = trial - u0 - dt_s * trial_f;
       const double trial_norm = trial_residual.cwiseProduct(scale).norm();
       if (trial_norm < norm) {

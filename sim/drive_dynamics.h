@@ -35,6 +35,7 @@
 
 #include <Eigen/Dense>
 #include <array>
+#include <cmath>
 #include <vector>
 
 #include "sim/geometry.h"
@@ -131,13 +132,42 @@ DriveState StepDrive(const DriveModel& model, const DriveState& state, const Dri
 DriveForces EvaluateForces(const DriveModel& model, const DriveState& state,
                            const DriveInputs& inputs);
 
+// Returns the accelerations [dvx, dvy, dyaw_rate, dwheel_l, dwheel_r] at 'state': what StepDrive
+// evaluates (the chassis' velocity turned into base_link axes once, the forces summed there), and
+// the plain reference (each contact's arm and velocity in the world frame, each force turned back
+// into it), which it agrees with to rounding.
+std::array<double, 5> DriveAccelerations(const DriveModel& model, const DriveState& state,
+                                         const DriveInputs& inputs);
+std::array<double, 5> DriveAccelerationsReference(const DriveModel& model, const DriveState& state,
+                                                  const DriveInputs& inputs);
+
 // Returns tanh(x) / x (1 at 0), the friction curves' shape: for |x| < 1/8 (a tyre's creep, a
 // servo's torque far from its limit: nearly every evaluation) by its Taylor series to the x^14
-// term, whose remainder is below 2e-18; else std::tanh(x) / x.
-double TanhOverX(double x);
+// term, whose remainder is below 2e-18, summed by Estrin's scheme (three levels of products
+// instead of Horner's seven in a row); else std::tanh(x) / x.
+inline double TanhOverX(double x) {
+  const double z = x * x;
+  if (z < 1.0 / 64.0) {
+    // tanh(x) / x = sum of 2^(2n+2) (2^(2n+2) - 1) B_(2n+2) x^(2n) / (2n+2)!, in z = x^2.
+    constexpr double c0 = 1.0, c1 = -1.0 / 3.0, c2 = 2.0 / 15.0, c3 = -17.0 / 315.0;
+    constexpr double c4 = 62.0 / 2835.0, c5 = -1382.0 / 155925.0, c6 = 21844.0 / 6081075.0;
+    constexpr double c7 = -929569.0 / 638512875.0;
+    const double z2 = z * z;
+    const double low = (c0 + c1 * z) + (c2 + c3 * z) * z2;
+    const double high = (c4 + c5 * z) + (c6 + c7 * z) * z2;
+    return low + high * (z2 * z2);
+  }
+  return std::tanh(x) / x;
+}
 
 // Returns mu N tanh(|v| / v_s) along -v/|v|: regularised Coulomb friction against sliding 'v'.
-Vec2 RegularizedFriction(const Vec2& sliding_velocity, double max_force, double stiction_speed);
+inline Vec2 RegularizedFriction(const Vec2& sliding_velocity, double max_force,
+                                double stiction_speed) {
+  const double speed = sliding_velocity.norm();
+  // tanh(x) / x -> 1 as x -> 0: the linear (viscous) regime below the stiction speed.
+  const double scale = TanhOverX(speed / stiction_speed) / stiction_speed;
+  return -max_force * scale * sliding_velocity;
+}
 
 // Returns the force of the ground on a tyre (wheel axes) whose contact point moves at
 // 'contact_velocity' while its rim turns at horizontal speed 'rim_speed' (see above).

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/rng.h"
 #include "sim/robot_spec.h"
 #include "tests/shipped_files.h"
 
@@ -33,6 +34,48 @@ TEST_F(DriveDynamicsTest, StaticLoadsBalanceTheWeight) {
   // Moments about the axle: the casters at x = -0.177 balance the centre of mass at x = -0.064.
   EXPECT_NEAR(casters * -0.177, weight * -0.064, 1e-9);
   EXPECT_DOUBLE_EQ(model_.wheel_normal_n[kLeft], model_.wheel_normal_n[kRight]);
+}
+
+// The evaluation StepDrive uses (base_link axes, the forces summed there) against the plain one
+// (world frame, contact by contact), on random states and floors: creep, sliding on ice, turning
+// in place, near rest; the servo near and at its torque limit. Each acceleration agrees to
+// rounding of the largest term it sums.
+TEST_F(DriveDynamicsTest, TheFastEvaluationIsThePlainOneToRounding) {
+  Rng rng(21, "accelerations");
+  double worst = 0.0;
+  for (int i = 0; i < 20000; ++i) {
+    DriveState state;
+    const double speed =
+        rng.Uniform(0.0, 1.0) < 0.2 ? rng.Uniform(-0.01, 0.01) : rng.Uniform(-0.5, 0.5);
+    const double heading = rng.Uniform(-M_PI, M_PI);
+    state.com_velocity = speed * Vec2(std::cos(heading), std::sin(heading));
+    state.yaw_rate = rng.Uniform(-3.0, 3.0);
+    for (double& w : state.wheel_speed) w = rng.Uniform(-15.0, 15.0);
+    DriveInputs inputs = inputs_;
+    inputs.yaw_rad = rng.Uniform(-10.0, 10.0);
+    for (int w = 0; w < 2; ++w) {
+      inputs.wheel_mu[w] = rng.Uniform(0.03, 1.0);
+      inputs.wheel_setpoint[w] = rng.Uniform(-8.0, 8.0);
+      inputs.servo_integral_nm[w] = rng.Uniform(-0.5, 0.5);
+      inputs.wheel_rolling[w] = rng.Uniform(0.0, 0.03);
+      inputs.wheel_lateral_m[w] = rng.Uniform(-0.009, 0.009);
+      inputs.wheel_slope_cos[w] = std::cos(rng.Uniform(-0.05, 0.05));
+    }
+    for (std::size_t k = 0; k < inputs.caster_mu.size(); ++k) {
+      inputs.caster_mu[k] = rng.Uniform(0.03, 1.0);
+      inputs.caster_rolling[k] = rng.Uniform(0.0, 0.03);
+    }
+    const std::array<double, 5> fast = DriveAccelerations(model_, state, inputs);
+    const std::array<double, 5> plain = DriveAccelerationsReference(model_, state, inputs);
+    // The scale of each sum: the largest force (mu N over the mass), torque or motor term.
+    const double scale[5] = {9.81, 9.81, 9.81 / 0.1, 1e3, 1e3};
+    for (int k = 0; k < 5; ++k) {
+      ASSERT_TRUE(std::isfinite(fast[k]));
+      worst = std::max(worst, std::abs(fast[k] - plain[k]) / scale[k]);
+    }
+  }
+  EXPECT_LT(worst, 1e-13);
+  EXPECT_GT(worst, 0.0);  // the two are different sums, not one code path
 }
 
 TEST_F(DriveDynamicsTest, CentreOfMassOutsideTheSupportIsRejected) {
