@@ -19,13 +19,6 @@ OccupancyGrid::OccupancyGrid(int width, int height, double resolution_m, const b
       max_log_odds_(max_log_odds),
       log_odds_(static_cast<std::size_t>(width) * height, storage) {}
 
-void OccupancyGrid::ToGrid(double x_m, double y_m, double& gx, double& gy) const {
-  const double dx = x_m - origin_.x_m;
-  const double dy = y_m - origin_.y_m;
-  gx = (cos_ * dx + sin_ * dy) / resolution_m_;
-  gy = (-sin_ * dx + cos_ * dy) / resolution_m_;
-}
-
 void OccupancyGrid::CellCenter(int ix, int iy, double& x_m, double& y_m) const {
   const double gx = (ix + 0.5) * resolution_m_;
   const double gy = (iy + 0.5) * resolution_m_;

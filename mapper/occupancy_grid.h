@@ -38,7 +38,12 @@ class OccupancyGrid {
   float max_log_odds() const { return max_log_odds_; }
 
   // Returns the point 'p' (map frame) in grid units: cell (i, j) spans [i, i+1) x [j, j+1).
-  void ToGrid(double x_m, double y_m, double& gx, double& gy) const;
+  void ToGrid(double x_m, double y_m, double& gx, double& gy) const {
+    const double dx = x_m - origin_.x_m;
+    const double dy = y_m - origin_.y_m;
+    gx = (cos_ * dx + sin_ * dy) / resolution_m_;
+    gy = (-sin_ * dx + cos_ * dy) / resolution_m_;
+  }
   // Returns the map-frame centre of cell (ix, iy).
   void CellCenter(int ix, int iy, double& x_m, double& y_m) const;
   bool Contains(int ix, int iy) const { return ix >= 0 && iy >= 0 && ix < width_ && iy < height_; }

@@ -50,12 +50,6 @@ ScanInserterOptions ScanInserterOptions::Preset(const std::string& name) {
 
 ScanInserter::ScanInserter(const ScanInserterOptions& options) : options_(options) {}
 
-int ScanInserter::CellCount(const Beam& beam) const {
-  const int dx = std::abs(beam.ix1 - beam.ix0);
-  const int dy = std::abs(beam.iy1 - beam.iy0);
-  return options_.ray_walk == RayWalk::kExact ? dx + dy + 1 : std::max(dx, dy) + 1;
-}
-
 void ScanInserter::Walk(const Beam& beam) {
   cells_.clear();
   if (options_.ray_walk == RayWalk::kExact) {
@@ -358,12 +352,6 @@ void ScanInserter::UpdateCells(const Beam& beam, int count, int free_count, bool
     if (count > ddx) visit(x1, y1, ddx);  // the end cell, as BresenhamLine appends it
   }
   cell_updates_ += updates;
-}
-
-bool ScanInserter::Inside(const Beam& beam, const OccupancyGrid& grid) {
-  return std::min(beam.ix0, beam.ix1) >= 0 && std::min(beam.iy0, beam.iy1) >= 0 &&
-         std::max(beam.ix0, beam.ix1) < grid.width() &&
-         std::max(beam.iy0, beam.iy1) < grid.height();
 }
 
 void ScanInserter::MissTwoExactWalks(const Beam& a, int count_a, const Beam& b, int count_b,

@@ -24,7 +24,9 @@
 #ifndef ODOLAB_MAPPER_SCAN_INSERTER_H_
 #define ODOLAB_MAPPER_SCAN_INSERTER_H_
 
+#include <algorithm>
 #include <cstdint>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -91,7 +93,11 @@ class ScanInserter {
   };
   // The cells of 'beam''s walk: |dx| + |dy| + 1 for the exact walk, max(|dx|, |dy|) + 1 for
   // Bresenham.
-  int CellCount(const Beam& beam) const;
+  int CellCount(const Beam& beam) const {
+    const int dx = std::abs(beam.ix1 - beam.ix0);
+    const int dy = std::abs(beam.iy1 - beam.iy0);
+    return options_.ray_walk == RayWalk::kExact ? dx + dy + 1 : std::max(dx, dy) + 1;
+  }
   // Fills beams_ with the scan's usable beams; starts a new scan's stamps.
   void PrepareScan(const base::LaserScan& scan, const base::Pose2& sensor,
                    const OccupancyGrid& grid, const base::Pose2* sensor_end);
@@ -105,7 +111,11 @@ class ScanInserter {
                    OccupancyGrid& grid);
 
   // Whether both ends of 'beam' (so all its cells) lie inside 'grid'.
-  static bool Inside(const Beam& beam, const OccupancyGrid& grid);
+  static bool Inside(const Beam& beam, const OccupancyGrid& grid) {
+    return std::min(beam.ix0, beam.ix1) >= 0 && std::min(beam.iy0, beam.iy1) >= 0 &&
+           std::max(beam.ix0, beam.ix1) < grid.width() &&
+           std::max(beam.iy0, beam.iy1) < grid.height();
+  }
   // The once-per-scan miss updates of the first 'count_a' cells of exact walk 'a' and
   // 'count_b' of 'b', both inside the grid, the two walks interleaved.
   void MissTwoExactWalks(const Beam& a, int count_a, const Beam& b, int count_b,
