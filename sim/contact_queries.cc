@@ -28,7 +28,7 @@ bool SolidClearance::AnySolidNear(const Vec2& center, double radius_m) {
 }
 
 Surface SurfaceLookup::At(const Vec2& point) {
-  if (valid_ && (point - center_).norm() < radius_m_ - kQueryDiscMarginM) {
+  if (valid_ && (point - center_).squaredNorm() < inside_squared_) {
     ++answered_from_disc_;
     return surface_;
   }
@@ -43,7 +43,8 @@ Surface SurfaceLookup::At(const Vec2& point) {
   }
   valid_ = true;
   center_ = point;
-  radius_m_ = std::sqrt(nearest_squared);
+  const double inside = std::sqrt(nearest_squared) - kQueryDiscMarginM;
+  inside_squared_ = inside > 0.0 ? inside * inside : -1.0;
   return surface_;
 }
 

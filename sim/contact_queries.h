@@ -63,7 +63,9 @@ class SurfaceLookup {
   const WorldSpec* world_;
   bool valid_ = false;
   Vec2 center_{0.0, 0.0};
-  double radius_m_ = 0.0;  // the distance from center_ to the nearest zone edge
+  // The square of the distance from center_ to the nearest zone edge less the margin (negative:
+  // no disc), compared with squared distances (no square root per call).
+  double inside_squared_ = -1.0;
   Surface surface_;
   long long answered_from_disc_ = 0;
 };

@@ -274,8 +274,14 @@ DriveForces EvaluateForces(const DriveModel& model, const DriveState& state,
 
 DriveState StepDrive(const DriveModel& model, const DriveState& state, const DriveInputs& inputs,
                      double dt_s, NewtonCache* cache) {
-  const double c = std::cos(inputs.yaw_rad);
-  const double s = std::sin(inputs.yaw_rad);
+  return StepDrive(model, state, inputs, dt_s, cache,
+                   Vec2(std::cos(inputs.yaw_rad), std::sin(inputs.yaw_rad)));
+}
+
+DriveState StepDrive(const DriveModel& model, const DriveState& state, const DriveInputs& inputs,
+                     double dt_s, NewtonCache* cache, const Vec2& heading) {
+  const double c = heading.x();
+  const double s = heading.y();
   const Vector5 u0 = Pack(state);
   const StepTerms terms = MakeStepTerms(model, inputs, c, s);
   // Backward Euler, u = u0 + dt f(u), solved by Newton's method from u0. Friction that opposes

@@ -127,6 +127,10 @@ struct NewtonCache {
 // of an earlier step is reused while it works; the result agrees to the solver's tolerance.
 DriveState StepDrive(const DriveModel& model, const DriveState& state, const DriveInputs& inputs,
                      double dt_s, NewtonCache* cache = nullptr);
+// The same, with the heading's cosine and sine already taken: 'heading' must be
+// (cos(inputs.yaw_rad), sin(inputs.yaw_rad)).
+DriveState StepDrive(const DriveModel& model, const DriveState& state, const DriveInputs& inputs,
+                     double dt_s, NewtonCache* cache, const Vec2& heading);
 
 // Returns the forces at 'state' (explicit; for tests and diagnostics).
 DriveForces EvaluateForces(const DriveModel& model, const DriveState& state,

@@ -23,12 +23,15 @@ void Cosine(double u, double width, double height, double* value, double* slope)
 }  // namespace
 
 FloorProfile::FloorProfile(const WorldSpec& world, double wheel_radius_m, std::uint64_t seed)
-    : world_(world), wheel_radius_m_(wheel_radius_m) {
+    : world_(world) {
   Rng rng(seed, "floor");
   seed_ = rng.NextU64();
   const FloorRelief& relief = world.relief;
   joint_depth_m_ = std::min(relief.joint_depth_m,
                             relief.joint_width_m * relief.joint_width_m / (8.0 * wheel_radius_m));
+  for (const FloorBump& bump : relief.bumps) {
+    bump_width_m_.push_back(bump.width_m + 2.0 * std::sqrt(2.0 * wheel_radius_m * bump.height_m));
+  }
   flat_ = relief.roughness_stddev_m == 0.0 &&
           (relief.joint_spacing_m == 0.0 || joint_depth_m_ == 0.0) && relief.bumps.empty();
 }
@@ -47,9 +50,10 @@ double FloorProfile::Features(const Vec2& point, bool joints, Vec2* gradient) co
       (axis == 0 ? grad.x() : grad.y()) += slope;
     }
   }
-  for (const FloorBump& bump : relief.bumps) {
+  for (std::size_t b = 0; b < relief.bumps.size(); ++b) {
+    const FloorBump& bump = relief.bumps[b];
     if (bump.height_m == 0.0) continue;
-    const double width = bump.width_m + 2.0 * std::sqrt(2.0 * wheel_radius_m_ * bump.height_m);
+    const double width = bump_width_m_[b];
     // The distance to the segment and its gradient (the unit vector away from the closest point).
     const Vec2 ab = bump.b - bump.a;
     const double f = std::clamp((point - bump.a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);

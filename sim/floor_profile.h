@@ -18,6 +18,7 @@
 
 #include <array>
 #include <cstdint>
+#include <vector>
 
 #include "sim/geometry.h"
 #include "sim/value_noise.h"
@@ -46,9 +47,9 @@ class FloorProfile {
   double Features(const Vec2& point, bool joints, Vec2* gradient) const;
 
   const WorldSpec& world_;
-  double wheel_radius_m_;
   std::uint64_t seed_ = 0;
-  double joint_depth_m_ = 0.0;  // after the envelope
+  double joint_depth_m_ = 0.0;        // after the envelope
+  std::vector<double> bump_width_m_;  // each bump's width after the envelope
   bool flat_ = true;
 };
 

@@ -50,7 +50,7 @@ Simulator::Simulator(std::shared_ptr<const Model> model, const SimOptions& optio
   }
   const base::Pose2 base = start.value_or(model_->world.spawn);
   RequireFreeStart(*model_, base, start.has_value());
-  yaw_rad_ = base.yaw_rad;
+  SetYaw(base.yaw_rad);
   com_position_ = base.Apply(robot_.center_of_mass);
   inputs_.caster_mu.assign(robot_.casters.size(), model_->world.floor_mu);
   inputs_.caster_rolling.assign(robot_.casters.size(), 0.0);
@@ -90,8 +90,9 @@ void Simulator::UpdateContactOffsets() {
         tyre.contact_wander == 0.0
             ? 0.0
             : std::clamp(
-                  tyre.contact_wander *
-                      ValueNoise1(wander_seed_[w], wheel_travel_m_[w] / tyre.contact_wander_length),
+                  tyre.contact_wander * ValueNoise1(wander_seed_[w],
+                                                    wheel_travel_m_[w] / tyre.contact_wander_length,
+                                                    wander_squares_[w]),
                   -0.5 * robot_.wheel_width, 0.5 * robot_.wheel_width);
   }
 }
@@ -106,8 +107,15 @@ Box2dWorld& Simulator::box2d() {
   return *box2d_;
 }
 
+void Simulator::SetYaw(double yaw_rad) {
+  yaw_rad_ = yaw_rad;
+  yaw_cos_ = std::cos(yaw_rad);
+  yaw_sin_ = std::sin(yaw_rad);
+}
+
 base::Pose2 Simulator::pose() const {
-  const Vec2 base = com_position_ - base::Pose2{0.0, 0.0, yaw_rad_}.Rotate(robot_.center_of_mass);
+  const Vec2 base =
+      com_position_ - base::Pose2::RotateBy(robot_.center_of_mass, yaw_cos_, yaw_sin_);
   return {base.x(), base.y(), base::WrapAngle(yaw_rad_)};
 }
 
@@ -172,10 +180,11 @@ const StepEvents& Simulator::Step(const base::Twist& command) {
   // The floor under each contact: friction, rolling resistance, and the slope under each wheel
   // along its heading.
   const base::Pose2 chassis{pose0.x_m, pose0.y_m, yaw_rad_};
-  const Vec2 heading(std::cos(yaw_rad_), std::sin(yaw_rad_));
+  const Vec2 heading(yaw_cos_, yaw_sin_);
   for (int w = 0; w < 2; ++w) {
     const Vec2 contact =
-        chassis.Apply(drive_model_.wheel_contact_body[w] + Vec2(0.0, inputs_.wheel_lateral_m[w]));
+        chassis.Apply(drive_model_.wheel_contact_body[w] + Vec2(0.0, inputs_.wheel_lateral_m[w]),
+                      yaw_cos_, yaw_sin_);
     const Surface surface = wheel_surface_[w].At(contact);
     inputs_.wheel_mu[w] = friction_.Vary(surface.mu, contact, &wheel_mu_square_[w]);
     inputs_.wheel_rolling[w] = surface.rolling_resistance;
@@ -184,7 +193,7 @@ const StepEvents& Simulator::Step(const base::Twist& command) {
     inputs_.wheel_slope_cos[w] = 1.0 / std::sqrt(1.0 + slope * slope);
   }
   for (std::size_t k = 0; k < robot_.casters.size(); ++k) {
-    const Vec2 contact = chassis.Apply(robot_.casters[k]);
+    const Vec2 contact = chassis.Apply(robot_.casters[k], yaw_cos_, yaw_sin_);
     const Surface surface = caster_surface_[k].At(contact);
     inputs_.caster_mu[k] = friction_.Vary(surface.mu, contact, &caster_mu_square_[k]);
     inputs_.caster_rolling[k] = surface.rolling_resistance;
@@ -201,7 +210,7 @@ const StepEvents& Simulator::Step(const base::Twist& command) {
 
   // Wheels and chassis velocities, implicitly; then positions with the new velocities.
   const std::array<double, 2> angle0 = wheel_angle_;
-  drive_ = StepDrive(drive_model_, drive_, inputs_, dt, &newton_cache_);
+  drive_ = StepDrive(drive_model_, drive_, inputs_, dt, &newton_cache_, heading);
   for (int w = 0; w < 2; ++w) {
     wheel_angle_[w] += drive_.wheel_speed[w] * dt;
     wheel_travel_m_[w] += std::abs(drive_.wheel_speed[w] * dt) * drive_model_.wheel_radius_m[w];
@@ -211,7 +220,7 @@ const StepEvents& Simulator::Step(const base::Twist& command) {
   // touched something its (single-precision) result, with the contact resolved, is taken.
   const double yaw_before = yaw_rad_;
   com_position_ += drive_.com_velocity * dt;
-  yaw_rad_ += drive_.yaw_rate * dt;
+  SetYaw(yaw_rad_ + drive_.yaw_rate * dt);
   const double reach =
       model_->footprint_radius_m + drive_.com_velocity.norm() * dt + kContactMarginM;
   if (clearance_.AnySolidNear({pose0.x_m, pose0.y_m}, reach)) {
@@ -221,7 +230,7 @@ const StepEvents& Simulator::Step(const base::Twist& command) {
       ++contact_steps_;
       last_contact_ = ContactEvent{t1, after.contact_point, after.base};
       if (!first_contact_) first_contact_ = last_contact_;
-      yaw_rad_ = yaw_before + base::WrapAngle(after.base.yaw_rad - yaw_before);
+      SetYaw(yaw_before + base::WrapAngle(after.base.yaw_rad - yaw_before));
       com_position_ = after.base.Apply(robot_.center_of_mass);
       drive_.com_velocity = after.com_velocity;
       drive_.yaw_rate = after.yaw_rate;

@@ -116,6 +116,8 @@ class Simulator {
  private:
   // Sets the tyres' contact offsets for the distance each wheel has rolled.
   void UpdateContactOffsets();
+  // Sets the heading and its cosine and sine (taken once per step, for every use in it).
+  void SetYaw(double yaw_rad);
   // Turns the latched command into wheel goal speeds (the firmware's inverse kinematics).
   void MotorControl(const base::Twist& command);
   // Returns the Box2D world, made on the first step near a solid: until then Box2D has never
@@ -142,6 +144,7 @@ class Simulator {
   std::array<LatticeSquare, 2> wheel_mu_square_;
   std::vector<LatticeSquare> caster_mu_square_;
   std::array<std::array<LatticeSquare, 2>, 2> wheel_slope_squares_;
+  std::array<LatticeSquare, 2> wander_squares_;  // the contact wander's 1D lattice, per wheel
   std::vector<std::unique_ptr<Sensor>> sensors_;
   StepEvents events_;
 
@@ -150,6 +153,7 @@ class Simulator {
   double time_s_ = 0.0;
   Vec2 com_position_{0.0, 0.0};  // world
   double yaw_rad_ = 0.0;
+  double yaw_cos_ = 1.0, yaw_sin_ = 0.0;  // of yaw_rad_, set with it (SetYaw)
   DriveState drive_;
   std::array<double, 2> wheel_angle_{};
   std::array<double, 2> wheel_target_{};    // from motor control

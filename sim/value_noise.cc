@@ -20,10 +20,18 @@ double LatticeValue(std::uint64_t seed, std::int64_t i, std::int64_t j) {
 }
 
 double ValueNoise1(std::uint64_t seed, double t) {
+  LatticeSquare square;
+  return ValueNoise1(seed, t, square);
+}
+
+double ValueNoise1(std::uint64_t seed, double t, LatticeSquare& square) {
   const double f = std::floor(t);
   const auto i = static_cast<std::int64_t>(f);
+  if (!square.valid || square.i != i || square.j != 0) {
+    square = {true, i, 0, {LatticeValue(seed, i, 0), LatticeValue(seed, i + 1, 0), 0.0, 0.0}};
+  }
   const double w = Smoothstep(t - f);
-  const double blend = (1.0 - w) * LatticeValue(seed, i, 0) + w * LatticeValue(seed, i + 1, 0);
+  const double blend = (1.0 - w) * square.values[0] + w * square.values[1];
   return blend / std::sqrt((1.0 - w) * (1.0 - w) + w * w);
 }
 

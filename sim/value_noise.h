@@ -36,6 +36,10 @@ struct LatticeSquare {
 // in the same square (and refilling it otherwise).
 double ValueNoise2(std::uint64_t seed, double x, double y, LatticeSquare& square);
 
+// Returns ValueNoise1(seed, t), bit for bit, the same way: 'square' holds the nodes (i, 0) and
+// (i + 1, 0) of the last interval (values[0] and values[1]).
+double ValueNoise1(std::uint64_t seed, double t, LatticeSquare& square);
+
 }  // namespace odolab::sim
 
 #endif  // ODOLAB_SIM_VALUE_NOISE_H_

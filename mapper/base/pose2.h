@@ -36,6 +36,14 @@ struct Pose2 {
     const double s = std::sin(yaw_rad);
     return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
   }
+  // Rotate and Apply with the heading's cosine 'c' and sine 's' already taken (cos and sin of
+  // yaw_rad): the same sums in the same order, so the same bits.
+  static Eigen::Vector2d RotateBy(const Eigen::Vector2d& v, double c, double s) {
+    return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
+  }
+  Eigen::Vector2d Apply(const Eigen::Vector2d& p, double c, double s) const {
+    return {x_m + c * p.x() - s * p.y(), y_m + s * p.x() + c * p.y()};
+  }
   // Returns the point 'p' (this frame) in the parent frame: R p + t.
   Eigen::Vector2d Apply(const Eigen::Vector2d& p) const {
     const double c = std::cos(yaw_rad);
