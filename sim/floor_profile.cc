@@ -30,7 +30,13 @@ FloorProfile::FloorProfile(const WorldSpec& world, double wheel_radius_m, std::u
   joint_depth_m_ = std::min(relief.joint_depth_m,
                             relief.joint_width_m * relief.joint_width_m / (8.0 * wheel_radius_m));
   for (const FloorBump& bump : relief.bumps) {
-    bump_width_m_.push_back(bump.width_m + 2.0 * std::sqrt(2.0 * wheel_radius_m * bump.height_m));
+    const double width = bump.width_m + 2.0 * std::sqrt(2.0 * wheel_radius_m * bump.height_m);
+    bump_width_m_.push_back(width);
+    const Vec2 grow = Vec2::Constant(0.5 * width * (1.0 + 1e-9) + 1e-9);
+    Aabb reach;
+    reach.Extend(bump.a.cwiseMin(bump.b) - grow);
+    reach.Extend(bump.a.cwiseMax(bump.b) + grow);
+    bump_reach_.push_back(reach);
   }
   flat_ = relief.roughness_stddev_m == 0.0 &&
           (relief.joint_spacing_m == 0.0 || joint_depth_m_ == 0.0) && relief.bumps.empty();
@@ -52,7 +58,7 @@ double FloorProfile::Features(const Vec2& point, bool joints, Vec2* gradient) co
   }
   for (std::size_t b = 0; b < relief.bumps.size(); ++b) {
     const FloorBump& bump = relief.bumps[b];
-    if (bump.height_m == 0.0) continue;
+    if (bump.height_m == 0.0 || !bump_reach_[b].Contains(point)) continue;
     const double width = bump_width_m_[b];
     // The distance to the segment and its gradient (the unit vector away from the closest point).
     const Vec2 ab = bump.b - bump.a;

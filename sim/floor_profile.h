@@ -50,6 +50,9 @@ class FloorProfile {
   std::uint64_t seed_ = 0;
   double joint_depth_m_ = 0.0;        // after the envelope
   std::vector<double> bump_width_m_;  // each bump's width after the envelope
+  // Each bump's segment's box grown by half its width (and 1e-9 m against rounding): a point
+  // outside it is farther than that from the segment, beyond the bump's profile.
+  std::vector<Aabb> bump_reach_;
   bool flat_ = true;
 };
 

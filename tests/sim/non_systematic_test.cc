@@ -3,12 +3,15 @@
 // (sim/drive_dynamics.h).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
 #include "sim/drive_dynamics.h"
 #include "sim/encoder_sensor.h"
 #include "sim/floor_profile.h"
+#include "sim/geometry.h"
+#include "sim/rng.h"
 #include "sim/simulator.h"
 #include "sim/value_noise.h"
 #include "tests/physics_limits.h"
@@ -182,6 +185,35 @@ TEST(FloorProfileTest, ABumpUnderOneWheelTurnsTheRobotUnseen) {
   EXPECT_GT(s.yaw_rad, 0.5 * predicted);
   EXPECT_LT(s.yaw_rad, 1.5 * predicted);
   EXPECT_NEAR(s.encoder_m[0], s.encoder_m[1], 2e-4);
+}
+
+// A bump's height is the raised cosine of the distance to its segment, out to half its width
+// (the envelope's), everywhere around it: beside it, past its ends, at its corners' diagonals,
+// just inside and just outside the edge.
+TEST(FloorProfileTest, ABumpsProfileIsTheCosineOfTheDistanceToItsSegment) {
+  WorldSpec world = FlatHall();
+  const Vec2 a(-1.0, 0.5), b(1.5, -0.7);
+  const double h = 0.012, w = 0.06, r = 0.033;
+  world.relief.bumps.push_back({a, b, h, w, "cable protector", 0});
+  const FloorProfile floor(world, r, 1);
+  const double width = w + 2.0 * std::sqrt(2.0 * r * h);
+  Rng rng(5, "bump");
+  int on = 0, off = 0;
+  for (int i = 0; i < 20000; ++i) {
+    // A point at a chosen distance from a chosen point of the segment (ends included), in a random
+    // direction: distances straddle half the width.
+    const double f = std::clamp(rng.Uniform(-0.1, 1.1), 0.0, 1.0);
+    const double heading = rng.Uniform(-M_PI, M_PI);
+    const double d = rng.Uniform(0.0, 0.6) * width;
+    const Vec2 p = a + f * (b - a) + d * Vec2(std::cos(heading), std::sin(heading));
+    const double u = std::sqrt(PointSegmentDistanceSquared(p, a, b));
+    const double expected =
+        u < 0.5 * width ? 0.5 * h * (1.0 + std::cos(2.0 * std::numbers::pi * u / width)) : 0.0;
+    ASSERT_NEAR(floor.Height(p, false), expected, 1e-12) << "at (" << p.x() << ", " << p.y() << ")";
+    (u < 0.5 * width ? on : off) += 1;
+  }
+  EXPECT_GT(on, 5000);
+  EXPECT_GT(off, 1000);
 }
 
 TEST(FloorProfileTest, JointsAreBridgedAndRoughnessHasItsSpread) {
