@@ -99,12 +99,20 @@ struct StepTerms {
     double integral = 0.0;  // servo integral torque
   };
   std::array<Wheel, 2> wheels;
+  // The model's constants as reciprocals: each evaluation multiplies instead of dividing.
+  double inv_mass = 0.0, inv_yaw_inertia = 0.0, inv_wheel_inertia = 0.0, inv_max_torque = 0.0;
+  double inv_stiction_speed = 0.0;
 };
 
 StepTerms MakeStepTerms(const DriveModel& model, const DriveInputs& inputs, double c, double s) {
   StepTerms terms;
   terms.c = c;
   terms.s = s;
+  terms.inv_mass = 1.0 / model.mass_kg;
+  terms.inv_yaw_inertia = 1.0 / model.yaw_inertia_kgm2;
+  terms.inv_wheel_inertia = 1.0 / model.wheel_inertia_kgm2;
+  terms.inv_max_torque = 1.0 / model.max_torque_nm;
+  terms.inv_stiction_speed = 1.0 / model.stiction_speed_mps;
   for (int w = 0; w < 2; ++w) {
     StepTerms::Wheel& wheel = terms.wheels[w];
     const double r = model.wheel_radius_m[w];
@@ -158,11 +166,11 @@ Vector5 Accelerations(const DriveModel& model, const StepTerms& terms, const Vec
     force += f;
     torque += Cross(wheel.arm, f);
     const double demand = model.servo_gain * (wheel.setpoint - omega) + wheel.integral;
-    const double motor = demand * TanhOverX(demand / model.max_torque_nm);
+    const double motor = demand * TanhOverX(demand * terms.inv_max_torque);
     const double rolling =
-        wheel.rolling * std::tanh(model.wheel_radius_m[w] * omega / model.stiction_speed_mps);
+        wheel.rolling * std::tanh(model.wheel_radius_m[w] * omega * terms.inv_stiction_speed);
     acceleration[3 + w] =
-        (motor - rolling - model.wheel_radius_m[w] * f.x()) / model.wheel_inertia_kgm2;
+        (motor - rolling - model.wheel_radius_m[w] * f.x()) * terms.inv_wheel_inertia;
   }
   for (std::size_t k = 0; k < model.caster_body.size(); ++k) {
     const Vec2 arm = model.caster_body[k] - model.com_body;
@@ -172,14 +180,16 @@ Vector5 Accelerations(const DriveModel& model, const StepTerms& terms, const Vec
             ? std::min(model.caster_rolling_resistance + inputs.caster_rolling[k],
                        inputs.caster_mu[k])
             : std::min(model.caster_friction, inputs.caster_mu[k]);
-    const Vec2 f = RegularizedFriction(v_contact, coefficient * model.caster_normal_n,
-                                       model.stiction_speed_mps);
+    // RegularizedFriction, by the reciprocal of the stiction speed.
+    const double scale =
+        TanhOverX(v_contact.norm() * terms.inv_stiction_speed) * terms.inv_stiction_speed;
+    const Vec2 f = -coefficient * model.caster_normal_n * scale * v_contact;
     force += f;
     torque += Cross(arm, f);
   }
-  acceleration[0] = (c * force.x() - s * force.y()) / model.mass_kg;
-  acceleration[1] = (s * force.x() + c * force.y()) / model.mass_kg;
-  acceleration[2] = torque / model.yaw_inertia_kgm2;
+  acceleration[0] = (c * force.x() - s * force.y()) * terms.inv_mass;
+  acceleration[1] = (s * force.x() + c * force.y()) * terms.inv_mass;
+  acceleration[2] = torque * terms.inv_yaw_inertia;
   return acceleration;
 }
 

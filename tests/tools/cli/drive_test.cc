@@ -156,7 +156,7 @@ TEST(DriveTest, RunsAreDeterministicAndThePinnedHashHolds) {
   }
   EXPECT_EQ(hash_a, hash_b);
   constexpr std::uint64_t kPinned =
-      0x9daab1817cd1b66cULL;  // the forces summed in base_link axes, tanh(x) / x by Estrin
+      0x554931a4e080f512ULL;  // the forces in base_link axes, the model's constants as reciprocals
   EXPECT_EQ(hash_a, kPinned) << "actual 0x" << std::hex << hash_a;
   // Another seed changes the LiDAR noise.
   DriveOptions other = Options(dir, "c");
