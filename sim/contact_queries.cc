@@ -28,7 +28,7 @@ bool SolidClearance::AnySolidNear(const Vec2& center, double radius_m) {
 }
 
 Surface SurfaceLookup::At(const Vec2& point) {
-  if (valid_ && (point - center_).squaredNorm() < inside_squared_) {
+  if ((point - center_).squaredNorm() < inside_squared_) {
     ++answered_from_disc_;
     return surface_;
   }
@@ -41,7 +41,6 @@ Surface SurfaceLookup::At(const Vec2& point) {
           std::min(nearest_squared, PointSegmentDistanceSquared(point, polygon[j], polygon[i]));
     }
   }
-  valid_ = true;
   center_ = point;
   const double inside = std::sqrt(nearest_squared) - kQueryDiscMarginM;
   inside_squared_ = inside > 0.0 ? inside * inside : -1.0;

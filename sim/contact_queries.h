@@ -61,10 +61,9 @@ class SurfaceLookup {
 
  private:
   const WorldSpec* world_;
-  bool valid_ = false;
   Vec2 center_{0.0, 0.0};
   // The square of the distance from center_ to the nearest zone edge less the margin (negative:
-  // no disc), compared with squared distances (no square root per call).
+  // no disc yet, or one too small to use), compared with squared distances.
   double inside_squared_ = -1.0;
   Surface surface_;
   long long answered_from_disc_ = 0;

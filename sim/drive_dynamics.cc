@@ -143,6 +143,14 @@ StepTerms MakeStepTerms(const DriveModel& model, const DriveInputs& inputs, doub
   return {f * kx, f * ky};
 }
 
+// RegularizedFriction's force, given 1 / v_s: tanh(x) / x -> 1 as x -> 0, the linear (viscous)
+// regime below the stiction speed.
+[[gnu::always_inline]] inline Vec2 FrictionKernel(const Vec2& sliding_velocity, double max_force,
+                                                  double inv_stiction_speed) {
+  const double scale = TanhOverX(sliding_velocity.norm() * inv_stiction_speed) * inv_stiction_speed;
+  return -max_force * scale * sliding_velocity;
+}
+
 // The accelerations at velocity 'u' (AccelerationsReference's), in base_link axes: the chassis
 // velocity is turned into them once, each contact's velocity is that plus the yaw rate across its
 // arm, the forces and torques sum there (a cross product does not change under a rotation), and
@@ -180,10 +188,8 @@ Vector5 Accelerations(const DriveModel& model, const StepTerms& terms, const Vec
             ? std::min(model.caster_rolling_resistance + inputs.caster_rolling[k],
                        inputs.caster_mu[k])
             : std::min(model.caster_friction, inputs.caster_mu[k]);
-    // RegularizedFriction, by the reciprocal of the stiction speed.
-    const double scale =
-        TanhOverX(v_contact.norm() * terms.inv_stiction_speed) * terms.inv_stiction_speed;
-    const Vec2 f = -coefficient * model.caster_normal_n * scale * v_contact;
+    const Vec2 f =
+        FrictionKernel(v_contact, coefficient * model.caster_normal_n, terms.inv_stiction_speed);
     force += f;
     torque += Cross(arm, f);
   }
@@ -204,6 +210,10 @@ Vector5 Pack(const DriveState& state) {
 
 double EffectiveRadius(double unloaded_radius_m, double normal_n, double radial_stiffness) {
   return unloaded_radius_m - normal_n / radial_stiffness / 3.0;
+}
+
+Vec2 RegularizedFriction(const Vec2& sliding_velocity, double max_force, double stiction_speed) {
+  return FrictionKernel(sliding_velocity, max_force, 1.0 / stiction_speed);
 }
 
 Vec2 TyreForce(const Vec2& contact_velocity, double rim_speed, double normal_n, double mu,

@@ -165,13 +165,7 @@ inline double TanhOverX(double x) {
 }
 
 // Returns mu N tanh(|v| / v_s) along -v/|v|: regularised Coulomb friction against sliding 'v'.
-inline Vec2 RegularizedFriction(const Vec2& sliding_velocity, double max_force,
-                                double stiction_speed) {
-  const double speed = sliding_velocity.norm();
-  // tanh(x) / x -> 1 as x -> 0: the linear (viscous) regime below the stiction speed.
-  const double scale = TanhOverX(speed / stiction_speed) / stiction_speed;
-  return -max_force * scale * sliding_velocity;
-}
+Vec2 RegularizedFriction(const Vec2& sliding_velocity, double max_force, double stiction_speed);
 
 // Returns the force of the ground on a tyre (wheel axes) whose contact point moves at
 // 'contact_velocity' while its rim turns at horizontal speed 'rim_speed' (see above).

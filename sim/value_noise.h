@@ -25,7 +25,8 @@ double ValueNoise2(std::uint64_t seed, double x, double y);
 
 // The four node values of the last lattice square one caller sampled, so that a point that moves
 // slowly (a wheel's contact, a few mm a step against a lattice of 20 cm or more) hashes them once
-// per square, not per sample. One per sampled point; it belongs to one seed.
+// per square, not per sample. One per sampled point; it belongs to one seed and one field (1D or
+// 2D).
 struct LatticeSquare {
   bool valid = false;
   std::int64_t i = 0, j = 0;

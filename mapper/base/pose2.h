@@ -32,22 +32,18 @@ struct Pose2 {
 
   // Returns the direction 'v' (this frame) turned into the parent frame: R v.
   Eigen::Vector2d Rotate(const Eigen::Vector2d& v) const {
-    const double c = std::cos(yaw_rad);
-    const double s = std::sin(yaw_rad);
-    return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
+    return RotateBy(v, std::cos(yaw_rad), std::sin(yaw_rad));
+  }
+  // Returns the point 'p' (this frame) in the parent frame: R p + t.
+  Eigen::Vector2d Apply(const Eigen::Vector2d& p) const {
+    return Apply(p, std::cos(yaw_rad), std::sin(yaw_rad));
   }
   // Rotate and Apply with the heading's cosine 'c' and sine 's' already taken (cos and sin of
-  // yaw_rad): the same sums in the same order, so the same bits.
+  // yaw_rad), for a caller that uses one heading many times.
   static Eigen::Vector2d RotateBy(const Eigen::Vector2d& v, double c, double s) {
     return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
   }
   Eigen::Vector2d Apply(const Eigen::Vector2d& p, double c, double s) const {
-    return {x_m + c * p.x() - s * p.y(), y_m + s * p.x() + c * p.y()};
-  }
-  // Returns the point 'p' (this frame) in the parent frame: R p + t.
-  Eigen::Vector2d Apply(const Eigen::Vector2d& p) const {
-    const double c = std::cos(yaw_rad);
-    const double s = std::sin(yaw_rad);
     return {x_m + c * p.x() - s * p.y(), y_m + s * p.x() + c * p.y()};
   }
   // Returns the point 'p' (parent frame) in this frame: R^T (p - t).
