@@ -14,7 +14,9 @@ std::shared_ptr<const Model> CompileModel(const WorldSpec& world, const RobotSpe
   model->world = world;
   model->robot = robot;
   model->geometry = BuildWorldGeometry(model->world);
-  model->ray_caster = std::make_unique<RayCaster>(model->geometry);
+  // The LiDAR's beams are cast one by one at its range: index the cells' directions for it.
+  model->ray_caster = std::make_unique<RayCaster>(model->geometry, RayCaster::kDefaultCellSizeM,
+                                                  model->robot.lidar.range_max);
   model->drive = MakeDriveModel(model->robot, gravity_mps2);
   for (const Vec2& p : model->robot.footprint) {
     model->footprint_radius_m = std::max(model->footprint_radius_m, p.norm());

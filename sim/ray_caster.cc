@@ -1,12 +1,13 @@
 #include "sim/ray_caster.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 
 namespace odolab::sim {
 
-RayCaster::RayCaster(const WorldGeometry& geometry, double cell_size_m)
-    : polygons_(geometry.polygons), cell_size_(cell_size_m) {
+RayCaster::RayCaster(const WorldGeometry& geometry, double cell_size_m, double beam_range_m)
+    : polygons_(geometry.polygons), cell_size_(cell_size_m), beam_range_m_(beam_range_m) {
   // The grid covers the world bounds and every solid, so no primitive lies outside it.
   Aabb extent = geometry.bounds;
   for (const Polygon& polygon : geometry.polygons) {
@@ -30,6 +31,12 @@ RayCaster::RayCaster(const WorldGeometry& geometry, double cell_size_m)
   cell_size_ = std::max(cell_size_, std::sqrt(area / kMaxCells));
   nx_ = std::max(1, static_cast<int>(std::ceil((extent.max.x() - origin_x_) / cell_size_)));
   ny_ = std::max(1, static_cast<int>(std::ceil((extent.max.y() - origin_y_) / cell_size_)));
+  inv_cell_size_ = 1.0 / cell_size_;
+  if (beam_range_m_ > 0.0) {
+    const std::size_t cells = static_cast<std::size_t>(nx_) * ny_;
+    sector_cells_ = std::make_unique<std::atomic<const SectorCell*>[]>(cells);
+    for (std::size_t c = 0; c < cells; ++c) sector_cells_[c].store(nullptr);
+  }
 
   // A primitive goes into every cell it touches, with cells grown by kCellSlackM so that one lying
   // on (or within rounding of) a cell border lands in both neighbours: the traversal may then be
@@ -90,6 +97,35 @@ RayCaster::RayCaster(const WorldGeometry& geometry, double cell_size_m)
   compress(buckets, cell_begin_, items_);
   compress(solid_buckets, solid_begin_, solids_);
 
+  // A cell no boundary touches lies wholly inside a solid or wholly outside all, and so do its
+  // 4-neighbours that no boundary touches (the way between their centres crosses none): one test
+  // per such region answers IsInsideSolid for all its cells.
+  cell_side_.assign(buckets.size(), kSideMixed);
+  for (int start = 0; start < static_cast<int>(buckets.size()); ++start) {
+    if (!buckets[start].empty() || cell_side_[start] != kSideMixed) continue;
+    const double cx = origin_x_ + (start % nx_ + 0.5) * cell_size_;
+    const double cy = origin_y_ + (start / nx_ + 0.5) * cell_size_;
+    cell_side_[start] = IsInsideSolidByTest({cx, cy}) ? kSideSolid : kSideClear;
+    std::vector<int> stack = {start};
+    while (!stack.empty()) {
+      const int c = stack.back();
+      stack.pop_back();
+      const int cx_index = c % nx_;
+      const int cy_index = c / nx_;
+      const int neighbours[4][2] = {{cx_index - 1, cy_index},
+                                    {cx_index + 1, cy_index},
+                                    {cx_index, cy_index - 1},
+                                    {cx_index, cy_index + 1}};
+      for (const auto& [x, y] : neighbours) {
+        if (x < 0 || y < 0 || x >= nx_ || y >= ny_) continue;
+        const int n = CellIndex(x, y);
+        if (!buckets[n].empty() || cell_side_[n] != kSideMixed) continue;
+        cell_side_[n] = cell_side_[start];
+        stack.push_back(n);
+      }
+    }
+  }
+
   // Chebyshev distance (in cells, capped) from each cell to the nearest cell holding a primitive:
   // a multi-source breadth-first search over the 8-neighbourhood.
   empty_skip_.assign(buckets.size(), kMaxSkip);
@@ -129,7 +165,79 @@ void RayCaster::CellRange(const Aabb& box, int& x0, int& y0, int& x1, int& y1) c
   y1 = std::min(ny_ - 1, index(box.max.y(), origin_y_, ny_) + 1);
 }
 
+namespace {
+
+// The "diamond angle" of (x, y) (not zero), in [0, 4): a quarter turn per unit, counter-clockwise
+// from +x, monotone in the angle, for one division instead of atan2's cost.
+double DiamondAngle(double x, double y) {
+  if (y >= 0.0) return x >= 0.0 ? y / (x + y) : 1.0 - x / (y - x);
+  return x < 0.0 ? 2.0 - y / (-x - y) : 3.0 + x / (x - y);
+}
+
+}  // namespace
+
+RayCaster::~RayCaster() {
+  if (sector_cells_ == nullptr) return;
+  for (std::size_t c = 0, n = static_cast<std::size_t>(nx_) * ny_; c < n; ++c) {
+    delete sector_cells_[c].load();
+  }
+}
+
+// The traversal's and the sector lists' one test of a primitive, so that both give the same bits.
+inline double RayCaster::HitDistance(std::uint32_t item, double ox, double oy, double dx,
+                                     double dy) const {
+  if (item & kCircleBit) {
+    const Circle& c = circles_[item & ~kCircleBit];
+    const double fx = ox - c.cx;
+    const double fy = oy - c.cy;
+    const double b = fx * dx + fy * dy;
+    const double cc = fx * fx + fy * fy - c.radius_squared;
+    const double disc = b * b - cc;
+    if (disc < 0.0) return kInfinity;
+    const double root = std::sqrt(disc);
+    const double t = cc > 0.0 ? -b - root : -b + root;
+    return t >= 0.0 ? t : kInfinity;
+  }
+  const Segment& s = segments_[item];
+  const double denom = dx * s.ey - dy * s.ex;
+  if (denom == 0.0) return kInfinity;
+  const double ax = s.ax - ox;
+  const double ay = s.ay - oy;
+  const double t = (ax * s.ey - ay * s.ex) / denom;
+  const double u = (ax * dy - ay * dx) / denom;
+  return t >= 0.0 && u >= 0.0 && u <= 1.0 ? t : kInfinity;
+}
+
+int RayCaster::SectorOf(double x, double y) {
+  const double p = DiamondAngle(x, y);
+  if (!(p >= 0.0)) return -1;
+  return std::min(kSectors - 1, static_cast<int>(p * (kSectors / 4)));
+}
+
 double RayCaster::Cast(const Vec2& origin, const Vec2& dir, double max_range_m) const {
+  if (max_range_m <= beam_range_m_) {
+    const double fx = (origin.x() - origin_x_) * inv_cell_size_;
+    const double fy = (origin.y() - origin_y_) * inv_cell_size_;
+    const int sector = SectorOf(dir.x(), dir.y());
+    if (fx >= 0.0 && fy >= 0.0 && fx < nx_ && fy < ny_ && sector >= 0) {
+      const int cell = CellIndex(static_cast<int>(fx), static_cast<int>(fy));
+      const SectorCell* lists = sector_cells_[cell].load(std::memory_order_acquire);
+      if (lists == nullptr) lists = BuildSectorCell(cell);
+      if ((lists->overflow >> sector & 1u) == 0) {
+        double best = kInfinity;
+        for (int k = lists->begin[sector], end = lists->begin[sector + 1]; k < end; ++k) {
+          const SectorEntry& entry = lists->entries[k];
+          if (best <= entry.reach) break;  // this and every later candidate is no nearer
+          best = std::min(best, HitDistance(entry.item, origin.x(), origin.y(), dir.x(), dir.y()));
+        }
+        return best <= max_range_m ? best : kInfinity;
+      }
+    }
+  }
+  return CastByTraversal(origin, dir, max_range_m);
+}
+
+double RayCaster::CastByTraversal(const Vec2& origin, const Vec2& dir, double max_range_m) const {
   const double ox = origin.x();
   const double oy = origin.y();
   const double dx = dir.x();
@@ -191,28 +299,7 @@ double RayCaster::Cast(const Vec2& origin, const Vec2& dir, double max_range_m) 
       continue;
     }
     for (std::uint32_t k = cell_begin_[cell], end = cell_begin_[cell + 1]; k < end; ++k) {
-      const std::uint32_t item = items_[k];
-      if (item & kCircleBit) {
-        const Circle& c = circles_[item & ~kCircleBit];
-        const double fx = ox - c.cx;
-        const double fy = oy - c.cy;
-        const double b = fx * dx + fy * dy;
-        const double cc = fx * fx + fy * fy - c.radius_squared;
-        const double disc = b * b - cc;
-        if (disc < 0.0) continue;
-        const double root = std::sqrt(disc);
-        const double t = cc > 0.0 ? -b - root : -b + root;
-        if (t >= 0.0 && t < best) best = t;
-      } else {
-        const Segment& s = segments_[item];
-        const double denom = dx * s.ey - dy * s.ex;
-        if (denom == 0.0) continue;
-        const double ax = s.ax - ox;
-        const double ay = s.ay - oy;
-        const double t = (ax * s.ey - ay * s.ex) / denom;
-        const double u = (ax * dy - ay * dx) / denom;
-        if (t >= 0.0 && u >= 0.0 && u <= 1.0 && t < best) best = t;
-      }
+      best = std::min(best, HitDistance(items_[k], ox, oy, dx, dy));
     }
     const double t_exit = std::min(t_max_x, t_max_y);
     if (best <= t_exit || t_exit > t_leave) break;
@@ -230,6 +317,214 @@ double RayCaster::Cast(const Vec2& origin, const Vec2& dir, double max_range_m) 
     }
   }
   return best <= max_range_m ? best : kInfinity;
+}
+
+namespace {
+
+// The distance from 'p' to the box [lo, hi] (0 inside).
+double PointBoxDistance(const Vec2& p, const Vec2& lo, const Vec2& hi) {
+  return (p - p.cwiseMax(lo).cwiseMin(hi)).norm();
+}
+
+// Of vectors spanning an arc under pi, the most clockwise and the most counter-clockwise.
+void ArcEnds(std::span<const Vec2> v, Vec2& first, Vec2& last) {
+  first = last = v[0];
+  for (const Vec2& x : v.subspan(1)) {
+    if (Cross(first, x) < 0.0) first = x;
+    if (Cross(last, x) > 0.0) last = x;
+  }
+}
+
+}  // namespace
+
+const RayCaster::SectorCell* RayCaster::BuildSectorCell(int cell) const {
+  // The cell's box, grown so that an origin an ulp outside it (assigned to it by rounding) is in
+  // it, as the traversal's buckets are.
+  constexpr double kSlackM = 1e-6;
+  // Nearer than this, a primitive may be met in any direction (the arc nears pi).
+  constexpr double kNearM = 1e-3;
+  // Each arc is widened by this much of a sector (far more than the rounding of its ends, of a
+  // beam's direction and of the hit tests' acceptance, 1e-12 at most at 1 mm).
+  constexpr double kWidenSectors = 1e-6;
+  const int ix = cell % nx_;
+  const int iy = cell / nx_;
+  const Vec2 lo =
+      Vec2(origin_x_ + ix * cell_size_, origin_y_ + iy * cell_size_) - Vec2::Constant(kSlackM);
+  const Vec2 hi = lo + Vec2::Constant(cell_size_ + 2 * kSlackM);
+  const Vec2 centre = 0.5 * (lo + hi);
+  const double half_diagonal = 0.5 * (hi - lo).norm();
+  const Vec2 corners[4] = {lo, {hi.x(), lo.y()}, hi, {lo.x(), hi.y()}};
+  const double reach = beam_range_m_ + kSlackM;
+
+  // The primitives near enough to matter: every one, in a world of few (a box test rejects the
+  // far ones), else those of the grid cells within reach.
+  std::vector<std::uint32_t> near;
+  const std::size_t primitives = segments_.size() + circles_.size();
+  if (primitives <= kFewPrimitives) {
+    const auto box_gap_squared = [&](double x0, double y0, double x1, double y1) {
+      const double gx = std::max({0.0, x0 - hi.x(), lo.x() - x1});
+      const double gy = std::max({0.0, y0 - hi.y(), lo.y() - y1});
+      return gx * gx + gy * gy;
+    };
+    const double reach_squared = reach * reach;
+    for (std::uint32_t i = 0; i < segments_.size(); ++i) {
+      const Segment& seg = segments_[i];
+      const double x1 = seg.ax + seg.ex;
+      const double y1 = seg.ay + seg.ey;
+      if (box_gap_squared(std::min(seg.ax, x1), std::min(seg.ay, y1), std::max(seg.ax, x1),
+                          std::max(seg.ay, y1)) <= reach_squared) {
+        near.push_back(i);
+      }
+    }
+    for (std::uint32_t i = 0; i < circles_.size(); ++i) {
+      const Circle& c = circles_[i];
+      const double r = std::sqrt(c.radius_squared);
+      if (box_gap_squared(c.cx - r, c.cy - r, c.cx + r, c.cy + r) <= reach_squared) {
+        near.push_back(i | kCircleBit);
+      }
+    }
+  } else {
+    ForEachItemNear(centre, half_diagonal + reach, [&](std::uint32_t item) {
+      near.push_back(item);
+      return false;
+    });
+    std::sort(near.begin(), near.end());
+    near.erase(std::unique(near.begin(), near.end()), near.end());
+  }
+
+  // Each candidate's sectors [first, last] (mod kSectors) and its reach: its distance from the
+  // box, rounded down to a float, less a margin for the hit tests' rounding (a hit's t may fall
+  // short of the true distance by ~1e-16 of it).
+  struct Spread {
+    SectorEntry entry;
+    int first, last;
+  };
+  std::vector<Spread> spreads;
+  spreads.reserve(near.size());
+  const auto add = [&](std::uint32_t item, double distance, int first, int last) {
+    const double shortened = distance - kSlackM;
+    float r = static_cast<float>(shortened);
+    if (r > shortened) r = std::nextafter(r, -1.0f);
+    spreads.push_back({{std::max(r, 0.0f), item}, first, last});
+  };
+  const auto all_sectors = [&](std::uint32_t item, double distance) {
+    add(item, distance, 0, kSectors - 1);
+  };
+  // The sectors of the arc from 'first' counter-clockwise to 'last' (under pi), widened.
+  const auto arc = [&](std::uint32_t item, double distance, const Vec2& first, const Vec2& last) {
+    // The diamond angle in sectors, unclamped.
+    const auto position = [](const Vec2& v) { return DiamondAngle(v.x(), v.y()) * (kSectors / 4); };
+    const double from = position(first);
+    double to = position(last);
+    if (to < from) to += kSectors;
+    add(item, distance, static_cast<int>(std::floor(from - kWidenSectors)),
+        static_cast<int>(std::floor(to + kWidenSectors)));
+  };
+  for (const std::uint32_t item : near) {
+    if (item & kCircleBit) {
+      const Circle& c = circles_[item & ~kCircleBit];
+      const Vec2 at(c.cx, c.cy);
+      const double radius = std::sqrt(c.radius_squared);
+      const double gap = PointBoxDistance(at, lo, hi) - radius;
+      if (gap > reach) continue;
+      // A box wholly outside the circle is 'gap' from it at least; from inside, a beam meets the
+      // circle at its exit, anywhere from 0.
+      const double distance = std::max(gap, 0.0);
+      // The directions from the box to the disc lie within those to the disc grown by the
+      // box's half diagonal, seen from its centre.
+      const Vec2 to = at - centre;
+      const double grown = radius + half_diagonal;
+      const double apart = to.norm();
+      if (apart <= grown + kNearM) {
+        all_sectors(item, distance);
+        continue;
+      }
+      const double half = std::asin(grown / apart);
+      const double cos_half = std::cos(half);
+      const double sin_half = std::sin(half);
+      arc(item, distance,
+          Vec2(cos_half * to.x() + sin_half * to.y(), -sin_half * to.x() + cos_half * to.y()),
+          Vec2(cos_half * to.x() - sin_half * to.y(), sin_half * to.x() + cos_half * to.y()));
+    } else {
+      const Segment& seg = segments_[item];
+      const Vec2 a(seg.ax, seg.ay);
+      const Vec2 b(seg.ax + seg.ex, seg.ay + seg.ey);
+      double distance = 0.0;
+      if (!SegmentTouchesBox(a, b, lo, hi)) {
+        distance = std::min(PointBoxDistance(a, lo, hi), PointBoxDistance(b, lo, hi));
+        for (const Vec2& corner : corners) {
+          distance = std::min(distance, std::sqrt(PointSegmentDistanceSquared(corner, a, b)));
+        }
+      }
+      if (distance > reach) continue;
+      if (distance <= kNearM) {
+        all_sectors(item, distance);
+        continue;
+      }
+      // The directions from the box to the segment: those of their Minkowski difference, the
+      // convex hull of endpoint - corner, whose arc runs between two of those eight vectors.
+      std::array<Vec2, 8> spokes;
+      for (int k = 0; k < 4; ++k) {
+        spokes[k] = a - corners[k];
+        spokes[4 + k] = b - corners[k];
+      }
+      Vec2 first, last;
+      ArcEnds(spokes, first, last);
+      arc(item, distance, first, last);
+    }
+  }
+
+  // Nearest first in every sector: sort once, then deal out in order.
+  std::sort(spreads.begin(), spreads.end(), [](const Spread& a, const Spread& b) {
+    return a.entry.reach < b.entry.reach ||
+           (a.entry.reach == b.entry.reach && a.entry.item < b.entry.item);
+  });
+  const auto for_sectors = [](const Spread& spread, const auto& visit) {
+    for (int s = spread.first; s <= spread.last; ++s) visit((s % kSectors + kSectors) % kSectors);
+  };
+  std::array<int, kSectors> count{};
+  for (const Spread& spread : spreads) for_sectors(spread, [&](int s) { ++count[s]; });
+  auto* built = new SectorCell;
+  std::array<int, kSectors> fill{};
+  int total = 0;
+  for (int s = 0; s < kSectors; ++s) {
+    built->begin[s] = static_cast<std::uint16_t>(total);
+    fill[s] = total;
+    if (count[s] > kMaxCandidates) {
+      built->overflow |= 1u << s;
+    } else {
+      total += count[s];
+    }
+  }
+  built->begin[kSectors] = static_cast<std::uint16_t>(total);
+  built->entries.resize(total);
+  for (const Spread& spread : spreads) {
+    for_sectors(spread, [&](int s) {
+      if ((built->overflow >> s & 1u) == 0) built->entries[fill[s]++] = spread.entry;
+    });
+  }
+  // Another thread may have built the same lists meanwhile; the first published is kept.
+  const SectorCell* expected = nullptr;
+  if (sector_cells_[cell].compare_exchange_strong(expected, built, std::memory_order_acq_rel,
+                                                  std::memory_order_acquire)) {
+    return built;
+  }
+  delete built;
+  return expected;
+}
+
+RayCaster::SectorStats RayCaster::sector_stats() const {
+  SectorStats stats;
+  if (sector_cells_ == nullptr) return stats;
+  for (std::size_t c = 0, n = static_cast<std::size_t>(nx_) * ny_; c < n; ++c) {
+    const SectorCell* lists = sector_cells_[c].load(std::memory_order_acquire);
+    if (lists == nullptr) continue;
+    ++stats.cells;
+    stats.sectors += kSectors;
+    stats.candidates += static_cast<std::int64_t>(lists->entries.size());
+    stats.overflowing += std::popcount(lists->overflow);
+  }
+  return stats;
 }
 
 void RayCaster::CastFan(const Vec2& origin, double first_angle_rad, double increment_rad,
@@ -338,6 +633,18 @@ bool RayCaster::IsInsideSolid(const Vec2& point) const {
   const double fy = (point.y() - origin_y_) / cell_size_;
   if (!(fx >= 0.0 && fy >= 0.0 && fx < nx_ && fy < ny_)) return false;
   const int cell = CellIndex(static_cast<int>(fx), static_cast<int>(fy));
+  if (cell_side_[cell] != kSideMixed) return cell_side_[cell] == kSideSolid;
+  return IsInsideSolidInCell(point, cell);
+}
+
+bool RayCaster::IsInsideSolidByTest(const Vec2& point) const {
+  const double fx = (point.x() - origin_x_) / cell_size_;
+  const double fy = (point.y() - origin_y_) / cell_size_;
+  if (!(fx >= 0.0 && fy >= 0.0 && fx < nx_ && fy < ny_)) return false;
+  return IsInsideSolidInCell(point, CellIndex(static_cast<int>(fx), static_cast<int>(fy)));
+}
+
+bool RayCaster::IsInsideSolidInCell(const Vec2& point, int cell) const {
   for (std::uint32_t k = solid_begin_[cell], end = solid_begin_[cell + 1]; k < end; ++k) {
     const std::uint32_t item = solids_[k];
     if (item & kCircleBit) {

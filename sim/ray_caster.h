@@ -8,11 +8,23 @@
 // distance transform, as in range_libc). Intersections are exact (no discretisation);
 // CastBruteForce is the plain reference it is tested against.
 //
+// A beam cast on its own (the simulator's LiDAR fires each beam from the pose the robot has when
+// it fires) is answered without the traversal where it can be: per grid cell and per direction
+// sector, the primitives that any ray from that cell with a direction in that sector could meet
+// within the beam range (the directions from the cell's box to a primitive are those of their
+// Minkowski difference, an arc under pi). A cast tests only those, with the traversal's own
+// arithmetic, so it returns the same bits; a cell's lists are built the first time a beam starts
+// there (an outdoor world is never indexed where no robot drove), and a sector with more than a
+// few candidates falls back to the traversal.
+//
 // Box2D (b2World::RayCast) is kept for what moves; this structure holds only the static world.
 #ifndef ODOLAB_SIM_RAY_CASTER_H_
 #define ODOLAB_SIM_RAY_CASTER_H_
 
+#include <array>
+#include <atomic>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -27,12 +39,38 @@ class RayCaster {
   // ~30 of them; much smaller cells cost more steps, much larger ones more intersection tests.
   static constexpr double kDefaultCellSizeM = 0.25;
 
-  explicit RayCaster(const WorldGeometry& geometry, double cell_size_m = kDefaultCellSizeM);
+  // Casts of at most 'beam_range_m' (the LiDAR's range_max; 0: none) are answered from the
+  // per-cell sector lists described above.
+  explicit RayCaster(const WorldGeometry& geometry, double cell_size_m = kDefaultCellSizeM,
+                     double beam_range_m = 0.0);
+  ~RayCaster();
+  RayCaster(const RayCaster&) = delete;
+  RayCaster& operator=(const RayCaster&) = delete;
 
   // Returns the distance in metres from 'origin' along the unit vector 'dir' to the first solid
   // boundary, or +inf if there is none within 'max_range_m'. From inside a solid this is the
-  // distance to a boundary of it; callers check IsInsideSolid first.
+  // distance to a boundary of it; callers check IsInsideSolid first. Safe to call from any
+  // number of threads (a cell's sector lists are published atomically, once).
   double Cast(const Vec2& origin, const Vec2& dir, double max_range_m) const;
+  // The same by the cell traversal alone (the reference the sector lists are held to).
+  double CastByTraversal(const Vec2& origin, const Vec2& dir, double max_range_m) const;
+
+  // The sectors of the direction circle, and the most candidates a sector's list holds.
+  static constexpr int kSectors = 32;
+  static constexpr int kMaxCandidates = 24;
+  // Up to this many primitives, a cell's lists are built from all of them (a box test each)
+  // rather than from the grid cells within reach.
+  static constexpr std::size_t kFewPrimitives = 1024;
+  // Returns the sector of direction (x, y) (not zero): kSectors equal steps of the "diamond
+  // angle", a monotone stand-in for atan2 that costs one division; -1 for NaN.
+  static int SectorOf(double x, double y);
+  // For tests and benchmarks: how the cells built so far split, over their sectors, into
+  // candidates tested and sectors left to the traversal.
+  struct SectorStats {
+    std::int64_t cells = 0, sectors = 0, candidates = 0, overflowing = 0;
+  };
+  SectorStats sector_stats() const;
+  double beam_range_m() const { return beam_range_m_; }
 
   // Which primitives one CastFan call has already looked at; reuse one per thread.
   struct FanScratch {
@@ -52,6 +90,9 @@ class RayCaster {
 
   // Returns true if 'point' lies inside any solid.
   bool IsInsideSolid(const Vec2& point) const;
+  // The same by testing the solids of its cell (the reference: IsInsideSolid answers a cell that
+  // no boundary touches from its region's one test).
+  bool IsInsideSolidByTest(const Vec2& point) const;
 
   // Returns true if a solid's boundary comes within 'radius_m' of 'center', or 'center' lies
   // inside a solid.
@@ -115,6 +156,33 @@ class RayCaster {
   // one), capped at kMaxSkip: the traversal jumps over empty space with it.
   static constexpr std::uint8_t kMaxSkip = 255;
   std::vector<std::uint8_t> empty_skip_;
+  // Per cell: whether no boundary touches it and it lies outside every solid, or inside one, or
+  // neither (a boundary touches it: test the point).
+  static constexpr std::uint8_t kSideMixed = 0, kSideClear = 1, kSideSolid = 2;
+  std::vector<std::uint8_t> cell_side_;
+  bool IsInsideSolidInCell(const Vec2& point, int cell) const;
+
+  // One cell's candidates: sector s's are entries[begin[s] .. begin[s + 1]), nearest first,
+  // unless bit s of 'overflow' says the traversal answers that sector. 'reach' is at most the
+  // distance from any point of the cell to the item, so a cast that has met something no
+  // farther than an entry's reach can stop there.
+  struct SectorEntry {
+    float reach;
+    std::uint32_t item;
+  };
+  struct SectorCell {
+    std::uint32_t overflow = 0;
+    std::array<std::uint16_t, kSectors + 1> begin{};
+    std::vector<SectorEntry> entries;
+  };
+  static_assert(kSectors <= 32 && kSectors % 4 == 0);
+  // Returns the distance along the ray at which grid item 'item' is met (t >= 0), else +inf.
+  double HitDistance(std::uint32_t item, double ox, double oy, double dx, double dy) const;
+  const SectorCell* BuildSectorCell(int cell) const;
+  double beam_range_m_ = 0.0;
+  double inv_cell_size_ = 1.0 / kDefaultCellSizeM;
+  // Per grid cell, its lists once built (null before).
+  std::unique_ptr<std::atomic<const SectorCell*>[]> sector_cells_;
 };
 
 // Returns what RayCaster::Cast returns, by testing every boundary segment and circle.

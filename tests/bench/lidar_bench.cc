@@ -61,6 +61,31 @@ void BM_ScanRayCaster(benchmark::State& state, const char* world) {
   RunScans(state, w, [&](const Vec2& o, const Vec2& d) { return caster.Cast(o, d, kRangeMax); });
 }
 
+// Ray by ray as the simulator casts its beams: from the per-cell sector lists (built before the
+// timing starts; their cost is BM_SectorListsBuild's).
+void BM_ScanRayCasterSectors(benchmark::State& state, const char* world) {
+  const Workload w = MakeWorkload(world);
+  const odolab::sim::RayCaster caster(w.geometry, odolab::sim::RayCaster::kDefaultCellSizeM,
+                                      kRangeMax);
+  for (const Vec2& o : w.origins) benchmark::DoNotOptimize(caster.Cast(o, {1.0, 0.0}, kRangeMax));
+  RunScans(state, w, [&](const Vec2& o, const Vec2& d) { return caster.Cast(o, d, kRangeMax); });
+}
+
+// The sector lists of every origin's cell, built from scratch: the cost per cell first started
+// from.
+void BM_SectorListsBuild(benchmark::State& state, const char* world) {
+  const Workload w = MakeWorkload(world);
+  std::int64_t cells = 0;
+  for (auto _ : state) {
+    const odolab::sim::RayCaster caster(w.geometry, odolab::sim::RayCaster::kDefaultCellSizeM,
+                                        kRangeMax);
+    for (const Vec2& o : w.origins) benchmark::DoNotOptimize(caster.Cast(o, {1.0, 0.0}, kRangeMax));
+    cells += caster.sector_stats().cells;
+  }
+  state.counters["cells_per_s"] =
+      benchmark::Counter(static_cast<double>(cells), benchmark::Counter::kIsRate);
+}
+
 void BM_ScanBox2d(benchmark::State& state, const char* world) {
   const Workload w = MakeWorkload(world);
   const odolab::sim::Box2dWorld box2d(w.geometry);
@@ -103,10 +128,14 @@ void BM_ScanLidarModel(benchmark::State& state, const char* world) {
 
 BENCHMARK_CAPTURE(BM_ScanRayCaster, turtlebot3_world, "turtlebot3_world");
 BENCHMARK_CAPTURE(BM_ScanRayCasterFan, turtlebot3_world, "turtlebot3_world");
+BENCHMARK_CAPTURE(BM_ScanRayCasterSectors, turtlebot3_world, "turtlebot3_world");
+BENCHMARK_CAPTURE(BM_SectorListsBuild, turtlebot3_world, "turtlebot3_world");
 BENCHMARK_CAPTURE(BM_ScanBox2d, turtlebot3_world, "turtlebot3_world");
 BENCHMARK_CAPTURE(BM_ScanLidarModel, turtlebot3_world, "turtlebot3_world");
 BENCHMARK_CAPTURE(BM_ScanRayCaster, turtlebot3_house, "turtlebot3_house");
 BENCHMARK_CAPTURE(BM_ScanRayCasterFan, turtlebot3_house, "turtlebot3_house");
+BENCHMARK_CAPTURE(BM_ScanRayCasterSectors, turtlebot3_house, "turtlebot3_house");
+BENCHMARK_CAPTURE(BM_SectorListsBuild, turtlebot3_house, "turtlebot3_house");
 BENCHMARK_CAPTURE(BM_ScanBox2d, turtlebot3_house, "turtlebot3_house");
 BENCHMARK_CAPTURE(BM_ScanLidarModel, turtlebot3_house, "turtlebot3_house");
 

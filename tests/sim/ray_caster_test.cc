@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <thread>
+#include <vector>
 
 #include "sim/box2d_world.h"
 #include "sim/rng.h"
@@ -206,6 +208,211 @@ TEST(RayCasterTest, AgreesWithBox2dRayCast) {
       ++compared;
     }
     EXPECT_GT(compared, 2000) << "the sample should exercise free space";
+  }
+}
+
+// Random rays, most of them hard for the sector lists: origins on cell borders and corners, on and
+// next to the primitives' endpoints and surfaces, inside solids; directions on the sectors'
+// borders and along the axes; ranges up to the beam range.
+struct HardRay {
+  Vec2 origin;
+  Vec2 dir;
+  double range;
+};
+std::vector<HardRay> HardRays(const WorldGeometry& geometry, double beam_range, int count) {
+  Rng rng(17, "sector_lists");
+  std::vector<Vec2> anchors;
+  for (const Polygon& polygon : geometry.polygons)
+    anchors.insert(anchors.end(), polygon.begin(), polygon.end());
+  for (const Disc& disc : geometry.discs) {
+    anchors.push_back(disc.center + Vec2(disc.radius_m, 0.0));
+    anchors.push_back(disc.center);
+  }
+  const RayCaster plain(geometry);
+  std::vector<HardRay> rays;
+  for (int i = 0; i < count; ++i) {
+    Vec2 origin(rng.Uniform(geometry.bounds.min.x(), geometry.bounds.max.x()),
+                rng.Uniform(geometry.bounds.min.y(), geometry.bounds.max.y()));
+    switch (i % 5) {
+      case 1:  // on a cell border or corner of the 0.25 m grid (whose origin is a bound or solid)
+        origin = (origin / 0.125).array().round().matrix() * 0.125;
+        break;
+      case 2:  // on, or within a few ulps to a micrometre of, a vertex or a circle
+        if (!anchors.empty()) {
+          const Vec2& anchor =
+              anchors[static_cast<std::size_t>(rng.Uniform(0, anchors.size())) % anchors.size()];
+          origin = anchor + Vec2(rng.Uniform(-1, 1), rng.Uniform(-1, 1)) *
+                                std::pow(10.0, -rng.Uniform(6, 15));
+        }
+        break;
+      default:
+        break;
+    }
+    double angle = rng.Uniform(-M_PI, M_PI);
+    Vec2 dir(std::cos(angle), std::sin(angle));
+    if (i % 7 == 3) {  // a sector border: the diamond angle a multiple of 1/8 in its quadrant
+      const double p = std::floor(rng.Uniform(0, 8)) / 8.0;
+      const int quadrant = static_cast<int>(rng.Uniform(0, 4)) % 4;
+      const Vec2 base(1.0 - p, p);  // y / (x + y) = p
+      const Vec2 turned = quadrant == 0   ? base
+                          : quadrant == 1 ? Vec2(-base.y(), base.x())
+                          : quadrant == 2 ? Vec2(-base.x(), -base.y())
+                                          : Vec2(base.y(), -base.x());
+      dir = turned.normalized();
+    }
+    if (i % 11 == 5) {
+      const Vec2 axes[] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
+      dir = axes[i % 4];
+    }
+    const double range = i % 3 == 0 ? beam_range : rng.Uniform(0.05, beam_range);
+    rays.push_back({origin, dir, range});
+  }
+  return rays;
+}
+
+// A cast answered from the sector lists returns what the traversal and every primitive's test
+// return, bit for bit, and most casts are answered from them.
+TEST(RayCasterTest, TheSectorListsAnswerAsTheTraversalDoes) {
+  for (const char* name :
+       {"turtlebot3_world", "turtlebot3_house", "office_corridors", "calibration_hall"}) {
+    SCOPED_TRACE(name);
+    const WorldGeometry geometry =
+        BuildWorldGeometry(LoadWorldSpec(odolab::testing::ShippedWorld(name)));
+    const RayCaster caster(geometry, RayCaster::kDefaultCellSizeM, 3.5);
+    const std::vector<HardRay> rays = HardRays(geometry, 3.5, 60000);
+    int hits = 0;
+    for (std::size_t i = 0; i < rays.size(); ++i) {
+      const HardRay& ray = rays[i];
+      const double fast = caster.Cast(ray.origin, ray.dir, ray.range);
+      ASSERT_EQ(fast, caster.CastByTraversal(ray.origin, ray.dir, ray.range))
+          << "ray " << i << " from (" << ray.origin.transpose() << ") along ("
+          << ray.dir.transpose() << ") range " << ray.range;
+      ASSERT_EQ(fast, CastBruteForce(geometry, ray.origin, ray.dir, ray.range)) << "ray " << i;
+      hits += std::isfinite(fast);
+    }
+    EXPECT_GT(hits, static_cast<int>(rays.size()) / 5);
+    const RayCaster::SectorStats stats = caster.sector_stats();
+    EXPECT_GT(stats.cells, 100);
+    // Nearly every sector is answered from its list (a few in the house, none elsewhere, fall
+    // back to the traversal).
+    EXPECT_LT(stats.overflowing, stats.sectors / 20);
+  }
+}
+
+// A world of more primitives than kFewPrimitives: its cells' lists are built from the grid cells
+// within reach, not from every primitive.
+TEST(RayCasterTest, TheSectorListsOfAManyPrimitiveWorld) {
+  std::string yaml = "name: forest\nbounds: [-8, -8, 8, 8]\nobstacles:\n";
+  Rng rng(29, "forest");
+  for (int i = 0; i < 700; ++i) {
+    const double x = rng.Uniform(-7.5, 7.5);
+    const double y = rng.Uniform(-7.5, 7.5);
+    if (i % 2 == 0) {
+      yaml += "  - {type: circle, center: [" + std::to_string(x) + ", " + std::to_string(y) +
+              "], radius: " + std::to_string(rng.Uniform(0.02, 0.2)) + "}\n";
+    } else {
+      yaml += "  - {type: box, center: [" + std::to_string(x) + ", " + std::to_string(y) +
+              "], size: [0.2, 0.1], yaw: " + std::to_string(rng.Uniform(-3, 3)) + "}\n";
+    }
+  }
+  const WorldGeometry geometry = Geometry(yaml);
+  const RayCaster caster(geometry, RayCaster::kDefaultCellSizeM, 3.5);
+  ASSERT_GT(caster.segment_count() + caster.circle_count(), RayCaster::kFewPrimitives);
+  const std::vector<HardRay> rays = HardRays(geometry, 3.5, 30000);
+  int hits = 0;
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    const double fast = caster.Cast(rays[i].origin, rays[i].dir, rays[i].range);
+    ASSERT_EQ(fast, caster.CastByTraversal(rays[i].origin, rays[i].dir, rays[i].range))
+        << "ray " << i;
+    hits += std::isfinite(fast);
+  }
+  EXPECT_GT(hits, static_cast<int>(rays.size()) / 5);
+  const RayCaster::SectorStats stats = caster.sector_stats();
+  EXPECT_LT(stats.overflowing, stats.sectors / 2);
+}
+
+TEST(RayCasterTest, TheSectorListsAnswerFromOnAndInsideSurfaces) {
+  const WorldGeometry geometry = Geometry(kRoom);
+  const RayCaster caster(geometry, 0.25, 3.5);
+  for (const Vec2& origin : {Vec2(1.0, 0.5), Vec2(1.0, 0.75), Vec2(0.0, 1.5), Vec2(2.0, 0.0),
+                             Vec2(2.05, 1.55), Vec2(-1.0, -0.5), Vec2(1.1, 0.55)}) {
+    for (int k = 0; k < 720; ++k) {
+      const Vec2 dir(std::cos(k * M_PI / 360), std::sin(k * M_PI / 360));
+      ASSERT_EQ(caster.Cast(origin, dir, 3.5), caster.CastByTraversal(origin, dir, 3.5))
+          << origin.transpose() << " at " << k;
+    }
+  }
+  // Past the beam range, and off the grid, the traversal answers.
+  EXPECT_EQ(caster.Cast({0, 1}, {1, 0}, 5.0), caster.CastByTraversal({0, 1}, {1, 0}, 5.0));
+  EXPECT_EQ(caster.Cast({10, 10}, {1, 0}, 3.5), kInfinity);
+}
+
+// The diamond angle's sectors: equal quarter turns, counter-clockwise from +x, each sector a
+// contiguous run of directions.
+TEST(RayCasterTest, SectorsRunCounterClockwiseInEqualQuarters) {
+  constexpr int kQuarter = RayCaster::kSectors / 4;
+  EXPECT_EQ(RayCaster::SectorOf(1.0, 0.0), 0);
+  EXPECT_EQ(RayCaster::SectorOf(0.0, 1.0), kQuarter);
+  EXPECT_EQ(RayCaster::SectorOf(-1.0, 0.0), 2 * kQuarter);
+  EXPECT_EQ(RayCaster::SectorOf(0.0, -1.0), 3 * kQuarter);
+  EXPECT_EQ(RayCaster::SectorOf(1.0, -1e-300), RayCaster::kSectors - 1);
+  EXPECT_EQ(RayCaster::SectorOf(std::nan(""), 1.0), -1);
+  int last = 0;
+  int changes = 0;
+  for (int k = 0; k < 100000; ++k) {
+    const double angle = 2 * M_PI * k / 100000;
+    const int sector = RayCaster::SectorOf(std::cos(angle), std::sin(angle));
+    ASSERT_GE(sector, last) << "at " << angle;
+    changes += sector != last;
+    last = sector;
+  }
+  EXPECT_EQ(changes, RayCaster::kSectors - 1);
+}
+
+// Threads building the same cells' lists at once all get the same answers (a cell's lists are
+// published once; the loser of a race frees its copy).
+TEST(RayCasterTest, TheSectorListsAreBuiltSafelyFromManyThreads) {
+  const WorldGeometry geometry =
+      BuildWorldGeometry(LoadWorldSpec(odolab::testing::ShippedWorld("turtlebot3_house")));
+  const RayCaster caster(geometry, RayCaster::kDefaultCellSizeM, 3.5);
+  const std::vector<HardRay> rays = HardRays(geometry, 3.5, 20000);
+  std::vector<std::vector<double>> out(4, std::vector<double>(rays.size()));
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 4; ++t) {
+    threads.emplace_back([&, t] {
+      for (std::size_t i = 0; i < rays.size(); ++i) {
+        out[t][i] = caster.Cast(rays[i].origin, rays[i].dir, rays[i].range);
+      }
+    });
+  }
+  for (std::thread& thread : threads) thread.join();
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    const double want = caster.CastByTraversal(rays[i].origin, rays[i].dir, rays[i].range);
+    for (int t = 0; t < 4; ++t) ASSERT_EQ(out[t][i], want) << "thread " << t << " ray " << i;
+  }
+}
+
+// IsInsideSolid answers a cell that no boundary touches from its region's one test: the same as
+// testing the cell's solids, and as the world geometry's own test of every solid.
+TEST(RayCasterTest, InsideSolidByRegionIsTheTestOfEverySolid) {
+  for (const char* name :
+       {"turtlebot3_world", "turtlebot3_house", "office_corridors", "calibration_hall"}) {
+    SCOPED_TRACE(name);
+    const WorldGeometry geometry =
+        BuildWorldGeometry(LoadWorldSpec(odolab::testing::ShippedWorld(name)));
+    const RayCaster caster(geometry);
+    Rng rng(23, "inside");
+    int inside = 0;
+    for (int i = 0; i < 50000; ++i) {
+      Vec2 p(rng.Uniform(geometry.bounds.min.x() - 1, geometry.bounds.max.x() + 1),
+             rng.Uniform(geometry.bounds.min.y() - 1, geometry.bounds.max.y() + 1));
+      if (i % 4 == 1) p = (p / 0.125).array().round().matrix() * 0.125;
+      const bool fast = caster.IsInsideSolid(p);
+      ASSERT_EQ(fast, caster.IsInsideSolidByTest(p)) << p.transpose();
+      ASSERT_EQ(fast, IsInsideSolid(geometry, p)) << p.transpose();
+      inside += fast;
+    }
+    EXPECT_GT(inside, 100);
   }
 }
 

@@ -244,8 +244,36 @@ BenchResult RunBench(const BenchOptions& options, std::ostream& progress) {
       }
       return static_cast<double>(box2d_scans) * kBeams;
     });
+    // Beam by beam, as the simulator casts them (each beam from the pose it fires at): the
+    // per-cell sector lists against the cell traversal, on the same rays; the lists are built
+    // in an untimed first pass (their cost is per cell first started from, not per ray).
+    const sim::RayCaster beams(geometry, sim::RayCaster::kDefaultCellSizeM, kRangeMaxM);
+    const int beam_scans = std::max(1, scans / 4);
+    const auto by_beam = [&](const auto& cast) {
+      for (int k = 0; k < beam_scans; ++k) {
+        const sim::Vec2& o = origins[k % origins.size()];
+        for (const sim::Vec2& d : dirs) {
+          const double r = cast(o, d);
+          sink += std::isfinite(r) ? r : 0.0;
+        }
+      }
+      return static_cast<double>(beam_scans) * kBeams;
+    };
+    const auto sectors = [&](const sim::Vec2& o, const sim::Vec2& d) {
+      return beams.Cast(o, d, kRangeMaxM);
+    };
+    by_beam(sectors);
+    result.lidar_beam_rays_per_s = MedianRate(reps, [&] { return by_beam(sectors); });
+    result.lidar_traversal_rays_per_s = MedianRate(reps, [&] {
+      return by_beam([&](const sim::Vec2& o, const sim::Vec2& d) {
+        return beams.CastByTraversal(o, d, kRangeMaxM);
+      });
+    });
     progress << "lidar: " << Figure(result.lidar_rays_per_s) << " rays/s, Box2D "
-             << Figure(result.box2d_rays_per_s) << " rays/s" << (sink < 0 ? " " : "") << "\n";
+             << Figure(result.box2d_rays_per_s) << " rays/s; beam by beam "
+             << Figure(result.lidar_beam_rays_per_s) << " rays/s, by the traversal "
+             << Figure(result.lidar_traversal_rays_per_s) << " rays/s" << (sink < 0 ? " " : "")
+             << "\n";
   }
 
   // Simulator: the Waffle Pi with its LiDAR on the lanes.
@@ -407,6 +435,8 @@ nlohmann::json BenchToJson(const BenchResult& r) {
   return {
       {"lidar_rays_per_s", r.lidar_rays_per_s},
       {"box2d_rays_per_s", r.box2d_rays_per_s},
+      {"lidar_beam_rays_per_s", r.lidar_beam_rays_per_s},
+      {"lidar_traversal_rays_per_s", r.lidar_traversal_rays_per_s},
       {"sim_real_time_factor", r.sim_real_time_factor},
       {"mapper_scans_per_s", r.mapper_scans_per_s},
       {"mapper_cells_per_s", r.mapper_cells_per_s},
@@ -443,6 +473,10 @@ std::string BenchToMarkdown(const BenchResult& r) {
   md << "| LiDAR rays/s (360-beam scans, turtlebot3_world) | " << Figure(r.lidar_rays_per_s)
      << " | Box2D b2World::RayCast " << Figure(r.box2d_rays_per_s) << " | "
      << ratio(r.lidar_rays_per_s, r.box2d_rays_per_s) << " |\n";
+  md << "| LiDAR rays/s beam by beam, as the simulator casts them (sector lists) | "
+     << Figure(r.lidar_beam_rays_per_s) << " | the cell traversal "
+     << Figure(r.lidar_traversal_rays_per_s) << " | "
+     << ratio(r.lidar_beam_rays_per_s, r.lidar_traversal_rays_per_s) << " |\n";
   md << "| simulator real-time factor (with LiDAR) | " << Figure(r.sim_real_time_factor)
      << " | Gazebo runs the lab at about 1 | - |\n";
   const std::string octomap =

@@ -6,6 +6,9 @@
 //   lidar_rays_per_s          RayCaster::CastFan, 360-beam scans (3.5 m) from 256 free points
 //                             of turtlebot3_world
 //   box2d_rays_per_s          b2World::RayCast on the same rays and world
+//   lidar_beam_rays_per_s     RayCaster::Cast ray by ray on the same rays, as the simulator
+//                             casts its beams (the per-cell sector lists); and
+//   lidar_traversal_rays_per_s  the same rays by the cell traversal alone
 //   sim_real_time_factor      simulated / wall seconds: the Waffle Pi with its LiDAR driving
 //                             turtlebot3_world's lanes for 60 s
 //   mapper_scans_per_s        ScanInserter, `default` preset (exact walk, once per scan), 256
@@ -75,6 +78,8 @@ struct BenchOptions {
 struct BenchResult {
   double lidar_rays_per_s = 0.0;
   double box2d_rays_per_s = 0.0;
+  double lidar_beam_rays_per_s = 0.0;
+  double lidar_traversal_rays_per_s = 0.0;
   double sim_real_time_factor = 0.0;
   double mapper_scans_per_s = 0.0;
   double mapper_cells_per_s = 0.0;

@@ -383,7 +383,8 @@ TEST(CliTest, BenchPrintsEveryFigureAsJson) {
   ASSERT_EQ(run.status, 0) << run.out;
   const nlohmann::json bench = nlohmann::json::parse(run.out);
   for (const char* key :
-       {"lidar_rays_per_s", "box2d_rays_per_s", "sim_real_time_factor", "mapper_scans_per_s",
+       {"lidar_rays_per_s", "box2d_rays_per_s", "lidar_beam_rays_per_s",
+        "lidar_traversal_rays_per_s", "sim_real_time_factor", "mapper_scans_per_s",
         "mapper_lab_scans_per_s", "mapper_cells_per_s", "mapper_visits_per_s",
         "marking_walk_visits_per_s", "raster_pass_cells_per_s", "calibration_trials_per_s",
         "sweep_core_hours_per_million_trials"}) {
