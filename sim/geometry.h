@@ -71,6 +71,19 @@ bool SegmentTouchesBox(const Vec2& a, const Vec2& b, const Vec2& lo, const Vec2&
 // Returns true if the closed disc meets the closed box [lo, hi].
 bool CircleTouchesBox(const Vec2& center, double radius, const Vec2& lo, const Vec2& hi);
 
+// Returns (cos(a + d), sin(a + d)) from 'heading' = (cos a, sin a), for a small turn |d| <=
+// kSmallTurnRad: the rotation by d with its cosine and sine from their Taylor series to the
+// tenth power (the next term is under 3e-20), so no libm call; within a few ulps of the exact.
+inline constexpr double kSmallTurnRad = 0.05;
+inline Vec2 TurnBySmallAngle(const Vec2& heading, double d) {
+  const double d2 = d * d;
+  const double cos_d =
+      1.0 - d2 * (1.0 / 2 - d2 * (1.0 / 24 - d2 * (1.0 / 720 - d2 * (1.0 / 40320))));
+  const double sin_d =
+      d * (1.0 - d2 * (1.0 / 6 - d2 * (1.0 / 120 - d2 * (1.0 / 5040 - d2 * (1.0 / 362880)))));
+  return {heading.x() * cos_d - heading.y() * sin_d, heading.y() * cos_d + heading.x() * sin_d};
+}
+
 // Returns the corners (counter-clockwise) of a w x h box centred on 'center' and turned by 'yaw'.
 Polygon BoxCorners(const Vec2& center, double width, double height, double yaw_rad);
 

@@ -33,7 +33,10 @@ base::Pose2 Lidar::SensorPose(const base::Pose2& base_pose) const {
 }
 
 double Lidar::TrueRange(int beam, const base::Pose2& base_pose) const {
-  const Vec2 yaw(std::cos(base_pose.yaw_rad), std::sin(base_pose.yaw_rad));
+  return TrueRange(beam, base_pose, Vec2(std::cos(base_pose.yaw_rad), std::sin(base_pose.yaw_rad)));
+}
+
+double Lidar::TrueRange(int beam, const base::Pose2& base_pose, const Vec2& yaw) const {
   // base_pose.Apply(mount), with the cosine and sine already taken (the same sums in the same
   // order, so the same bits).
   const Vec2& m = spec_.mount.translation();
@@ -68,6 +71,11 @@ float Lidar::Report(double true_range_m, Rng& rng) const {
 
 float Lidar::MeasureBeam(int beam, const base::Pose2& base_pose, Rng& rng) const {
   return Report(TrueRange(beam, base_pose), rng);
+}
+
+float Lidar::MeasureBeam(int beam, const base::Pose2& base_pose, const Vec2& heading,
+                         Rng& rng) const {
+  return Report(TrueRange(beam, base_pose, heading), rng);
 }
 
 base::LaserScan Lidar::EmptyScan(double stamp_s) const {

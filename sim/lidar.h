@@ -36,10 +36,14 @@ class Lidar {
   // Returns the exact distance (no noise) along beam 'beam' of the sensor on a robot whose
   // base_link is at 'base_pose': +inf beyond range_max, 0.0 if the sensor is inside a solid.
   double TrueRange(int beam, const base::Pose2& base_pose) const;
+  // The same with the heading's cosine and sine already taken: 'heading' is (cos, sin) of
+  // base_pose.yaw_rad, to rounding.
+  double TrueRange(int beam, const base::Pose2& base_pose, const Vec2& heading) const;
 
   // Returns the reported range of beam 'beam' measured with the robot at 'base_pose', drawing
   // its noise from 'rng'.
   float MeasureBeam(int beam, const base::Pose2& base_pose, Rng& rng) const;
+  float MeasureBeam(int beam, const base::Pose2& base_pose, const Vec2& heading, Rng& rng) const;
 
   // Returns one whole scan taken with the robot standing still at 'base_pose', stamped 'stamp_s'.
   base::LaserScan Scan(const base::Pose2& base_pose, double stamp_s, Rng& rng) const;

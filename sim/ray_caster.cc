@@ -629,8 +629,8 @@ void RayCaster::CastFan(const Vec2& origin, double first_angle_rad, double incre
 }
 
 bool RayCaster::IsInsideSolid(const Vec2& point) const {
-  const double fx = (point.x() - origin_x_) / cell_size_;
-  const double fy = (point.y() - origin_y_) / cell_size_;
+  const double fx = (point.x() - origin_x_) * inv_cell_size_;
+  const double fy = (point.y() - origin_y_) * inv_cell_size_;
   if (!(fx >= 0.0 && fy >= 0.0 && fx < nx_ && fy < ny_)) return false;
   const int cell = CellIndex(static_cast<int>(fx), static_cast<int>(fy));
   if (cell_side_[cell] != kSideMixed) return cell_side_[cell] == kSideSolid;
@@ -638,8 +638,8 @@ bool RayCaster::IsInsideSolid(const Vec2& point) const {
 }
 
 bool RayCaster::IsInsideSolidByTest(const Vec2& point) const {
-  const double fx = (point.x() - origin_x_) / cell_size_;
-  const double fy = (point.y() - origin_y_) / cell_size_;
+  const double fx = (point.x() - origin_x_) * inv_cell_size_;
+  const double fy = (point.y() - origin_y_) * inv_cell_size_;
   if (!(fx >= 0.0 && fy >= 0.0 && fx < nx_ && fy < ny_)) return false;
   return IsInsideSolidInCell(point, CellIndex(static_cast<int>(fx), static_cast<int>(fy)));
 }

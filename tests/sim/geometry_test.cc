@@ -80,5 +80,23 @@ TEST(GeometryTest, BoxCornersTurnAboutTheCentre) {
   EXPECT_NEAR(SignedArea(corners), 2.0, 1e-12);
 }
 
+// A small turn by its Taylor series is the libm cosine and sine of the turned angle, to a few
+// ulps, over every heading and every turn up to kSmallTurnRad.
+TEST(GeometryTest, ASmallTurnIsTheCosineAndSineOfTheTurnedAngle) {
+  double worst = 0.0;
+  for (int i = 0; i < 200000; ++i) {
+    const double a = -M_PI + 2.0 * M_PI * i / 200000.0;  // a wrapped heading
+    const double d = kSmallTurnRad * std::sin(1.7 * i);  // every turn in [-max, max]
+    const Vec2 turned = TurnBySmallAngle(Vec2(std::cos(a), std::sin(a)), d);
+    worst = std::max(worst,
+                     (turned - Vec2(std::cos(a + d), std::sin(a + d))).lpNorm<Eigen::Infinity>());
+  }
+  EXPECT_LT(worst, 1e-15);
+  EXPECT_GT(worst, 0.0);  // it is a different computation: rounding shows
+  // Past the series' range it would drift: one tenth of a radian is already off by more.
+  const Vec2 far = TurnBySmallAngle({1.0, 0.0}, 1.0);
+  EXPECT_GT(std::abs(far.x() - std::cos(1.0)), 1e-9);
+}
+
 }  // namespace
 }  // namespace odolab::sim

@@ -5,6 +5,7 @@
 
 #include "sim/encoder_sensor.h"
 #include "sim/gyro_sensor.h"
+#include "sim/lidar.h"
 #include "sim/lidar_sensor.h"
 #include "sim/simulator.h"
 #include "sim/truth_sensor.h"
@@ -37,6 +38,67 @@ class Odometer : public Sensor {
 std::shared_ptr<const Model> Empty() {
   return CompileModel(LoadWorldSpec(odolab::testing::ShippedWorld("empty")),
                       LoadRobotSpec(odolab::testing::ShippedRobot("waffle_pi")));
+}
+
+// The LiDAR sensor turns each beam's heading from the step's (one sine and cosine a step, not a
+// beam): its scans are what the plain model gives, beam by beam at the interpolated pose with
+// its own cosine and sine, on a run that turns hard among turtlebot3_world's pillars.
+TEST(SensorsTest, TheLidarsTurnedHeadingsGiveThePlainModelsScans) {
+  const std::shared_ptr<const Model> model =
+      CompileModel(LoadWorldSpec(odolab::testing::ShippedWorld("turtlebot3_world")),
+                   LoadRobotSpec(odolab::testing::ShippedRobot("waffle_pi")));
+  LidarSensor sensor(*model, 7);
+  const Lidar plain(model->robot.lidar, *model->ray_caster);
+  Rng plain_rng(7, "lidar");
+  std::vector<float> expected;  // every beam fired, in order
+  const double dt = 0.005;
+  const double time_increment = model->robot.lidar.time_increment();
+  std::int64_t beam_index = 0;
+  int revolutions = 0, equal = 0, compared = 0;
+  base::Pose2 pose{-1.9, -0.4, 0.3};
+  StepEvents events;
+  for (int step = 0; step < 4000; ++step) {
+    StepMotion motion;
+    motion.t0_s = step * dt;
+    motion.t1_s = (step + 1) * dt;
+    motion.dt_s = dt;
+    motion.pose0 = pose;
+    const double yaw_rate = 1.8 * std::sin(0.01 * step);  // up to the Burger's 2.84 rad/s
+    pose = {pose.x_m + 0.2 * dt * std::cos(pose.yaw_rad),
+            pose.y_m + 0.2 * dt * std::sin(pose.yaw_rad),
+            base::WrapAngle(pose.yaw_rad + yaw_rate * dt)};
+    if (std::abs(pose.x_m) > 1.5 || std::abs(pose.y_m) > 1.5) pose.yaw_rad += 2.0;  // a hard turn
+    motion.pose1 = pose;
+    for (;; ++beam_index) {
+      const double fire = beam_index * time_increment;
+      if (fire >= motion.t1_s) break;
+      const base::Pose2 then = base::Interpolate(motion.pose0, motion.pose1,
+                                                 (fire - motion.t0_s) / (motion.t1_s - motion.t0_s),
+                                                 /*wrap=*/false);
+      const int beam = static_cast<int>(beam_index % model->robot.lidar.beams);
+      expected.push_back(plain.MeasureBeam(beam, then, plain_rng));
+    }
+    events.Clear();
+    sensor.Step(motion, events);
+    if (const LidarRevolution* revolution = events.Get<LidarRevolution>()) {
+      const int beams = model->robot.lidar.beams;
+      for (int i = 0; i < beams; ++i) {
+        const float got = revolution->scan->ranges_m[i];
+        const float want = expected[static_cast<std::size_t>(revolutions) * beams + i];
+        ++compared;
+        if (got == want || (std::isinf(got) && std::isinf(want))) {
+          ++equal;
+        } else {
+          // A heading an ulp apart may move a range across a float's rounding: one ulp at most.
+          ASSERT_LE(std::abs(got - want), std::nextafter(want, INFINITY) - want)
+              << "revolution " << revolutions << " beam " << i;
+        }
+      }
+      ++revolutions;
+    }
+  }
+  EXPECT_EQ(revolutions, 100);
+  EXPECT_GE(equal, compared - 3);
 }
 
 TEST(SensorsTest, TheRobotsSensorsEmitInTheirOrder) {
