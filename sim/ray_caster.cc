@@ -216,11 +216,9 @@ int RayCaster::SectorOf(double x, double y) {
 
 double RayCaster::Cast(const Vec2& origin, const Vec2& dir, double max_range_m) const {
   if (max_range_m <= beam_range_m_) {
-    const double fx = (origin.x() - origin_x_) * inv_cell_size_;
-    const double fy = (origin.y() - origin_y_) * inv_cell_size_;
+    const int cell = CellAt(origin);
     const int sector = SectorOf(dir.x(), dir.y());
-    if (fx >= 0.0 && fy >= 0.0 && fx < nx_ && fy < ny_ && sector >= 0) {
-      const int cell = CellIndex(static_cast<int>(fx), static_cast<int>(fy));
+    if (cell >= 0 && sector >= 0) {
       const SectorCell* lists = sector_cells_[cell].load(std::memory_order_acquire);
       if (lists == nullptr) lists = BuildSectorCell(cell);
       if ((lists->overflow >> sector & 1u) == 0) {
@@ -629,19 +627,15 @@ void RayCaster::CastFan(const Vec2& origin, double first_angle_rad, double incre
 }
 
 bool RayCaster::IsInsideSolid(const Vec2& point) const {
-  const double fx = (point.x() - origin_x_) * inv_cell_size_;
-  const double fy = (point.y() - origin_y_) * inv_cell_size_;
-  if (!(fx >= 0.0 && fy >= 0.0 && fx < nx_ && fy < ny_)) return false;
-  const int cell = CellIndex(static_cast<int>(fx), static_cast<int>(fy));
+  const int cell = CellAt(point);  // off the grid there is nothing
+  if (cell < 0) return false;
   if (cell_side_[cell] != kSideMixed) return cell_side_[cell] == kSideSolid;
   return IsInsideSolidInCell(point, cell);
 }
 
 bool RayCaster::IsInsideSolidByTest(const Vec2& point) const {
-  const double fx = (point.x() - origin_x_) * inv_cell_size_;
-  const double fy = (point.y() - origin_y_) * inv_cell_size_;
-  if (!(fx >= 0.0 && fy >= 0.0 && fx < nx_ && fy < ny_)) return false;
-  return IsInsideSolidInCell(point, CellIndex(static_cast<int>(fx), static_cast<int>(fy)));
+  const int cell = CellAt(point);
+  return cell >= 0 && IsInsideSolidInCell(point, cell);
 }
 
 bool RayCaster::IsInsideSolidInCell(const Vec2& point, int cell) const {

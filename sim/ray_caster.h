@@ -70,7 +70,6 @@ class RayCaster {
     std::int64_t cells = 0, sectors = 0, candidates = 0, overflowing = 0;
   };
   SectorStats sector_stats() const;
-  double beam_range_m() const { return beam_range_m_; }
 
   // Which primitives one CastFan call has already looked at; reuse one per thread.
   struct FanScratch {
@@ -113,6 +112,13 @@ class RayCaster {
   static constexpr std::uint32_t kCircleBit = 0x80000000u;
 
   int CellIndex(int ix, int iy) const { return iy * nx_ + ix; }
+  // The index of the cell holding 'point', or -1 off the grid (or for NaN).
+  int CellAt(const Vec2& point) const {
+    const double fx = (point.x() - origin_x_) * inv_cell_size_;
+    const double fy = (point.y() - origin_y_) * inv_cell_size_;
+    if (!(fx >= 0.0 && fy >= 0.0 && fx < nx_ && fy < ny_)) return -1;
+    return CellIndex(static_cast<int>(fx), static_cast<int>(fy));
+  }
   // The cells [x0, x1] x [y0, y1] that 'box' overlaps, grown by one cell each way against
   // rounding and clamped to the grid.
   void CellRange(const Aabb& box, int& x0, int& y0, int& x1, int& y1) const;
@@ -143,6 +149,7 @@ class RayCaster {
   double origin_x_ = 0.0;
   double origin_y_ = 0.0;
   double cell_size_ = kDefaultCellSizeM;
+  double inv_cell_size_ = 1.0 / kDefaultCellSizeM;
   int nx_ = 1;
   int ny_ = 1;
   // Compressed rows: the items of cell c are items_[cell_begin_[c] .. cell_begin_[c + 1]).
@@ -180,7 +187,6 @@ class RayCaster {
   double HitDistance(std::uint32_t item, double ox, double oy, double dx, double dy) const;
   const SectorCell* BuildSectorCell(int cell) const;
   double beam_range_m_ = 0.0;
-  double inv_cell_size_ = 1.0 / kDefaultCellSizeM;
   // Per grid cell, its lists once built (null before).
   std::unique_ptr<std::atomic<const SectorCell*>[]> sector_cells_;
 };

@@ -72,18 +72,26 @@ void BM_ScanRayCasterSectors(benchmark::State& state, const char* world) {
 }
 
 // The sector lists of every origin's cell, built from scratch: the cost per cell first started
-// from.
+// from, and what the lists hold.
 void BM_SectorListsBuild(benchmark::State& state, const char* world) {
   const Workload w = MakeWorkload(world);
   std::int64_t cells = 0;
+  odolab::sim::RayCaster::SectorStats stats;
   for (auto _ : state) {
     const odolab::sim::RayCaster caster(w.geometry, odolab::sim::RayCaster::kDefaultCellSizeM,
                                         kRangeMax);
     for (const Vec2& o : w.origins) benchmark::DoNotOptimize(caster.Cast(o, {1.0, 0.0}, kRangeMax));
-    cells += caster.sector_stats().cells;
+    stats = caster.sector_stats();
+    cells += stats.cells;
   }
   state.counters["cells_per_s"] =
       benchmark::Counter(static_cast<double>(cells), benchmark::Counter::kIsRate);
+  // What the lists hold: candidates per sector answered from them, and the share of sectors
+  // left to the traversal.
+  state.counters["candidates_per_sector"] = static_cast<double>(stats.candidates) /
+                                            static_cast<double>(stats.sectors - stats.overflowing);
+  state.counters["overflowing_share"] =
+      static_cast<double>(stats.overflowing) / static_cast<double>(stats.sectors);
 }
 
 void BM_ScanBox2d(benchmark::State& state, const char* world) {
