@@ -2,13 +2,17 @@
 //
 // Grid convention (as everywhere in odolab): cell (ix, iy) has ix along the grid's x axis and iy
 // along its y axis; 'origin' is the map-frame pose of the lower-left corner of cell (0, 0) (its
-// yaw turns the grid, as the lab's map is aligned with the robot's start heading); cells are
-// row-major from (0, 0). A cell that no beam has touched is unknown (log_odds() returns NaN).
+// yaw turns the grid, as the lab's map is aligned with the robot's start heading). A cell that no
+// beam has touched is unknown (log_odds() returns NaN).
 //
 // Memory: the cells are one array (an update touches one cache line, not two) allocated on first
 // touch (mapper/zero_pages.h), so a grid costs memory for the pages its scans touched, not for
 // its bounding box. To that end an unknown cell is stored as +0.0, which an untouched page reads
-// as, and a known log-odds of zero as -0.0; every update stores -0.0 for a zero result.
+// as, and a known log-odds of zero as -0.0; every update stores -0.0 for a zero result. The array
+// is square tiles of 32 x 32 cells, each one 4 KiB page (the tiles row-major from cell (0, 0),
+// the cells row-major within a tile), so what a scan costs is the area it saw whichever way the
+// robot drives: a page of rows of the grid would cost a page of each row a corridor along y
+// crosses. Index(ix, iy) is the cell's place; the last tile of a row or column is padded.
 #ifndef ODOLAB_MAPPER_OCCUPANCY_GRID_H_
 #define ODOLAB_MAPPER_OCCUPANCY_GRID_H_
 
@@ -16,6 +20,7 @@
 #include <bit>
 #include <cstdint>
 #include <limits>
+#include <vector>
 
 #include "mapper/base/messages.h"
 #include "mapper/base/occupancy_values.h"
@@ -27,6 +32,7 @@ class OccupancyGrid {
  public:
   // A width x height grid of 'resolution_m' cells; log-odds are clamped to [min, max]. With
   // Storage::kDense every page is touched at once (the reference: a plain array's memory).
+  // Throws std::length_error when its tiles hold more cells than an int counts.
   OccupancyGrid(int width, int height, double resolution_m, const base::Pose2& origin,
                 float min_log_odds, float max_log_odds, Storage storage = Storage::kOnFirstTouch);
 
@@ -47,7 +53,25 @@ class OccupancyGrid {
   // Returns the map-frame centre of cell (ix, iy).
   void CellCenter(int ix, int iy, double& x_m, double& y_m) const;
   bool Contains(int ix, int iy) const { return ix >= 0 && iy >= 0 && ix < width_ && iy < height_; }
-  int Index(int ix, int iy) const { return iy * width_ + ix; }
+
+  // The tiles: kTileSide x kTileSide cells, kTileCells floats, one 4 KiB page.
+  static constexpr int kTileShift = 5;
+  static constexpr int kTileSide = 1 << kTileShift;
+  static constexpr int kTileCells = kTileSide * kTileSide;
+  // The place of cell (ix, iy) in the array: its tile's first cell plus its place in the tile,
+  // the sum of a part of ix and a part of iy, so a walk may add them from its own coordinates.
+  // With ix = 32 a + b and iy = 32 c + d: 1024 a + b, and c (tiles across) 1024 + 32 d.
+  int Index(int ix, int iy) const { return ColumnPart(ix) + RowPart(iy); }
+  static int ColumnPart(int ix) { return ix + (ix >> kTileShift) * (kTileCells - kTileSide); }
+  int RowPart(int iy) const {
+    return iy * kTileSide + (iy >> kTileShift) * (tile_row_cells_ - kTileCells);
+  }
+  // The size of the array Index places cells in: whole tiles, so at least width x height.
+  std::size_t index_count() const { return log_odds_.size(); }
+  // The same parts looked up (a walk's fast path): ColumnPart(ix) for 0 <= ix < width, RowPart(iy)
+  // for 0 <= iy < height.
+  const int* column_parts() const { return column_parts_.data(); }
+  const int* row_parts() const { return row_parts_.data(); }
 
   // Adds 'delta' to the log-odds of cell 'index' (0 if unobserved), clamped.
   void Update(int index, float delta) {
@@ -73,7 +97,8 @@ class OccupancyGrid {
   std::size_t ResidentBytes() const { return log_odds_.ResidentBytes(); }
   Storage storage() const { return log_odds_.storage(); }
 
-  // Returns nav_msgs/OccupancyGrid values: -1 unobserved, else round(100 p).
+  // Returns nav_msgs/OccupancyGrid values (row-major from cell (0, 0)): -1 unobserved, else
+  // round(100 p).
   base::OccupancyValues ToValues() const;
 
  private:
@@ -85,6 +110,8 @@ class OccupancyGrid {
   double sin_;
   float min_log_odds_;
   float max_log_odds_;
+  int tile_row_cells_;  // the cells of a row of tiles
+  std::vector<int> column_parts_, row_parts_;
   ZeroPages<float> log_odds_;
 };
 

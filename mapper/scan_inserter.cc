@@ -61,7 +61,7 @@ void ScanInserter::Walk(const Beam& beam) {
 
 void ScanInserter::PrepareScan(const base::LaserScan& scan, const base::Pose2& sensor,
                                const OccupancyGrid& grid, const base::Pose2* sensor_end) {
-  const std::size_t cell_count = static_cast<std::size_t>(grid.width()) * grid.height();
+  const std::size_t cell_count = grid.index_count();
   if (stamp_.size() != cell_count) {
     stamp_ = ZeroPages<std::uint32_t>(cell_count, grid.storage());
     scan_id_ = 0;
@@ -179,8 +179,9 @@ void ScanInserter::InsertReference(const base::LaserScan& scan, const base::Pose
 // The walks of TraceRay and BresenhamLine (same arithmetic, so the same cells), visiting the
 // beam's 'count' cells in order without collecting them: the first 'free_count' get the miss
 // update, the rest the hit update. Branch-free where the branch would be a coin toss (which
-// border comes next; whether a cell was already updated in this scan), on flat indices, with
-// bounds checks only for a beam that leaves the grid.
+// border comes next; whether a cell was already updated in this scan), on the cells'
+// coordinates (each placed by OccupancyGrid::Index), with bounds checks only for a beam that
+// leaves the grid.
 template <bool kDedupe>
 void ScanInserter::UpdateCells(const Beam& beam, int count, int free_count, bool hits_only,
                                OccupancyGrid& grid) {
@@ -200,12 +201,12 @@ void ScanInserter::UpdateCells(const Beam& beam, int count, int free_count, bool
   const int x1 = beam.ix1;
   const int y1 = beam.iy1;
   const bool checked = !Inside(beam, grid);
-  // A beam wholly inside the grid (nearly all of them) walks flat indices with no checks, its
-  // free and hit cells in two loops.
+  // A beam wholly inside the grid (nearly all of them) walks with no checks, its free and hit
+  // cells in two loops.
   if (!checked) {
     const Lane lo_v = SetLane(lo);
     const Lane hi_v = SetLane(hi);
-    const auto apply = [&](int index, float delta) {
+    const auto apply = [&, lo_v, hi_v](int index, float delta) {
       Lane delta_v = SetLane(delta);
       if constexpr (kDedupe) {
         const bool fresh = stamp[index] != id;
@@ -217,33 +218,29 @@ void ScanInserter::UpdateCells(const Beam& beam, int count, int free_count, bool
     };
     const int first = hits_only ? std::min(free_count, count) : 0;
     if constexpr (!kDedupe) updates += count - first;
-    int index = y0 * w + x0;
     if (options_.ray_walk == RayWalk::kExact) {
-      ExactWalk walk(beam.x0, beam.y0, beam.x1, beam.y1, x0, y0, w);
-      const auto step = [&] {
-        walk.Step();
-        index = walk.index;
-      };
+      ExactWalk walk(beam.x0, beam.y0, beam.x1, beam.y1, x0, y0, kCoordinates);
+      const auto index = [&] { return UnpackedIndex(grid, walk.index); };
       int i = 0;
-      for (; i < first; ++i) step();
+      for (; i < first; ++i) walk.Step();
       const int free_end = std::min(free_count, count);
       for (; i < free_end; ++i) {
-        apply(index, miss);
-        if (i + 1 < count) step();
+        apply(index(), miss);
+        if (i + 1 < count) walk.Step();
       }
       for (; i < count; ++i) {
-        apply(index, hit);
-        if (i + 1 < count) step();
+        apply(index(), hit);
+        if (i + 1 < count) walk.Step();
       }
     } else {
       int ddx = std::abs(x1 - x0), ddy = std::abs(y1 - y0);
       const bool steep = ddy > ddx;
-      int major = x1 - x0 > 0 ? 1 : -1;
-      int minor = y1 - y0 > 0 ? w : -w;
+      const int sx = x1 - x0 > 0 ? 1 : -1, sy = y1 - y0 > 0 ? 1 : -1;
+      // The walk along its major axis 'a' (x, or y if steep), the minor 'm' following.
+      int a0 = x0, sa = sx, m0 = y0, sm = sy;
       if (steep) {
         std::swap(ddx, ddy);
-        major = y1 - y0 > 0 ? w : -w;
-        minor = x1 - x0 > 0 ? 1 : -1;
+        a0 = y0, sa = sy, m0 = x0, sm = sx;
       }
       // After i major steps the walk has made m_i = floor((2 ddy i + ddx) / (2 ddx)) =
       // floor(i ddy / ddx + 1/2) minor steps (the error-term loop's count, end cell included:
@@ -252,27 +249,37 @@ void ScanInserter::UpdateCells(const Beam& beam, int count, int free_count, bool
       // integer: the floor is exact (checked against the loop for every ddx <= 1500 and samples
       // up to 46,000). Each cell then follows from a 1-cycle add, not the loop's 4-cycle chain.
       const int free_end = std::min(free_count, count);
+      // Each cell's place: the major coordinate's part of its index plus the minor's, each looked
+      // up in the grid's table for its axis.
+      const int* major_parts = steep ? grid.row_parts() : grid.column_parts();
+      const int* minor_parts = steep ? grid.column_parts() : grid.row_parts();
       int i = 0;
       if (ddx < 46341) {
         const std::uint64_t slope =
             ddx > 0 ? ((static_cast<std::uint64_t>(ddy) << 32) + ddx - 1) / ddx : 0;
         std::uint64_t acc = std::uint64_t{1} << 31;  // the + 1/2
-        int along = index;                           // the start plus i major steps
-        const auto cell = [&] { return along + static_cast<int>(acc >> 32) * minor; };
-        for (; i < first; ++i, along += major, acc += slope) {
+        const int* along = major_parts + a0;         // the start plus i major steps
+        const int* across = minor_parts + m0;
+        const auto cell = [&] { return *along + across[static_cast<int>(acc >> 32) * sm]; };
+        for (; i < first; ++i, along += sa, acc += slope) {
         }
-        for (; i < free_end; ++i, along += major, acc += slope) apply(cell(), miss);
-        for (; i < count; ++i, along += major, acc += slope) apply(cell(), hit);
+        for (; i < free_end; ++i, along += sa, acc += slope) apply(cell(), miss);
+        for (; i < count; ++i, along += sa, acc += slope) apply(cell(), hit);
       } else {
         int d = 2 * ddy - ddx;
-        const int end_index = y1 * w + x1;  // the last cell is the end cell, as BresenhamLine
+        int along = a0, across = m0;
+        const int end_index =
+            grid.Index(x1, y1);  // the last cell is the end cell, as BresenhamLine
         const int two_ddx = 2 * ddx, two_ddy = 2 * ddy;
         const auto step = [&] {
           const int move_minor = ~(d >> 31);  // all ones if d >= 0: a mask, never a branch
-          index += (minor & move_minor) + major;
+          across += sm & move_minor;
+          along += sa;
           d += two_ddy - (two_ddx & move_minor);
         };
-        const auto cell = [&](int j) { return j == ddx ? end_index : index; };
+        const auto cell = [&](int j) {
+          return j == ddx ? end_index : major_parts[along] + minor_parts[across];
+        };
         for (; i < first; ++i) step();
         for (; i < free_end; ++i) {
           apply(cell(i), miss);
@@ -290,7 +297,7 @@ void ScanInserter::UpdateCells(const Beam& beam, int count, int free_count, bool
   const auto visit = [&](int ix, int iy, int i) {
     if (checked && (ix < 0 || iy < 0 || ix >= w || iy >= h)) return;
     if (hits_only && i < free_count) return;  // monotone in i: well predicted
-    const int index = iy * w + ix;
+    const int index = grid.Index(ix, iy);
     float delta = i < free_count ? miss : hit;
     if constexpr (kDedupe) {
       const bool fresh = stamp[index] != id;
@@ -356,7 +363,6 @@ void ScanInserter::UpdateCells(const Beam& beam, int count, int free_count, bool
 
 void ScanInserter::MissTwoExactWalks(const Beam& a, int count_a, const Beam& b, int count_b,
                                      OccupancyGrid& grid) {
-  const int w = grid.width();
   float* log_odds = grid.log_odds_data();
   std::uint32_t* stamp = stamp_.data();
   const std::uint32_t id = scan_id_;
@@ -365,11 +371,11 @@ void ScanInserter::MissTwoExactWalks(const Beam& a, int count_a, const Beam& b, 
   const Lane hi = SetLane(grid.max_log_odds());
   std::int64_t updates = 0;
   // UpdateCells' dedupe update: the miss if the cell is fresh in this scan, else nothing.
-  const auto apply = [&](int index) {
-    updates += AddOncePerScan(log_odds, stamp, id, index, miss, lo, hi);
+  const auto apply = [&](std::int64_t packed) {
+    updates += AddOncePerScan(log_odds, stamp, id, UnpackedIndex(grid, packed), miss, lo, hi);
   };
-  ExactWalk wa(a.x0, a.y0, a.x1, a.y1, a.ix0, a.iy0, w);
-  ExactWalk wb(b.x0, b.y0, b.x1, b.y1, b.ix0, b.iy0, w);
+  ExactWalk wa(a.x0, a.y0, a.x1, a.y1, a.ix0, a.iy0, kCoordinates);
+  ExactWalk wb(b.x0, b.y0, b.x1, b.y1, b.ix0, b.iy0, kCoordinates);
   const int both = std::min(count_a, count_b);
   int i = 0;
   for (; i < both; ++i) {  // a step past a walk's last cell is harmless: its index is not used
@@ -458,19 +464,9 @@ bool ScanInserter::InsertByMarks(OccupancyGrid& grid) {
     }
   }
   // Each marked cell once, clearing the map behind.
-  const int w = grid.width();
-  float* log_odds = grid.log_odds_data();
-  const Lane lo = SetLane(grid.min_log_odds());
-  const Lane hi = SetLane(grid.max_log_odds());
   const Lane delta[3] = {SetLane(0.0f), SetLane(options_.miss_log_odds),
                          SetLane(options_.hit_log_odds)};
-  std::int64_t updates = 0;
-  for (int r = 0; r < box_h; ++r) {
-    std::uint8_t* row = marks + static_cast<std::size_t>(r) * stride;
-    float* cells = log_odds + static_cast<std::size_t>(min_y + r) * w + min_x;
-    updates += ApplyMarkedRow(cells, row, box_w, delta, lo, hi);
-  }
-  cell_updates_ += updates;
+  cell_updates_ += ApplyMarkedBox(grid, marks, min_x, min_y, box_w, box_h, delta);
   ++scans_by_marks_;
   return true;
 }

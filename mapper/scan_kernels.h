@@ -12,6 +12,8 @@
 #include <cstring>
 #include <limits>
 
+#include "mapper/occupancy_grid.h"
+
 #if !defined(ODOLAB_PORTABLE) && defined(__SSE2__)
 #include <emmintrin.h>
 #endif
@@ -75,19 +77,21 @@ inline bool AddOncePerScan(float* log_odds, std::uint32_t* stamp, std::uint32_t 
 }
 
 // The exact walk on flat indices (TraceRay's arithmetic, so the same cells), as a state that
-// steps on request. The next border crossed is x if t_max_x < t_max_y; as both outcomes are coin
-// tosses the choice is a mask, not a branch (adding 0.0 to a positive t_max leaves it unchanged,
-// as the reference's 'if' does).
+// steps on request: a step across x adds +-1 to the index, one across y +-'w'. The next border
+// crossed is x if t_max_x < t_max_y; as both outcomes are coin tosses the choice is a mask, not a
+// branch (adding 0.0 to a positive t_max leaves it unchanged, as the reference's 'if' does). On
+// a byte map 'w' is its row; on a grid's tiles, whose index is no line of the coordinates, the
+// walk runs on the coordinates packed as (iy << 32) + ix (w = kCoordinates; UnpackedIndex).
 struct ExactWalk {
-  int index;
+  std::int64_t index;
 #if ODOLAB_SCAN_INSERTER_SSE2
   __m128d t_max, t_delta;  // lane 0: x, lane 1: y
 #else
   double t_max_x, t_max_y, t_delta_x, t_delta_y;
 #endif
-  int step_x, step_y;
+  std::int64_t step_x, step_y;
 
-  ExactWalk(double x0, double y0, double x1, double y1, int ix0, int iy0, int w) {
+  ExactWalk(double x0, double y0, double x1, double y1, int ix0, int iy0, std::int64_t w) {
     const double dx = x1 - x0;
     const double dy = y1 - y0;
     step_x = dx > 0 ? 1 : -1;
@@ -114,44 +118,60 @@ struct ExactWalk {
     const __m128d choose =
         _mm_xor_pd(_mm_unpacklo_pd(across_x, across_x), _mm_castsi128_pd(_mm_set_epi64x(-1, 0)));
     t_max = _mm_add_pd(t_max, _mm_and_pd(choose, t_delta));
-    const int x_mask = -(_mm_movemask_pd(across_x) & 1);
+    const std::int64_t x_mask = -static_cast<std::int64_t>(_mm_movemask_pd(across_x) & 1);
 #else
     const bool across = t_max_x < t_max_y;
     // Both lanes add, one of them +0.0, as the masked SSE add does.
     t_max_x += across ? t_delta_x : 0.0;
     t_max_y += across ? 0.0 : t_delta_y;
-    const int x_mask = -static_cast<int>(across);
+    const std::int64_t x_mask = -static_cast<std::int64_t>(across);
 #endif
     index += (step_x & x_mask) | (step_y & ~x_mask);
   }
 };
 
-// The marked cells of one row of a scan's byte map, each updated once: cell j gets
-// AddClamped(delta[marks[j]]) where marks[j] is 1 (free) or 2 (occupied), and is left alone where
-// it is 0; the marks are cleared. Returns the cells updated. The SSE2 build updates four cells at
-// a time (the same arithmetic lane by lane), on 16-byte aligned groups, so that rewriting an
-// unmarked cell's own bits never touches a page no marked cell is on.
-inline int ApplyMarkedRow(float* cells, std::uint8_t* marks, int count, const Lane delta[3],
-                          Lane lo, Lane hi) {
-  int updates = 0;
-  int j = 0;
-  const auto one = [&](int i) {
-    const std::uint8_t m = marks[i];
+// The row stride that packs a walk's coordinates (ix, iy >= 0) into its index, and the grid
+// index of the packed coordinates.
+inline constexpr std::int64_t kCoordinates = std::int64_t{1} << 32;
+inline int UnpackedIndex(const OccupancyGrid& grid, std::int64_t packed) {
+  return grid.Index(static_cast<int>(packed & 0xFFFFFFFF), static_cast<int>(packed >> 32));
+}
+
+// The marked cells of a byte map of the box [min_x, min_x + box_w) x [min_y, min_y + box_h) of
+// 'grid' (row-major, a row 'box_w' bytes), each updated once: cell (x, y) gets
+// AddClamped(delta[mark]) where its mark is 1 (free) or 2 (occupied), and is left alone where it
+// is 0; the marks are cleared. Returns the cells updated. The SSE2 build updates four cells at a
+// time (the same arithmetic lane by lane): four from an x that is a multiple of 4, which lie in
+// one row of one tile, contiguous and 16-byte aligned, so that rewriting an unmarked cell's own
+// bits never touches a page no marked cell is on.
+inline std::int64_t ApplyMarkedBox(OccupancyGrid& grid, std::uint8_t* marks, int min_x, int min_y,
+                                   int box_w, int box_h, const Lane delta[3]) {
+  float* log_odds = grid.log_odds_data();
+  const Lane lo = SetLane(grid.min_log_odds());
+  const Lane hi = SetLane(grid.max_log_odds());
+  std::int64_t updates = 0;
+  const int end_x = min_x + box_w;
+  // Row r's marks and cells, by x.
+  std::uint8_t* row = nullptr;
+  float* cells = nullptr;
+  const auto mark = [&](int x) -> std::uint8_t& { return row[x - min_x]; };
+  const auto cell = [&](int x) { return cells + OccupancyGrid::ColumnPart(x); };
+  const auto one = [&](int x) {
+    const std::uint8_t m = mark(x);
     if (m == 0) return;
-    AddClamped(cells + i, delta[m], lo, hi);
-    marks[i] = 0;
+    AddClamped(cell(x), delta[m], lo, hi);
+    mark(x) = 0;
     ++updates;
   };
 #if ODOLAB_SCAN_INSERTER_SSE2
-  for (; j < count && (reinterpret_cast<std::uintptr_t>(cells + j) & 15) != 0; ++j) one(j);
   const __m128 miss = _mm_shuffle_ps(delta[1], delta[1], 0);
   const __m128 hit = _mm_shuffle_ps(delta[2], delta[2], 0);
   const __m128 low = _mm_shuffle_ps(lo, lo, 0);
   const __m128 high = _mm_shuffle_ps(hi, hi, 0);
   const __m128i ones = _mm_set1_epi32(1), twos = _mm_set1_epi32(2), zero = _mm_setzero_si128();
-  const auto four = [&](int i) {
+  const auto four = [&](int x) {
     std::uint32_t word;
-    std::memcpy(&word, marks + i, sizeof word);
+    std::memcpy(&word, &mark(x), sizeof word);
     if (word == 0) return;
     const __m128i m = _mm_unpacklo_epi16(
         _mm_unpacklo_epi8(_mm_cvtsi32_si128(static_cast<int>(word)), zero), zero);
@@ -159,27 +179,36 @@ inline int ApplyMarkedRow(float* cells, std::uint8_t* marks, int count, const La
     const __m128 is_hit = _mm_castsi128_ps(_mm_cmpeq_epi32(m, twos));
     const __m128 marked = _mm_or_ps(is_miss, is_hit);
     const __m128 d = _mm_or_ps(_mm_and_ps(is_miss, miss), _mm_and_ps(is_hit, hit));
-    const __m128 old = _mm_load_ps(cells + i);
+    float* at = cell(x);
+    const __m128 old = _mm_load_ps(at);
     const __m128 sum = _mm_min_ps(_mm_max_ps(_mm_add_ps(old, d), low), high);
     const __m128 signed_zero =
         _mm_or_ps(sum, _mm_and_ps(_mm_cmpeq_ps(sum, _mm_setzero_ps()), _mm_set1_ps(-0.0f)));
-    _mm_store_ps(cells + i, _mm_or_ps(_mm_and_ps(marked, signed_zero), _mm_andnot_ps(marked, old)));
+    _mm_store_ps(at, _mm_or_ps(_mm_and_ps(marked, signed_zero), _mm_andnot_ps(marked, old)));
     // The marked lanes' count: a 4-bit mask's population (no POPCNT in baseline x86-64).
     updates += (0x4332322132212110ULL >> (4 * _mm_movemask_ps(marked))) & 0xF;
-    std::memset(marks + i, 0, sizeof word);
+    std::memset(&mark(x), 0, sizeof word);
   };
-  // Sixteen marks at a time skip the box's empty stretches.
-  for (; j + 16 <= count; j += 16) {
-    const __m128i group = _mm_loadu_si128(reinterpret_cast<const __m128i*>(marks + j));
-    if (_mm_movemask_epi8(_mm_cmpeq_epi8(group, zero)) == 0xFFFF) continue;
-    four(j);
-    four(j + 4);
-    four(j + 8);
-    four(j + 12);
-  }
-  for (; j + 4 <= count; j += 4) four(j);
 #endif
-  for (; j < count; ++j) one(j);
+  for (int r = 0; r < box_h; ++r) {
+    row = marks + static_cast<std::size_t>(r) * box_w;
+    cells = log_odds + grid.RowPart(min_y + r);
+    int x = min_x;
+#if ODOLAB_SCAN_INSERTER_SSE2
+    for (; x < end_x && (x & 3) != 0; ++x) one(x);
+    // Sixteen marks at a time skip the box's empty stretches.
+    for (; x + 16 <= end_x; x += 16) {
+      const __m128i group = _mm_loadu_si128(reinterpret_cast<const __m128i*>(&mark(x)));
+      if (_mm_movemask_epi8(_mm_cmpeq_epi8(group, zero)) == 0xFFFF) continue;
+      four(x);
+      four(x + 4);
+      four(x + 8);
+      four(x + 12);
+    }
+    for (; x + 4 <= end_x; x += 4) four(x);
+#endif
+    for (; x < end_x; ++x) one(x);
+  }
   return updates;
 }
 

@@ -2,8 +2,8 @@
 // the address space (mmap), which the kernel backs with memory one 4 KiB page at a time, when a
 // page is first written; until then every element reads as zero. So a grid sized for a 2 km x
 // 2 km run costs memory for the pages its scans touched, not for its bounding box (README
-// "Benchmarks": the memory of a sparse run), with the flat indices, strides and loops of a plain
-// array unchanged (the scan inserter's walks step by +-1 and +-width).
+// "Benchmarks": the memory of a sparse run), its elements still one flat array (the grid lays its
+// cells out in square tiles of a page each: mapper/occupancy_grid.h).
 //
 // T must be trivially copyable with all-zero bits its zero (float +0.0, integers). The reference
 // the lazy mapping is held to (Storage::kDense) is the same array with every page touched at

@@ -49,6 +49,7 @@ odolab_test(mapper_tests odolab_mapper
   mapper/odometry_test.cc
   mapper/pose_ekf_test.cc
   mapper/zero_pages_test.cc
+  mapper/occupancy_grid_test.cc
   mapper/relations_test.cc
   mapper/ray_trace_test.cc
   mapper/scan_inserter_test.cc

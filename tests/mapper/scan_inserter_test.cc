@@ -274,7 +274,8 @@ TEST(ScanInserterTest, FastPathEqualsTheReference) {
       EXPECT_GT(plain_inserter.cell_updates(), 100000) << where;
       int observed = 0, occupied = 0, free = 0;
       const int cells = shape.width * shape.height;
-      for (int i = 0; i < cells; ++i) {
+      for (int c = 0; c < cells; ++c) {
+        const int i = plain.Index(c % shape.width, c / shape.width);
         ASSERT_EQ(fast.observed(i), plain.observed(i)) << where << " cell " << i;
         if (plain.observed(i)) {
           ASSERT_EQ(fast.log_odds(i), plain.log_odds(i)) << where << " cell " << i;
@@ -325,8 +326,9 @@ TEST(ScanInserterTest, MapsArePinnedInEveryBuild) {
     std::uint64_t hash = 0xcbf29ce484222325ULL;
     for (int i = 0; i < 160 * 120; ++i) {
       // The log-odds as their value (NaN unobserved; a zero as +0.0, whatever the storage's
-      // sign): the pins date from before the grid stored a known zero as -0.0.
-      const float stored = grid.log_odds(i);
+      // sign), row-major: the pins date from before the grid stored a known zero as -0.0, and
+      // from before its tiles.
+      const float stored = grid.log_odds(grid.Index(i % 160, i / 160));
       const float l = stored == 0.0f ? 0.0f : stored;
       unsigned char bytes[sizeof l];
       std::memcpy(bytes, &l, sizeof l);

@@ -73,10 +73,11 @@ TEST(ZeroPagesTest, AGridCostsThePagesItsScansTouched) {
   ScanInserter inserter(options);
   const base::Pose2 poses[] = {{10.0, 10.0, 0.3}, {11.0, 10.5, 1.0}, {1990.0, 1990.0, -2.0}};
   for (const base::Pose2& p : poses) inserter.Insert(Ring(), p, sparse);
-  // Each scan spans at most 141 rows of 7 m: a page or two of each row, per array.
+  // Each scan spans at most 141 cells of 7 m each way: at most 6 x 6 tiles of 32 x 32 cells,
+  // a page each. The stamps are not written (each scan lies inside the grid).
   EXPECT_GT(sparse.ResidentBytes(), 0u);
-  EXPECT_LE(sparse.ResidentBytes(), 2 * 2 * 160 * kPage);
-  EXPECT_LE(inserter.ResidentBytes(), 2 * 2 * 160 * kPage);
+  EXPECT_LE(sparse.ResidentBytes(), 3 * 6 * 6 * kPage);
+  EXPECT_EQ(inserter.ResidentBytes(), 0u);
   // The same scans into a dense grid of the first corner (the cells the same, the first at
   // the same place) give the same cells.
   OccupancyGrid dense(1000, 1000, 0.05, {0.0, 0.0, 0.0}, options.min_log_odds, options.max_log_odds,
@@ -96,15 +97,54 @@ TEST(ZeroPagesTest, AGridCostsThePagesItsScansTouched) {
   EXPECT_GT(observed, 5000);
   // A known log-odds of zero is a known cell (stored as -0.0), not an unobserved one.
   OccupancyGrid zero(4, 4, 0.05, {}, -2.0f, 2.0f);
-  zero.Update(5, 0.5f);
-  zero.Update(5, -0.5f);
-  EXPECT_TRUE(zero.observed(5));
-  EXPECT_EQ(zero.log_odds(5), 0.0f);
-  EXPECT_EQ(zero.Probability(5), 0.5);
-  EXPECT_FALSE(zero.observed(6));
-  EXPECT_TRUE(std::isnan(zero.log_odds(6)));
-  EXPECT_EQ(zero.ToValues().data[5], 50);
+  const int known = zero.Index(1, 1), unknown = zero.Index(2, 1);
+  zero.Update(known, 0.5f);
+  zero.Update(known, -0.5f);
+  EXPECT_TRUE(zero.observed(known));
+  EXPECT_EQ(zero.log_odds(known), 0.0f);
+  EXPECT_EQ(zero.Probability(known), 0.5);
+  EXPECT_FALSE(zero.observed(unknown));
+  EXPECT_TRUE(std::isnan(zero.log_odds(unknown)));
+  EXPECT_EQ(zero.ToValues().data[5], 50);  // row-major: (1, 1)
   EXPECT_EQ(zero.ToValues().data[6], base::OccupancyValues::kUnknown);
+}
+
+// A corridor costs what it saw, whichever way it runs: the same scans driven 50 m along x and
+// 50 m along y (a fresh grid each) hold the same pages, and those hold at most twice the bytes
+// of the cells observed (a page of rows of the grid would cost a page of each row a corridor
+// along y crosses: 13.5x its cells).
+TEST(ZeroPagesTest, ACorridorCostsWhatItSawWhicheverWayItRuns) {
+  const ScanInserterOptions options = ScanInserterOptions::Default();
+  base::LaserScan scan = Ring();
+  for (int b = 0; b < 360; ++b) {  // the walls of a 4 m corridor along the robot's heading
+    const double s = std::abs(std::sin(b * scan.angle_increment_rad));
+    const double r = s > 0.0 ? 2.0 / s : INFINITY;
+    scan.ranges_m[b] = r <= scan.range_max_m ? static_cast<float>(r) : INFINITY;
+  }
+  std::size_t resident[2];
+  for (int along_y = 0; along_y < 2; ++along_y) {
+    OccupancyGrid grid(2000, 2000, 0.05, {0.0, 0.0, 0.0}, options.min_log_odds,
+                       options.max_log_odds);
+    ScanInserter inserter(options);
+    for (double d = 0.0; d <= 50.0; d += 0.5) {
+      const base::Pose2 pose =
+          along_y ? base::Pose2{25.3, 20.0 + d, M_PI / 2} : base::Pose2{20.0 + d, 25.3, 0.0};
+      inserter.Insert(scan, pose, grid);
+    }
+    // Before counting: a page only read is mapped too (to the kernel's zero page).
+    resident[along_y] = grid.ResidentBytes();
+    int observed = 0;
+    for (int iy = 0; iy < 2000; ++iy) {
+      for (int ix = 0; ix < 2000; ++ix) observed += grid.observed(grid.Index(ix, iy));
+    }
+    const double bytes = sizeof(float) * static_cast<double>(observed);
+    EXPECT_GT(observed, 50 * 20 * 80) << along_y;  // 50 m of a 4 m corridor, at least
+    EXPECT_GE(static_cast<double>(resident[along_y]), bytes) << along_y;
+    EXPECT_LE(static_cast<double>(resident[along_y]), 2.0 * bytes) << along_y;
+  }
+  // The corridor's band of tiles either way: 25.3 m is 506 cells, 10 cells off a tile's edge,
+  // so the 4 m (80 cell) band of each way starts and ends at the same offsets in its tiles.
+  EXPECT_EQ(resident[0], resident[1]);
 }
 
 }  // namespace

@@ -371,8 +371,7 @@ BenchResult RunBench(const BenchOptions& options, std::ostream& progress) {
   }
 
   // The grid's memory on a sparse run: allocated on first touch, and every page touched. Not
-  // scaled: a smaller grid's rows span too few pages to be sparse (1024 cells, 51 m, per page),
-  // and the run takes under a second.
+  // scaled: the run takes under a second, and a smaller grid would be mostly the loop.
   {
     result.sparse_run_side_m = 500.0;
     const SparseRunBytes lazy =

@@ -91,16 +91,8 @@ std::int64_t ApplyMarks(const ScanMarks& scan, float miss_log_odds,
   scratch.resize(scan.marks.size());
   std::memcpy(scratch.data(), scan.marks.data(), scan.marks.size());
   const Lane delta[3] = {SetLane(0.0f), SetLane(miss_log_odds), SetLane(0.0f)};
-  const Lane lo = SetLane(grid.min_log_odds());
-  const Lane hi = SetLane(grid.max_log_odds());
-  float* log_odds = grid.log_odds_data();
-  std::int64_t updates = 0;
-  for (int r = 0; r < scan.height; ++r) {
-    float* cells = log_odds + static_cast<std::size_t>(scan.min_y + r) * grid.width() + scan.min_x;
-    updates += ApplyMarkedRow(cells, scratch.data() + static_cast<std::size_t>(r) * scan.width,
-                              scan.width, delta, lo, hi);
-  }
-  return updates;
+  return ApplyMarkedBox(grid, scratch.data(), scan.min_x, scan.min_y, scan.width, scan.height,
+                        delta);
 }
 
 }  // namespace odolab::tools

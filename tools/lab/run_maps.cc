@@ -151,8 +151,10 @@ void RunMaps::Finish(MappingRunResult& result) {
   result.map_truth = by_truth_.ToValues();
   result.observable.assign(truth_.data.size(), 1);
   if (any_truth_) {
-    for (std::size_t i = 0; i < result.observable.size(); ++i) {
-      result.observable[i] = seen_.observed(static_cast<int>(i));
+    std::size_t i = 0;
+    for (int iy = 0; iy < seen_.height(); ++iy) {
+      for (int ix = 0; ix < seen_.width(); ++ix)
+        result.observable[i++] = seen_.observed(seen_.Index(ix, iy));
     }
   }
   result.metrics_odometry = mapper::CompareMaps(result.map_odometry, truth_, &result.observable);

@@ -224,7 +224,9 @@ void BindMapper(py::module_& m) {
             py::array_t<float> array(
                 {static_cast<py::ssize_t>(grid.height()), static_cast<py::ssize_t>(grid.width())});
             float* out = array.mutable_data();
-            for (int i = 0; i < grid.width() * grid.height(); ++i) out[i] = grid.log_odds(i);
+            for (int iy = 0; iy < grid.height(); ++iy) {
+              for (int ix = 0; ix < grid.width(); ++ix) *out++ = grid.log_odds(grid.Index(ix, iy));
+            }
             return array;
           },
           "numpy float32 (height, width) log-odds; NaN where no beam has been")

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <array>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <functional>
@@ -404,10 +405,10 @@ TEST(CliTest, BenchPrintsEveryFigureAsJson) {
                   bench["calibration_trials_per_s"].get<double>() / 3600.0,
               1e-9);
   EXPECT_NE(bench["machine"].get<std::string>().find("cores"), std::string::npos);
-  // The sparse run's grid: every page touched holds exactly the plain arrays (log-odds and
-  // stamps of every cell, rounded up to whole pages); on first touch it holds at least the
-  // observed cells' own bytes and less than the plain arrays.
-  const double side_cells = bench["sparse_run_side_m"].get<double>() / 0.05;
+  // The sparse run's grid: every page touched holds exactly the plain arrays of its tiles
+  // (log-odds and stamps of every cell of the 32 x 32 tiles that cover it, each a page); on
+  // first touch it holds at least the observed cells' own bytes and less than the plain arrays.
+  const double side_cells = 32.0 * std::ceil(bench["sparse_run_side_m"].get<double>() / 0.05 / 32);
   const double plain = 8.0 * side_cells * side_cells;
   const double dense = bench["sparse_run_dense_bytes"].get<double>();
   EXPECT_GE(dense, plain);
