@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <limits>
 
+#include "mapper/occupancy_grid.h"
+
 namespace odolab::mapper {
 
 GridPlan PlanGrid(double xmin, double ymin, double xmax, double ymax, double resolution_m,
@@ -19,9 +21,16 @@ GridPlan PlanGrid(double xmin, double ymin, double xmax, double ymax, double res
   plan.height_cells = cells(ymax + margin_m - plan.origin.y_m);
   plan.bytes = plan.width_cells * plan.height_cells * kReplayBytesPerCell;
   const double most = std::numeric_limits<int>::max();
+  // The grid's index counts the cells of whole tiles (OccupancyGrid::kTileSide on a side).
+  const auto tiled = [](double cells) {
+    constexpr double kSide = OccupancyGrid::kTileSide;
+    return std::ceil(cells / kSide) * kSide;
+  };
+  plan.tiled_cells = tiled(plan.width_cells) * tiled(plan.height_cells);
   plan.fits = std::isfinite(plan.origin.x_m) && std::isfinite(plan.origin.y_m) &&
               resolution_m > 0 && plan.width_cells >= 1 && plan.height_cells >= 1 &&
-              plan.width_cells <= most && plan.height_cells <= most && plan.bytes <= limit_bytes;
+              plan.width_cells <= most && plan.height_cells <= most && plan.tiled_cells <= most &&
+              plan.bytes <= limit_bytes;
   return plan;
 }
 
@@ -32,7 +41,13 @@ std::string GridPlan::Describe(double resolution_m) const {
                 "at most %.3g GiB",
                 width_cells, height_cells, resolution_m, width_cells * resolution_m,
                 height_cells * resolution_m, bytes / (1ull << 30), limit_bytes / (1ull << 30));
-  return text;
+  std::string described = text;
+  if (bytes <= limit_bytes && !(tiled_cells <= std::numeric_limits<int>::max())) {  // the reason
+    std::snprintf(text, sizeof text,
+                  ", and its tiles would hold %.3g cells, more than an int counts", tiled_cells);
+    described += text;
+  }
+  return described;
 }
 
 }  // namespace odolab::mapper

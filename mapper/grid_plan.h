@@ -22,11 +22,12 @@ struct GridPlan {
   base::Pose2 origin;      // of cell (0, 0)'s corner
   double width_cells = 0;  // whole numbers (doubles, so that no size overflows)
   double height_cells = 0;
-  double bytes = 0;   // width x height x kReplayBytesPerCell
-  bool fits = false;  // finite, within int cell counts and limit_bytes
+  double bytes = 0;        // width x height x kReplayBytesPerCell
+  double tiled_cells = 0;  // the cells of the whole 32 x 32 tiles that hold them (an int's worth)
+  bool fits = false;       // finite, within int cell counts and limit_bytes
   double limit_bytes = kMaxGridBytes;
   // "a grid of 28060 x 28080 cells of 0.05 m (1403 x 1404 m), which would need 10.3 GiB; at
-  // most 2 GiB"
+  // most 2 GiB", and where that fits but its tiles would hold more cells than an int counts, that.
   std::string Describe(double resolution_m) const;
 };
 

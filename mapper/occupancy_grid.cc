@@ -38,7 +38,8 @@ OccupancyGrid::OccupancyGrid(int width, int height, double resolution_m, const b
       sin_(std::sin(origin.yaw_rad)),
       min_log_odds_(min_log_odds),
       max_log_odds_(max_log_odds),
-      tile_row_cells_(Tiles(std::max(width, 0)) * kTileCells),
+      // One row of tiles, counted (and refused past an int) before the whole array is.
+      tile_row_cells_(static_cast<int>(TiledCells(width, std::min(height, 1)))),
       log_odds_(TiledCells(width, height), storage) {
   column_parts_.resize(std::max(width, 0));
   row_parts_.resize(std::max(height, 0));

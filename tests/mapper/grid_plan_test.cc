@@ -5,6 +5,9 @@
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+
+#include "mapper/occupancy_grid.h"
 
 namespace odolab::mapper {
 namespace {
@@ -50,6 +53,17 @@ TEST(GridPlanTest, APlanPastTheMemoryLimitOrAnIntDoesNotFit) {
   EXPECT_FALSE(PlanGrid(nan, 0, 1, 1, 0.05, 1.0).fits);
   EXPECT_FALSE(PlanGrid(0, 0, 1, 1, 0.0, 1.0).fits);
   EXPECT_FALSE(PlanGrid(5, 5, 1, 1, 0.05, 0.0).fits) << "an empty span";
+  // Within the bytes a caller allows, but not the int the grid's tiles are counted in: a strip
+  // of 1e8 x 1 cells is 1e8 cells, its row of 32 x 32 tiles 3.2e9; and the grid itself refuses it.
+  const GridPlan strip = PlanGrid(0, 0, 1e7, 0.05, 0.1, 0.0, 1e12);
+  EXPECT_EQ(strip.width_cells, 1e8);
+  EXPECT_LE(strip.height_cells, 2);
+  EXPECT_FALSE(strip.fits);
+  EXPECT_NE(strip.Describe(0.1).find("tiles would hold 3.2e+09 cells, more than an int counts"),
+            std::string::npos)
+      << strip.Describe(0.1);
+  EXPECT_THROW(OccupancyGrid(100000000, 1, 0.1, {}, -2.0f, 2.0f), std::length_error);
+  EXPECT_TRUE(PlanGrid(0, 0, 1e5, 0.05, 0.1, 0.0, 1e12).fits) << "1e6 x 1 cells: 32e6 tiled";
   // A limit of the caller's (the replay fuzzer's 64 MiB): 2,000 x 2,000 cells fit, 3,000 do not.
   const double limit = 64.0 * (1 << 20);
   EXPECT_TRUE(PlanGrid(0, 0, 200, 200, 0.1, 0.0, limit).fits);
