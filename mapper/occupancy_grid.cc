@@ -41,10 +41,10 @@ OccupancyGrid::OccupancyGrid(int width, int height, double resolution_m, const b
       // One row of tiles, counted (and refused past an int) before the whole array is.
       tile_row_cells_(static_cast<int>(TiledCells(width, std::min(height, 1)))),
       log_odds_(TiledCells(width, height), storage) {
-  column_parts_.resize(std::max(width, 0));
-  row_parts_.resize(std::max(height, 0));
-  for (int ix = 0; ix < width; ++ix) column_parts_[ix] = ColumnPart(ix);
-  for (int iy = 0; iy < height; ++iy) row_parts_[iy] = RowPart(iy);
+  column_parts_.assign(std::max(width, 0) + 2, 0);
+  row_parts_.assign(std::max(height, 0) + 2, 0);
+  for (int ix = 0; ix < width; ++ix) column_parts_[ix + 1] = ColumnPart(ix);
+  for (int iy = 0; iy < height; ++iy) row_parts_[iy + 1] = RowPart(iy);
 }
 
 void OccupancyGrid::CellCenter(int ix, int iy, double& x_m, double& y_m) const {

@@ -69,9 +69,10 @@ class OccupancyGrid {
   // The size of the array Index places cells in: whole tiles, so at least width x height.
   std::size_t index_count() const { return log_odds_.size(); }
   // The same parts looked up (a walk's fast path): ColumnPart(ix) for 0 <= ix < width, RowPart(iy)
-  // for 0 <= iy < height.
-  const int* column_parts() const { return column_parts_.data(); }
-  const int* row_parts() const { return row_parts_.data(); }
+  // for 0 <= iy < height; each table has a spare element before and after, so that a pointer
+  // walked one step past either end is still within it.
+  const int* column_parts() const { return column_parts_.data() + 1; }
+  const int* row_parts() const { return row_parts_.data() + 1; }
 
   // Adds 'delta' to the log-odds of cell 'index' (0 if unobserved), clamped.
   void Update(int index, float delta) {

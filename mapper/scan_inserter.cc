@@ -260,6 +260,7 @@ void ScanInserter::UpdateCells(const Beam& beam, int count, int free_count, bool
         std::uint64_t acc = std::uint64_t{1} << 31;  // the + 1/2
         const int* along = major_parts + a0;         // the start plus i major steps
         const int* across = minor_parts + m0;
+        // (A walk's pointer ends a step past its last cell: the tables have a spare at each end.)
         const auto cell = [&] { return *along + across[static_cast<int>(acc >> 32) * sm]; };
         for (; i < first; ++i, along += sa, acc += slope) {
         }
@@ -268,8 +269,8 @@ void ScanInserter::UpdateCells(const Beam& beam, int count, int free_count, bool
       } else {
         int d = 2 * ddy - ddx;
         int along = a0, across = m0;
-        const int end_index =
-            grid.Index(x1, y1);  // the last cell is the end cell, as BresenhamLine
+        // The last cell is the end cell, as BresenhamLine.
+        const int end_index = grid.Index(x1, y1);
         const int two_ddx = 2 * ddx, two_ddy = 2 * ddy;
         const auto step = [&] {
           const int move_minor = ~(d >> 31);  // all ones if d >= 0: a mask, never a branch
