@@ -62,6 +62,16 @@ void BM_DefaultLimitMarkingWalks(benchmark::State& state) {
   benchmark::DoNotOptimize(marks.data());
   state.counters["visits_per_s"] =
       benchmark::Counter(static_cast<double>(visits), benchmark::Counter::kIsRate);
+  // The room a fewer-visits insertion would have: the share of the visits where adjacent beams
+  // provably cover every cell (tools/bench/walk_limits.h).
+  tools::CoverableVisits coverable;
+  for (const auto& scan : walks) {
+    const tools::CoverableVisits c = tools::CountCoverableVisits(scan);
+    coverable.visits += c.visits;
+    coverable.coverable += c.coverable;
+  }
+  state.counters["coverable_share"] =
+      static_cast<double>(coverable.coverable) / static_cast<double>(coverable.visits);
 }
 BENCHMARK(BM_DefaultLimitMarkingWalks);
 

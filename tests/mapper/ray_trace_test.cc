@@ -4,8 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <random>
+#include <vector>
 
 namespace odolab::mapper {
 namespace {
@@ -83,6 +85,74 @@ TEST(RayTraceTest, TheTwoWalksAgreeWhereTheyShould) {
                 1);
     }
   }
+}
+
+// The claim behind the README's "coverable" share of the `default` preset's visits (and
+// tools/bench/walk_limits.h): near a sensor, adjacent beams cover every cell. A cell whose centre
+// lies in the wedge between two adjacent beams (gap g < pi) within 1 / (2 sin(g / 2)) of the
+// sensor has the angularly nearer beam pass within half a cell of its centre (the nearer is at
+// most g / 2 off), so through the cell, if that beam's free part reaches past it. Held against
+// the exact walk on fans of beams with random gaps, lengths and origins, cell by cell.
+TEST(RayTraceTest, AdjacentBeamsCoverEveryCellNearTheirOrigin) {
+  std::mt19937_64 rng(2026);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  constexpr double kHalfDiagonal = 0.70710678118654752, kMargin = 0.01;
+  std::int64_t checked = 0;
+  for (int fan = 0; fan < 60; ++fan) {
+    const double ox = 500.0 + unit(rng), oy = 500.0 + unit(rng);
+    struct Beam {
+      double angle, free_length;
+    };
+    std::vector<Beam> beams;
+    std::vector<std::uint8_t> visited(1024 * 1024, 0);  // cells (0..1023)^2; the fans stay inside
+    const auto at = [&](int ix, int iy) -> std::uint8_t& { return visited[iy * 1024 + ix]; };
+    std::vector<Cell> cells;
+    const double step = (fan % 4 == 0 ? 0.5 : 1.0) * M_PI / 180.0;
+    for (double a = unit(rng) * step; a < 2 * M_PI; a += step) {
+      if (unit(rng) < 0.05) continue;  // a beam that gave no reading: a wider gap
+      const bool hit = unit(rng) < 0.9;
+      const double length = 3.0 + 67.0 * unit(rng);  // cells
+      cells.clear();
+      TraceRay(ox, oy, ox + length * std::cos(a), oy + length * std::sin(a), cells);
+      if (hit) cells.pop_back();  // the end cell is the obstacle, not free
+      for (const Cell& c : cells) at(c.x, c.y) = 1;
+      beams.push_back({a, length - (hit ? 2.0 * kHalfDiagonal : 0.0)});
+    }
+    const int n = static_cast<int>(beams.size());
+    for (int b = 0; b < n; ++b) {
+      const Beam& from = beams[b];
+      const Beam& to = beams[(b + 1) % n];
+      const double gap = std::remainder(to.angle - from.angle, 2 * M_PI);
+      const double g = gap < 0.0 ? gap + 2 * M_PI : gap;
+      ASSERT_LT(g, M_PI);
+      const double radius =
+          std::min((1.0 - kMargin) / (2.0 * std::sin(0.5 * g)),
+                   std::min(from.free_length, to.free_length) - kHalfDiagonal - kMargin);
+      if (radius <= 0.0) continue;
+      // The wedge's box: the sensor and the arc's ends and middle, grown by the arc's bulge.
+      double x_lo = ox, x_hi = ox, y_lo = oy, y_hi = oy;
+      for (const double a : {from.angle, from.angle + 0.5 * g, from.angle + g}) {
+        x_lo = std::min(x_lo, ox + radius * std::cos(a));
+        x_hi = std::max(x_hi, ox + radius * std::cos(a));
+        y_lo = std::min(y_lo, oy + radius * std::sin(a));
+        y_hi = std::max(y_hi, oy + radius * std::sin(a));
+      }
+      const double grow = radius * (1.0 - std::cos(0.5 * g)) + 1.0;
+      for (int iy = static_cast<int>(y_lo - grow); iy <= static_cast<int>(y_hi + grow); ++iy) {
+        for (int ix = static_cast<int>(x_lo - grow); ix <= static_cast<int>(x_hi + grow); ++ix) {
+          const double cx = ix + 0.5 - ox, cy = iy + 0.5 - oy;
+          if (std::hypot(cx, cy) > radius) continue;
+          double off = std::remainder(std::atan2(cy, cx) - from.angle, 2 * M_PI);
+          if (off < 0.0) off += 2 * M_PI;
+          if (off > g) continue;  // not in this wedge
+          ++checked;
+          ASSERT_TRUE(at(ix, iy)) << "fan " << fan << " wedge " << b << " cell " << ix << "," << iy
+                                  << " at " << std::hypot(cx, cy) << " of radius " << radius;
+        }
+      }
+    }
+  }
+  EXPECT_GT(checked, 100000);
 }
 
 }  // namespace

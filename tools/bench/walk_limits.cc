@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 
 #include "mapper/base/messages.h"
 #include "mapper/scan_kernels.h"
@@ -93,6 +94,56 @@ std::int64_t ApplyMarks(const ScanMarks& scan, float miss_log_odds,
   const Lane delta[3] = {SetLane(0.0f), SetLane(miss_log_odds), SetLane(0.0f)};
   return ApplyMarkedBox(grid, scratch.data(), scan.min_x, scan.min_y, scan.width, scan.height,
                         delta);
+}
+
+CoverableVisits CountCoverableVisits(const std::vector<FreeWalk>& walks) {
+  CoverableVisits result;
+  const int n = static_cast<int>(walks.size());
+  if (n == 0) return result;
+  constexpr double kHalfDiagonal = 0.70710678118654752;
+  constexpr double kMargin = 0.01;  // cells
+  std::vector<double> angle(n), free_length(n), wedge(n);
+  for (int b = 0; b < n; ++b) {
+    const FreeWalk& w = walks[b];
+    const double dx = w.x1 - w.x0, dy = w.y1 - w.y0;
+    angle[b] = std::atan2(dy, dx);
+    const int ix1 = static_cast<int>(std::floor(w.x1)), iy1 = static_cast<int>(std::floor(w.y1));
+    const bool hit = w.count == std::abs(ix1 - w.ix0) + std::abs(iy1 - w.iy0);  // end cell left
+    free_length[b] = std::hypot(dx, dy) - (hit ? 2.0 * kHalfDiagonal : 0.0);
+  }
+  for (int b = 0; b < n; ++b) {  // the wedge from beam b to beam b + 1
+    const int c = (b + 1) % n;
+    double gap = std::remainder(angle[c] - angle[b], 2.0 * M_PI);
+    if (gap < 0.0) gap += 2.0 * M_PI;
+    const double by_gap = n > 1 && gap < M_PI ? (1.0 - kMargin) / (2.0 * std::sin(0.5 * gap)) : 0.0;
+    wedge[b] = std::min(by_gap, std::min(free_length[b], free_length[c]) - kHalfDiagonal - kMargin);
+  }
+  for (int b = 0; b < n; ++b) {
+    const FreeWalk& w = walks[b];
+    const double radius =
+        std::min(wedge[b], wedge[(b + n - 1) % n]) - kHalfDiagonal - kMargin;  // in cells
+    const double dx = w.x1 - w.x0, dy = w.y1 - w.y0;
+    const double length = std::hypot(dx, dy);
+    // The reference walk (TraceRay's arithmetic), each cell with the parameter it is entered at.
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    const double t_delta_x = dx != 0.0 ? 1.0 / std::abs(dx) : kInf;
+    const double t_delta_y = dy != 0.0 ? 1.0 / std::abs(dy) : kInf;
+    double t_max_x = dx != 0.0 ? ((dx > 0 ? w.ix0 + 1 : w.ix0) - w.x0) / dx : kInf;
+    double t_max_y = dy != 0.0 ? ((dy > 0 ? w.iy0 + 1 : w.iy0) - w.y0) / dy : kInf;
+    double entered = 0.0;
+    for (int i = 0; i < w.count; ++i) {
+      result.visits += 1;
+      result.coverable += entered * length < radius;
+      if (t_max_x < t_max_y) {
+        entered = t_max_x;
+        t_max_x += t_delta_x;
+      } else {
+        entered = t_max_y;
+        t_max_y += t_delta_y;
+      }
+    }
+  }
+  return result;
 }
 
 }  // namespace odolab::tools
