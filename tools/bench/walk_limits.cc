@@ -4,9 +4,9 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
-#include <limits>
 
 #include "mapper/base/messages.h"
+#include "mapper/ray_trace.h"
 #include "mapper/scan_kernels.h"
 
 namespace odolab::tools {
@@ -102,7 +102,7 @@ CoverableVisits CountCoverableVisits(const std::vector<FreeWalk>& walks) {
   if (n == 0) return result;
   constexpr double kHalfDiagonal = 0.70710678118654752;
   constexpr double kMargin = 0.01;  // cells
-  std::vector<double> angle(n), free_length(n), wedge(n);
+  std::vector<double> angle(n), free_length(n), gap(n), radius(n);
   for (int b = 0; b < n; ++b) {
     const FreeWalk& w = walks[b];
     const double dx = w.x1 - w.x0, dy = w.y1 - w.y0;
@@ -111,36 +111,36 @@ CoverableVisits CountCoverableVisits(const std::vector<FreeWalk>& walks) {
     const bool hit = w.count == std::abs(ix1 - w.ix0) + std::abs(iy1 - w.iy0);  // end cell left
     free_length[b] = std::hypot(dx, dy) - (hit ? 2.0 * kHalfDiagonal : 0.0);
   }
-  for (int b = 0; b < n; ++b) {  // the wedge from beam b to beam b + 1
+  for (int b = 0; b < n; ++b) {  // wedge b: from beam b to beam b + 1, and its covered radius
     const int c = (b + 1) % n;
-    double gap = std::remainder(angle[c] - angle[b], 2.0 * M_PI);
-    if (gap < 0.0) gap += 2.0 * M_PI;
-    const double by_gap = n > 1 && gap < M_PI ? (1.0 - kMargin) / (2.0 * std::sin(0.5 * gap)) : 0.0;
-    wedge[b] = std::min(by_gap, std::min(free_length[b], free_length[c]) - kHalfDiagonal - kMargin);
+    gap[b] = std::remainder(angle[c] - angle[b], 2.0 * M_PI);
+    if (gap[b] < 0.0) gap[b] += 2.0 * M_PI;
+    const double by_gap =
+        n > 1 && gap[b] < M_PI ? (1.0 - kMargin) / (2.0 * std::sin(0.5 * gap[b])) : 0.0;
+    radius[b] =
+        std::min(by_gap, std::min(free_length[b], free_length[c]) - kHalfDiagonal - kMargin);
   }
+  // Whether the centre (cx, cy), relative to the sensor, lies in its wedge's covered radius: the
+  // wedges searched outward from beam 'near' (a cell beside a beam close to the sensor may lie in
+  // a wedge several beams away).
+  const auto covered = [&](double cx, double cy, int near) {
+    const double phi = std::atan2(cy, cx);
+    for (int k = 0; k < n; ++k) {
+      const int w = (near + (k % 2 == 0 ? k / 2 : n - (k + 1) / 2)) % n;
+      double off = std::remainder(phi - angle[w], 2.0 * M_PI);
+      if (off < 0.0) off += 2.0 * M_PI;
+      if (off <= gap[w]) return std::hypot(cx, cy) <= radius[w];
+    }
+    return false;
+  };
+  std::vector<mapper::Cell> cells;
   for (int b = 0; b < n; ++b) {
     const FreeWalk& w = walks[b];
-    const double radius =
-        std::min(wedge[b], wedge[(b + n - 1) % n]) - kHalfDiagonal - kMargin;  // in cells
-    const double dx = w.x1 - w.x0, dy = w.y1 - w.y0;
-    const double length = std::hypot(dx, dy);
-    // The reference walk (TraceRay's arithmetic), each cell with the parameter it is entered at.
-    constexpr double kInf = std::numeric_limits<double>::infinity();
-    const double t_delta_x = dx != 0.0 ? 1.0 / std::abs(dx) : kInf;
-    const double t_delta_y = dy != 0.0 ? 1.0 / std::abs(dy) : kInf;
-    double t_max_x = dx != 0.0 ? ((dx > 0 ? w.ix0 + 1 : w.ix0) - w.x0) / dx : kInf;
-    double t_max_y = dy != 0.0 ? ((dy > 0 ? w.iy0 + 1 : w.iy0) - w.y0) / dy : kInf;
-    double entered = 0.0;
+    cells.clear();
+    mapper::TraceRay(w.x0, w.y0, w.x1, w.y1, cells);  // the reference walk: its first 'count'
     for (int i = 0; i < w.count; ++i) {
       result.visits += 1;
-      result.coverable += entered * length < radius;
-      if (t_max_x < t_max_y) {
-        entered = t_max_x;
-        t_max_x += t_delta_x;
-      } else {
-        entered = t_max_y;
-        t_max_y += t_delta_y;
-      }
+      result.coverable += covered(cells[i].x + 0.5 - w.x0, cells[i].y + 0.5 - w.y0, b);
     }
   }
   return result;

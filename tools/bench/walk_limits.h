@@ -50,17 +50,16 @@ std::int64_t ApplyMarks(const ScanMarks& scan, float miss_log_odds,
                         std::vector<std::uint8_t>& scratch, mapper::OccupancyGrid& grid);
 
 // The room a fewer-visits insertion would have (README "Benchmarks"): of one scan's walks'
-// visits, those a fill could take over because adjacent beams provably cover every cell there.
-// A cell whose centre lies in the wedge between two adjacent beams (gap g < pi), within
-// 1 / (2 sin(g / 2)) cells of the sensor, has one of the two pass within half a cell of its
-// centre, so through it, if both reach past it: each wedge is covered out to the smaller of that
-// and its two beams' free lengths (a return's less a cell's diagonal) less half a diagonal, and a
-// beam's visits before it passes the smaller of its two wedges' radii, less half a diagonal, lie
-// in the covered region. Counted exactly, walk by walk (the reference walk's cells, each by the
-// parameter at which the walk enters it).
+// visits, those whose cells a fill could take over because adjacent beams provably cover every
+// cell there. A cell whose centre lies in the wedge between two adjacent beams (gap g < pi),
+// within 1 / (2 sin(g / 2)) cells of the sensor, has the nearer of the two pass within half a
+// cell of its centre, so through it, if that beam's free part reaches past it: each wedge is
+// covered out to the smaller of that and its two beams' free lengths (a return's less a cell's
+// diagonal) less half a diagonal (the region RayTraceTest.AdjacentBeamsCoverEveryCellNearTheir-
+// Origin holds against the exact walk). Counted exactly, cell by cell of the reference walks.
 struct CoverableVisits {
   std::int64_t visits = 0;     // all the walks' visits
-  std::int64_t coverable = 0;  // those before each walk leaves its covered radius
+  std::int64_t coverable = 0;  // those whose cell's centre lies in its wedge's covered radius
 };
 CoverableVisits CountCoverableVisits(const std::vector<FreeWalk>& walks);
 
