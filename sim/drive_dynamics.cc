@@ -176,7 +176,7 @@ Vector5 Accelerations(const DriveModel& model, const StepTerms& terms, const Vec
     const double demand = model.servo_gain * (wheel.setpoint - omega) + wheel.integral;
     const double motor = demand * TanhOverX(demand * terms.inv_max_torque);
     const double rolling =
-        wheel.rolling * std::tanh(model.wheel_radius_m[w] * omega * terms.inv_stiction_speed);
+        wheel.rolling * Tanh(model.wheel_radius_m[w] * omega * terms.inv_stiction_speed);
     acceleration[3 + w] =
         (motor - rolling - model.wheel_radius_m[w] * f.x()) * terms.inv_wheel_inertia;
   }

@@ -148,7 +148,9 @@ std::array<double, 5> DriveAccelerationsReference(const DriveModel& model, const
 // Returns tanh(x) / x (1 at 0), the friction curves' shape: for |x| < 1/8 (a tyre's creep, a
 // servo's torque far from its limit: nearly every evaluation) by its Taylor series to the x^14
 // term, whose remainder is below 2e-18, summed by Estrin's scheme (three levels of products
-// instead of Horner's seven in a row); else std::tanh(x) / x.
+// instead of Horner's seven in a row); for |x| >= 22, 1 / |x|; else std::tanh(x) / x.
+inline constexpr double kTanhIsOne = 22.0;
+inline constexpr double kTanhIsOneSquared = kTanhIsOne * kTanhIsOne;
 inline double TanhOverX(double x) {
   const double z = x * x;
   if (z < 1.0 / 64.0) {
@@ -161,7 +163,15 @@ inline double TanhOverX(double x) {
     const double high = (c4 + c5 * z) + (c6 + c7 * z) * z2;
     return low + high * (z2 * z2);
   }
+  // For |x| >= 22, 1 - tanh|x| < 2 exp(-44) is below half an ulp of 1, so tanh(x) rounds to +-1
+  // exactly (glibc's tanh returns +-1 there without computing), and tanh(x) / x is 1 / |x|.
+  if (z >= kTanhIsOneSquared) return 1.0 / std::abs(x);
   return std::tanh(x) / x;
+}
+
+// Returns tanh(x): +-1 for |x| >= kTanhIsOne without a call (see TanhOverX), else std::tanh(x).
+inline double Tanh(double x) {
+  return std::abs(x) >= kTanhIsOne ? std::copysign(1.0, x) : std::tanh(x);
 }
 
 // Returns mu N tanh(|v| / v_s) along -v/|v|: regularised Coulomb friction against sliding 'v'.

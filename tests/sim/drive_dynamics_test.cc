@@ -160,6 +160,28 @@ TEST(TanhOverXTest, TheSeriesIsTanhOverXToRounding) {
   EXPECT_EQ(TanhOverX(INFINITY), 0.0);
 }
 
+// Past |x| = 22 the friction curves skip the call: tanh(x) is +-1 there to the last bit, so Tanh
+// and TanhOverX return std::tanh's own values, bit for bit, both ways across the switch (and
+// short of it, where they call it).
+TEST(TanhOverXTest, TheSaturatedBranchIsStdTanhBitForBit) {
+  for (int i = 0; i <= 400000; ++i) {
+    for (const double sign : {1.0, -1.0}) {
+      const double x = sign * (18.0 + i * 1e-4);  // 18 to 58, across the switch at 22
+      EXPECT_EQ(Tanh(x), std::tanh(x)) << x;
+      EXPECT_EQ(TanhOverX(x), std::tanh(x) / x) << x;
+      if (::testing::Test::HasFailure()) return;
+    }
+  }
+  for (const double x : {std::nextafter(kTanhIsOne, 0.0), kTanhIsOne, 1e10, 1e300, -1e300}) {
+    EXPECT_EQ(Tanh(x), std::tanh(x)) << x;
+    EXPECT_EQ(TanhOverX(x), std::tanh(x) / x) << x;
+  }
+  EXPECT_EQ(Tanh(INFINITY), 1.0);
+  EXPECT_EQ(Tanh(-INFINITY), -1.0);
+  EXPECT_TRUE(std::isnan(Tanh(NAN)));
+  EXPECT_TRUE(std::isnan(TanhOverX(NAN)));
+}
+
 // The cached Newton matrix is a speed-up only: from the same state, a step with it agrees with
 // one without to the solver's tolerance, through acceleration, cruise, a turn and a stop on ice
 // and on tile (each solve is within the tolerance of the same root; a whole run's differences
