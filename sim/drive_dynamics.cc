@@ -321,9 +321,9 @@ DriveState StepDrive(const DriveModel& model, const DriveState& state, const Dri
   // The Jacobian of f by forward differences, each velocity perturbed by a small fraction of the
   // stiction speed (the scale on which the forces change).
   const double h = 1e-4 * model.stiction_speed_mps;
-  // The factorisation in use: the cache's (kept factored between steps), or a local one.
-  Eigen::PartialPivLU<Matrix5> local;
-  Eigen::PartialPivLU<Matrix5>* system = cache != nullptr ? &cache->lu : &local;
+  // The inverse Newton matrix in use: the cache's (kept between steps), or a local one.
+  Matrix5 local;
+  Matrix5* inverse = cache != nullptr ? &cache->inverse : &local;
   bool have_system = false;
   if (cache != nullptr && cache->valid && cache->dt_s == dt_s &&
       cache->age < NewtonCache::kMaxAge) {
@@ -348,14 +348,14 @@ DriveState StepDrive(const DriveModel& model, const DriveState& state, const Dri
         jacobian.col(k) = (Accelerations(model, terms, plus, inputs) - f) / step;
       }
       const Matrix5 matrix = Matrix5::Identity() - dt_s * jacobian;
-      system->compute(matrix);
+      *inverse = Eigen::PartialPivLU<Matrix5>(matrix).inverse();
       if (cache != nullptr) {
         cache->valid = true;
         cache->age = 0;
         cache->dt_s = dt_s;
       }
     }
-    const Vector5 delta = system->solve(-residual);
+    const Vector5 delta = *inverse * (-residual);
     // Damped step: halve it while it does not reduce the residual (the friction curve's knee can
     // make a full step overshoot).
     double fraction = 1.0;

@@ -114,13 +114,15 @@ struct DriveForces {
 // The Newton matrix (I - dt J) of an earlier step, kept between steps: the forces' Jacobian
 // changes slowly while the robot drives, and a stale one still converges to the same
 // solution (it is refreshed whenever an iteration fails to reduce the residual, and at least
-// every kMaxAge steps). Opaque to callers; one per simulated robot.
+// every kMaxAge steps). It is kept inverted (by partial-pivoting LU, once per refresh): each
+// iteration's solve is then a matrix-vector product, 25 independent products in place of the
+// triangular solves' chain of five divisions. Opaque to callers; one per simulated robot.
 struct NewtonCache {
   static constexpr int kMaxAge = 16;
   bool valid = false;
   int age = 0;
   double dt_s = 0.0;
-  Eigen::PartialPivLU<Eigen::Matrix<double, 5, 5>> lu;  // of I - dt J
+  Eigen::Matrix<double, 5, 5> inverse;  // of I - dt J
 };
 
 // Returns the state after 'dt_s' by backward Euler (see above). With a cache, the Newton matrix

@@ -34,7 +34,7 @@ DRIVE_SCRIPT_YAML = """steps:
   - {waypoints: [[0.55, 0.55], [-0.55, 0.55]], speed_mps: 0.2, steer_by: odometry}
   - {wait_s: 0.5}
 """
-PINNED_DRIVE_HASH = 0x554931A4E080F512  # tests/tools/cli/drive_test.cc
+PINNED_DRIVE_HASH = 0x57089773378C2C05  # tests/tools/cli/drive_test.cc
 
 
 def fnv1a(data, h=0xCBF29CE484222325):

@@ -156,7 +156,7 @@ TEST(DriveTest, RunsAreDeterministicAndThePinnedHashHolds) {
   }
   EXPECT_EQ(hash_a, hash_b);
   constexpr std::uint64_t kPinned =
-      0x554931a4e080f512ULL;  // the forces in base_link axes, the model's constants as reciprocals
+      0x57089773378c2c05ULL;  // the Newton matrix kept inverted (each solve a product)
   EXPECT_EQ(hash_a, kPinned) << "actual 0x" << std::hex << hash_a;
   // Another seed changes the LiDAR noise.
   DriveOptions other = Options(dir, "c");
