@@ -152,7 +152,6 @@ std::array<double, 5> DriveAccelerationsReference(const DriveModel& model, const
 // term, whose remainder is below 2e-18, summed by Estrin's scheme (three levels of products
 // instead of Horner's seven in a row); for |x| >= 22, 1 / |x|; else std::tanh(x) / x.
 inline constexpr double kTanhIsOne = 22.0;
-inline constexpr double kTanhIsOneSquared = kTanhIsOne * kTanhIsOne;
 inline double TanhOverX(double x) {
   const double z = x * x;
   if (z < 1.0 / 64.0) {
@@ -167,7 +166,7 @@ inline double TanhOverX(double x) {
   }
   // For |x| >= 22, 1 - tanh|x| < 2 exp(-44) is below half an ulp of 1, so tanh(x) rounds to +-1
   // exactly (glibc's tanh returns +-1 there without computing), and tanh(x) / x is 1 / |x|.
-  if (z >= kTanhIsOneSquared) return 1.0 / std::abs(x);
+  if (std::abs(x) >= kTanhIsOne) return 1.0 / std::abs(x);
   return std::tanh(x) / x;
 }
 
