@@ -427,24 +427,30 @@ bool ScanInserter::InsertByMarks(OccupancyGrid& grid) {
     return walk;
   };
   const int k = options_.obstacle_cells;
-  // The free cells, four walks at a time (each border choice waits on the last, so one walk
-  // alone would leave the core idle).
+  // The free cells, several walks at a time (each border choice waits on the last, so one walk
+  // alone would leave the core idle), their states computed together first.
   {
+    starts_.clear();
+    free_counts_.clear();
+    for (const Beam& beam : beams_) {
+      const int n = CellCount(beam);
+      const int free_count = beam.hit ? std::max(0, n - k) : n;
+      cell_visits_ += free_count;
+      if (free_count <= 0) continue;
+      starts_.push_back(
+          {beam.x0, beam.y0, beam.x1, beam.y1, beam.ix0, beam.iy0, local(beam.ix0, beam.iy0)});
+      free_counts_.push_back(free_count);
+    }
+    walks_.resize(starts_.size());
+    StartExactWalks(starts_.data(), static_cast<int>(starts_.size()), stride, walks_.data());
     const int idle = static_cast<int>(bytes);  // a spare byte past the box
     std::size_t next = 0;
     MarkExactWalks(marks, idle, 1, [&](ExactWalk& walk, int& count) {
-      for (; next < beams_.size(); ++next) {
-        const Beam& beam = beams_[next];
-        const int n = CellCount(beam);
-        const int free_count = beam.hit ? std::max(0, n - k) : n;
-        cell_visits_ += free_count;
-        if (free_count <= 0) continue;
-        walk = walk_of(beam);
-        count = free_count;
-        ++next;
-        return true;
-      }
-      return false;
+      if (next == walks_.size()) return false;
+      walk = walks_[next];
+      count = free_counts_[next];
+      ++next;
+      return true;
     });
     marks[idle] = 0;
   }

@@ -33,6 +33,7 @@
 #include "mapper/base/messages.h"
 #include "mapper/occupancy_grid.h"
 #include "mapper/ray_trace.h"
+#include "mapper/scan_kernels.h"
 #include "mapper/zero_pages.h"
 
 namespace odolab::mapper {
@@ -131,6 +132,10 @@ class ScanInserter {
   ScanInserterOptions options_;
   std::vector<Beam> beams_;
   std::vector<std::uint8_t> marks_;  // InsertByMarks' byte map, all zero between scans
+  // InsertByMarks' free walks: where each starts, its state, its cells.
+  std::vector<scan_kernels::WalkStart> starts_;
+  std::vector<scan_kernels::ExactWalk> walks_;
+  std::vector<int> free_counts_;
   // Beam directions in the sensor frame, for the last angle_min / increment / count seen.
   std::vector<double> local_cos_, local_sin_;
   double cached_angle_min_ = 0.0, cached_increment_ = 0.0;

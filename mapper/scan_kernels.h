@@ -1,7 +1,7 @@
 // The scan inserter's inner loops' parts (mapper/scan_inserter.cc), in a header of their own so
 // that the mapper benchmark can time each against the whole (README "Benchmarks": the walk's
 // dependency chain and the cell updates' throughput, the two limits of the `default` preset).
-// Not an interface: only the inserter and its benchmark include it.
+// Not an interface: only the inserter (whose scratch holds walk states) and its benchmark use it.
 #ifndef ODOLAB_MAPPER_SCAN_KERNELS_H_
 #define ODOLAB_MAPPER_SCAN_KERNELS_H_
 
@@ -17,6 +17,9 @@
 #if !defined(ODOLAB_PORTABLE) && defined(__SSE2__)
 #include <emmintrin.h>
 #endif
+#if !defined(ODOLAB_PORTABLE) && defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#include <immintrin.h>
+#endif
 
 namespace odolab::mapper::scan_kernels {
 
@@ -29,6 +32,15 @@ namespace odolab::mapper::scan_kernels {
 #define ODOLAB_SCAN_INSERTER_SSE2 0
 #else
 #define ODOLAB_SCAN_INSERTER_SSE2 1
+#endif
+
+// On x86-64 the marking walks also come in AVX2 (eight walks at a time), compiled for that
+// instruction set alone and chosen at run time where the CPU has it: the same IEEE operations lane
+// by lane, so the same marks (a test holds the two to each other on random walks).
+#if ODOLAB_SCAN_INSERTER_SSE2 && defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define ODOLAB_SCAN_INSERTER_AVX2 1
+#else
+#define ODOLAB_SCAN_INSERTER_AVX2 0
 #endif
 
 #if ODOLAB_SCAN_INSERTER_SSE2
@@ -91,6 +103,7 @@ struct ExactWalk {
 #endif
   std::int64_t step_x, step_y;
 
+  ExactWalk() = default;
   ExactWalk(double x0, double y0, double x1, double y1, int ix0, int iy0, std::int64_t w) {
     const double dx = x1 - x0;
     const double dy = y1 - y0;
@@ -135,6 +148,25 @@ struct ExactWalk {
 inline constexpr std::int64_t kCoordinates = std::int64_t{1} << 32;
 inline int UnpackedIndex(const OccupancyGrid& grid, std::int64_t packed) {
   return grid.Index(static_cast<int>(packed & 0xFFFFFFFF), static_cast<int>(packed >> 32));
+}
+
+// Where an exact walk starts: its beam in grid units, its first cell, and that cell's index in
+// the walk's map.
+struct WalkStart {
+  double x0, y0, x1, y1;
+  int ix0, iy0;
+  std::int64_t index;
+};
+
+// out[i] = ExactWalk(in[i]'s beam and first cell, 'w'), its index in[i].index: the walks' states
+// computed together before any of them steps (four divisions a walk, which pipeline there rather
+// than wait between the walks' steps), four at a time in AVX2 where the CPU has it (the same
+// IEEE divisions, so the same states).
+inline void StartExactWalksOneByOne(const WalkStart* in, int n, std::int64_t w, ExactWalk* out) {
+  for (int i = 0; i < n; ++i) {
+    out[i] = ExactWalk(in[i].x0, in[i].y0, in[i].x1, in[i].y1, in[i].ix0, in[i].iy0, w);
+    out[i].index = in[i].index;
+  }
 }
 
 // The marked cells of a byte map of the box [min_x, min_x + box_w) x [min_y, min_y + box_h) of
@@ -299,7 +331,7 @@ struct ExactWalks4 {
 // and returns true, or returns false when there are no more. An idle lane marks
 // marks[idle_index], which is left as it was found only if the caller clears it.
 template <typename Next>
-void MarkExactWalks(std::uint8_t* marks, int idle_index, std::uint8_t value, Next&& next) {
+void MarkExactWalks4(std::uint8_t* marks, int idle_index, std::uint8_t value, Next&& next) {
   constexpr int kNone = std::numeric_limits<int>::max();
   ExactWalks4 walks;
   int remaining[4];
@@ -330,6 +362,183 @@ void MarkExactWalks(std::uint8_t* marks, int idle_index, std::uint8_t value, Nex
     }
     walks.Load();
   }
+}
+
+#if ODOLAB_SCAN_INSERTER_AVX2
+// Whether this CPU runs AVX2 (asked once).
+inline bool HaveAvx2() {
+  static const bool have = __builtin_cpu_supports("avx2");
+  return have;
+}
+
+// StartExactWalksOneByOne's states, four walks at a time: each lane ExactWalk's constructor's
+// operations (the differences, |d| by the sign bit cleared, the four divisions, +inf where a
+// difference is zero).
+__attribute__((target("avx2"))) inline void StartExactWalksAvx2(const WalkStart* in, int n,
+                                                                std::int64_t w, ExactWalk* out) {
+  const int whole = n - n % 4;
+  const __m256d zero = _mm256_setzero_pd();
+  const __m256d one = _mm256_set1_pd(1.0);
+  const __m256d inf = _mm256_set1_pd(std::numeric_limits<double>::infinity());
+  const __m256d sign = _mm256_set1_pd(-0.0);
+  for (int i = 0; i < whole; i += 4) {
+    const WalkStart* s = in + i;
+    const __m256d x0 = _mm256_set_pd(s[3].x0, s[2].x0, s[1].x0, s[0].x0);
+    const __m256d y0 = _mm256_set_pd(s[3].y0, s[2].y0, s[1].y0, s[0].y0);
+    const __m256d x1 = _mm256_set_pd(s[3].x1, s[2].x1, s[1].x1, s[0].x1);
+    const __m256d y1 = _mm256_set_pd(s[3].y1, s[2].y1, s[1].y1, s[0].y1);
+    const __m256d dx = _mm256_sub_pd(x1, x0);
+    const __m256d dy = _mm256_sub_pd(y1, y0);
+    const __m256d x_positive = _mm256_cmp_pd(dx, zero, _CMP_GT_OQ);
+    const __m256d y_positive = _mm256_cmp_pd(dy, zero, _CMP_GT_OQ);
+    const __m256d x_zero = _mm256_cmp_pd(dx, zero, _CMP_EQ_OQ);
+    const __m256d y_zero = _mm256_cmp_pd(dy, zero, _CMP_EQ_OQ);
+    // The border ahead: ix0 + 1 moving up, ix0 moving down (as an int, then a double).
+    const __m256d ix = _mm256_cvtepi32_pd(_mm_set_epi32(s[3].ix0, s[2].ix0, s[1].ix0, s[0].ix0));
+    const __m256d iy = _mm256_cvtepi32_pd(_mm_set_epi32(s[3].iy0, s[2].iy0, s[1].iy0, s[0].iy0));
+    const __m256d border_x = _mm256_add_pd(ix, _mm256_and_pd(x_positive, one));
+    const __m256d border_y = _mm256_add_pd(iy, _mm256_and_pd(y_positive, one));
+    const __m256d delta_x =
+        _mm256_blendv_pd(_mm256_div_pd(one, _mm256_andnot_pd(sign, dx)), inf, x_zero);
+    const __m256d delta_y =
+        _mm256_blendv_pd(_mm256_div_pd(one, _mm256_andnot_pd(sign, dy)), inf, y_zero);
+    const __m256d max_x =
+        _mm256_blendv_pd(_mm256_div_pd(_mm256_sub_pd(border_x, x0), dx), inf, x_zero);
+    const __m256d max_y =
+        _mm256_blendv_pd(_mm256_div_pd(_mm256_sub_pd(border_y, y0), dy), inf, y_zero);
+    alignas(32) double mx[4], my[4], ddx[4], ddy[4];
+    _mm256_store_pd(mx, max_x);
+    _mm256_store_pd(my, max_y);
+    _mm256_store_pd(ddx, delta_x);
+    _mm256_store_pd(ddy, delta_y);
+    const int up_x = _mm256_movemask_pd(x_positive);
+    const int up_y = _mm256_movemask_pd(y_positive);
+    for (int k = 0; k < 4; ++k) {
+      ExactWalk& walk = out[i + k];
+      walk.t_max = _mm_set_pd(my[k], mx[k]);
+      walk.t_delta = _mm_set_pd(ddy[k], ddx[k]);
+      walk.step_x = (up_x >> k & 1) ? 1 : -1;
+      walk.step_y = (up_y >> k & 1) ? w : -w;
+      walk.index = s[k].index;
+    }
+  }
+  StartExactWalksOneByOne(in + whole, n - whole, w, out + whole);
+}
+
+// MarkExactWalks4's marks, eight walks at a time in AVX2: two registers of four lanes, so a step
+// of eight costs two comparisons and the two groups' border choices overlap. Each lane does
+// ExactWalks4::MarkAndStep's operations (cmpltpd, the masked adds, the chosen index step), so
+// every walk marks the same cells; as all walks mark the same value, which lane takes which walk
+// does not change the map. A lane whose walk ends takes the next one in place (blends into the
+// registers), the other lanes' state never leaving them.
+struct ExactWalks8 {
+  __m256d t_max_x[2], t_max_y[2], t_delta_x[2], t_delta_y[2];
+  __m256i index[2], step_x[2], step_y[2];
+
+  // Lane 'lane' set to 'walk' (or, with 'walk' null, to stand still at 'idle_index').
+  __attribute__((target("avx2"))) void Set(int lane, const ExactWalk* walk,
+                                           std::int64_t idle_index) {
+    alignas(32) static constexpr std::int64_t kMasks[4][4] = {
+        {-1, 0, 0, 0}, {0, -1, 0, 0}, {0, 0, -1, 0}, {0, 0, 0, -1}};
+    const int p = lane / 4;
+    const __m256i mask = _mm256_load_si256(reinterpret_cast<const __m256i*>(kMasks[lane % 4]));
+    const __m256d m = _mm256_castsi256_pd(mask);
+    const __m256d zero = _mm256_setzero_pd();
+    const __m256d tx = walk ? _mm256_broadcastsd_pd(walk->t_max) : zero;
+    const __m256d ty =
+        walk ? _mm256_broadcastsd_pd(_mm_unpackhi_pd(walk->t_max, walk->t_max)) : zero;
+    const __m256d dx = walk ? _mm256_broadcastsd_pd(walk->t_delta) : zero;
+    const __m256d dy =
+        walk ? _mm256_broadcastsd_pd(_mm_unpackhi_pd(walk->t_delta, walk->t_delta)) : zero;
+    t_max_x[p] = _mm256_blendv_pd(t_max_x[p], tx, m);
+    t_max_y[p] = _mm256_blendv_pd(t_max_y[p], ty, m);
+    t_delta_x[p] = _mm256_blendv_pd(t_delta_x[p], dx, m);
+    t_delta_y[p] = _mm256_blendv_pd(t_delta_y[p], dy, m);
+    index[p] =
+        _mm256_blendv_epi8(index[p], _mm256_set1_epi64x(walk ? walk->index : idle_index), mask);
+    step_x[p] = _mm256_blendv_epi8(step_x[p], _mm256_set1_epi64x(walk ? walk->step_x : 0), mask);
+    step_y[p] = _mm256_blendv_epi8(step_y[p], _mm256_set1_epi64x(walk ? walk->step_y : 0), mask);
+  }
+  // Marks the eight lanes' cells with 'value', then steps each lane once.
+  __attribute__((target("avx2"))) void MarkAndStep(std::uint8_t* marks, std::uint8_t value) {
+    for (int p = 0; p < 2; ++p) {
+      const __m128i low = _mm256_castsi256_si128(index[p]);
+      const __m128i high = _mm256_extracti128_si256(index[p], 1);
+      marks[_mm_cvtsi128_si64(low)] = value;
+      marks[_mm_extract_epi64(low, 1)] = value;
+      marks[_mm_cvtsi128_si64(high)] = value;
+      marks[_mm_extract_epi64(high, 1)] = value;
+      const __m256d across = _mm256_cmp_pd(t_max_x[p], t_max_y[p], _CMP_LT_OS);  // cmpltpd's
+      t_max_x[p] = _mm256_add_pd(t_max_x[p], _mm256_and_pd(across, t_delta_x[p]));
+      t_max_y[p] = _mm256_add_pd(t_max_y[p], _mm256_andnot_pd(across, t_delta_y[p]));
+      index[p] = _mm256_add_epi64(
+          index[p], _mm256_blendv_epi8(step_y[p], step_x[p], _mm256_castpd_si256(across)));
+    }
+  }
+};
+
+template <typename Next>
+__attribute__((target("avx2"))) void MarkExactWalks8Avx2(std::uint8_t* marks, int idle_index,
+                                                         std::uint8_t value, Next&& next) {
+  constexpr int kLanes = 8;
+  constexpr int kNone = std::numeric_limits<int>::max();
+  ExactWalks8 walks;
+  for (int p = 0; p < 2; ++p) {
+    walks.t_max_x[p] = walks.t_max_y[p] = walks.t_delta_x[p] = walks.t_delta_y[p] =
+        _mm256_setzero_pd();
+    walks.index[p] = walks.step_x[p] = walks.step_y[p] = _mm256_setzero_si256();
+  }
+  // A lane whose walk ends (0 cells left) takes the next, or stands still (kNone) when none is.
+  int remaining[kLanes] = {};
+  int active = kLanes;
+  bool more = true;
+  for (;;) {
+    for (int lane = 0; lane < kLanes; ++lane) {
+      if (remaining[lane] != 0) continue;
+      ExactWalk walk;
+      int count = 0;
+      if (more && next(walk, count)) {
+        walks.Set(lane, &walk, idle_index);
+        remaining[lane] = count;
+      } else {
+        more = false;
+        walks.Set(lane, nullptr, idle_index);
+        remaining[lane] = kNone;
+        --active;
+      }
+    }
+    if (active == 0) break;
+    int steps = remaining[0];
+    for (int lane = 1; lane < kLanes; ++lane) steps = std::min(steps, remaining[lane]);
+    for (int i = 0; i < steps; ++i) walks.MarkAndStep(marks, value);
+    for (int lane = 0; lane < kLanes; ++lane) {
+      if (remaining[lane] != kNone) remaining[lane] -= steps;
+    }
+  }
+}
+#endif
+
+// StartExactWalksOneByOne's states by the fastest route this CPU has (the same states).
+inline void StartExactWalks(const WalkStart* in, int n, std::int64_t w, ExactWalk* out) {
+#if ODOLAB_SCAN_INSERTER_AVX2
+  if (HaveAvx2()) {
+    StartExactWalksAvx2(in, n, w, out);
+    return;
+  }
+#endif
+  StartExactWalksOneByOne(in, n, w, out);
+}
+
+// MarkExactWalks4's marks by the fastest route this CPU has (the same marks either way).
+template <typename Next>
+void MarkExactWalks(std::uint8_t* marks, int idle_index, std::uint8_t value, Next&& next) {
+#if ODOLAB_SCAN_INSERTER_AVX2
+  if (HaveAvx2()) {
+    MarkExactWalks8Avx2(marks, idle_index, value, next);
+    return;
+  }
+#endif
+  MarkExactWalks4(marks, idle_index, value, next);
 }
 
 }  // namespace odolab::mapper::scan_kernels

@@ -53,6 +53,7 @@ odolab_test(mapper_tests odolab_mapper
   mapper/relations_test.cc
   mapper/ray_trace_test.cc
   mapper/scan_inserter_test.cc
+  mapper/scan_kernels_test.cc
   mapper/scan_matcher_test.cc
 )
 odolab_test(lab_tests odolab_lab

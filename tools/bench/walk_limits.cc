@@ -45,17 +45,26 @@ std::vector<std::vector<FreeWalk>> FreeWalks(const ScanSet& scans,
 
 std::int64_t MarkWalks(const std::vector<FreeWalk>& walks, int width,
                        std::vector<std::uint8_t>& marks) {
+  // As the inserter: the walks' states computed together, then the walks stepped.
   std::int64_t visits = 0;
+  std::vector<mapper::scan_kernels::WalkStart> starts;
+  starts.reserve(walks.size());
+  for (const FreeWalk& w : walks) {
+    starts.push_back(
+        {w.x0, w.y0, w.x1, w.y1, w.ix0, w.iy0, static_cast<std::int64_t>(w.iy0) * width + w.ix0});
+  }
+  std::vector<ExactWalk> states(walks.size());
+  mapper::scan_kernels::StartExactWalks(starts.data(), static_cast<int>(starts.size()), width,
+                                        states.data());
   std::size_t next = 0;
-  mapper::scan_kernels::MarkExactWalks(
-      marks.data(), static_cast<int>(marks.size()) - 1, 1, [&](ExactWalk& walk, int& count) {
-        if (next == walks.size()) return false;
-        const FreeWalk& w = walks[next++];
-        walk = ExactWalk(w.x0, w.y0, w.x1, w.y1, w.ix0, w.iy0, width);
-        count = w.count;
-        visits += count;
-        return true;
-      });
+  mapper::scan_kernels::MarkExactWalks(marks.data(), static_cast<int>(marks.size()) - 1, 1,
+                                       [&](ExactWalk& walk, int& count) {
+                                         if (next == walks.size()) return false;
+                                         walk = states[next];
+                                         count = walks[next++].count;
+                                         visits += count;
+                                         return true;
+                                       });
   return visits;
 }
 

@@ -1,0 +1,154 @@
+// The scan inserter's kernels (mapper/scan_kernels.h): each route the CPU may take gives what the
+// plain one gives, bit for bit, and the marks are the reference walk's cells.
+#include "mapper/scan_kernels.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <random>
+#include <vector>
+
+#include "mapper/ray_trace.h"
+
+namespace odolab::mapper::scan_kernels {
+namespace {
+
+constexpr int kSide = 512;  // the byte map's side; walks stay inside it
+
+// Random walks from anywhere in the map's middle, in every direction, up to 150 cells long; a
+// share of them axis-parallel, starting on a cell border or through cell corners (the cases a
+// division by zero, a zero distance to the border or a tie decides).
+std::vector<WalkStart> RandomStarts(std::mt19937_64& rng, int n) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<WalkStart> starts;
+  for (int i = 0; i < n; ++i) {
+    WalkStart s;
+    s.x0 = 180.0 + 150.0 * unit(rng);
+    s.y0 = 180.0 + 150.0 * unit(rng);
+    const double angle = 2.0 * M_PI * unit(rng);
+    const double length = 150.0 * unit(rng);
+    s.x1 = s.x0 + length * std::cos(angle);
+    s.y1 = s.y0 + length * std::sin(angle);
+    switch (i % 8) {
+      case 0:
+        s.x1 = s.x0;
+        break;  // along y
+      case 1:
+        s.y1 = s.y0;
+        break;  // along x
+      case 2:
+        s.x0 = std::floor(s.x0);
+        break;  // on a border
+      case 3:
+        s.x1 = s.x0, s.y1 = s.y0;
+        break;  // no length
+      case 4:   // a diagonal through cell corners: every border choice a tie
+        s.x0 = std::floor(s.x0) + 0.5;
+        s.y0 = std::floor(s.y0) + 0.5;
+        s.x1 = s.x0 + 37.0;
+        s.y1 = s.y0 - 37.0;
+        break;
+      default:
+        break;
+    }
+    s.ix0 = static_cast<int>(std::floor(s.x0));
+    s.iy0 = static_cast<int>(std::floor(s.y0));
+    s.index = static_cast<std::int64_t>(s.iy0) * kSide + s.ix0;
+    starts.push_back(s);
+  }
+  return starts;
+}
+
+int CellCount(const WalkStart& s) {
+  return std::abs(static_cast<int>(std::floor(s.x1)) - s.ix0) +
+         std::abs(static_cast<int>(std::floor(s.y1)) - s.iy0) + 1;
+}
+
+std::vector<std::uint8_t> Marks(const std::vector<WalkStart>& starts, bool eight) {
+  std::vector<ExactWalk> walks(starts.size());
+  StartExactWalksOneByOne(starts.data(), static_cast<int>(starts.size()), kSide, walks.data());
+  std::vector<std::uint8_t> marks(kSide * kSide + 1, 0);
+  std::size_t next = 0;
+  const auto take = [&](ExactWalk& walk, int& count) {
+    if (next == walks.size()) return false;
+    walk = walks[next];
+    count = CellCount(starts[next++]);
+    return true;
+  };
+#if ODOLAB_SCAN_INSERTER_AVX2
+  if (eight) {
+    MarkExactWalks8Avx2(marks.data(), kSide * kSide, 1, take);
+  } else {
+    MarkExactWalks4(marks.data(), kSide * kSide, 1, take);
+  }
+#else
+  (void)eight;
+  MarkExactWalks4(marks.data(), kSide * kSide, 1, take);
+#endif
+  marks.back() = 0;
+  return marks;
+}
+
+template <typename T>
+bool SameBits(const T& a, const T& b) {
+  return std::memcmp(&a, &b, sizeof(T)) == 0;
+}
+
+TEST(ScanKernelsTest, EveryRouteStartsTheWalksWithTheConstructorsBits) {
+  std::mt19937_64 rng(17);
+  for (const int n : {0, 1, 3, 4, 5, 8, 361, 1000}) {
+    const std::vector<WalkStart> starts = RandomStarts(rng, n);
+    std::vector<ExactWalk> plain(n), routed(n);
+    StartExactWalksOneByOne(starts.data(), n, kSide, plain.data());
+    StartExactWalks(starts.data(), n, kSide, routed.data());
+    for (int i = 0; i < n; ++i) {
+      const ExactWalk reference(starts[i].x0, starts[i].y0, starts[i].x1, starts[i].y1,
+                                starts[i].ix0, starts[i].iy0, kSide);
+      EXPECT_EQ(plain[i].index, reference.index) << i;  // the start's index is its cell's
+#if ODOLAB_SCAN_INSERTER_SSE2
+      ASSERT_TRUE(SameBits(plain[i].t_max, reference.t_max)) << i;
+      ASSERT_TRUE(SameBits(routed[i].t_max, plain[i].t_max)) << "walk " << i << " of " << n;
+      ASSERT_TRUE(SameBits(routed[i].t_delta, plain[i].t_delta)) << "walk " << i << " of " << n;
+#else
+      ASSERT_TRUE(SameBits(routed[i].t_max_x, plain[i].t_max_x)) << i;
+      ASSERT_TRUE(SameBits(routed[i].t_max_y, plain[i].t_max_y)) << i;
+#endif
+      ASSERT_EQ(routed[i].index, plain[i].index) << i;
+      ASSERT_EQ(routed[i].step_x, plain[i].step_x) << i;
+      ASSERT_EQ(routed[i].step_y, plain[i].step_y) << i;
+    }
+  }
+}
+
+TEST(ScanKernelsTest, EveryRouteMarksTheReferenceWalksCells) {
+#if ODOLAB_SCAN_INSERTER_AVX2
+  const bool eight = HaveAvx2();
+#else
+  const bool eight = false;
+#endif
+  std::mt19937_64 rng(18);
+  std::int64_t marked = 0;
+  for (const int n : {1, 2, 7, 8, 9, 17, 360, 2000}) {
+    const std::vector<WalkStart> starts = RandomStarts(rng, n);
+    // The truth: TraceRay's cells, walk by walk.
+    std::vector<std::uint8_t> truth(kSide * kSide + 1, 0);
+    std::vector<Cell> cells;
+    for (const WalkStart& s : starts) {
+      cells.clear();
+      TraceRay(s.x0, s.y0, s.x1, s.y1, cells);
+      for (const Cell& c : cells) truth[static_cast<std::size_t>(c.y) * kSide + c.x] = 1;
+    }
+    ASSERT_EQ(Marks(starts, false), truth) << n << " walks, four at a time";
+    if (eight) {
+      ASSERT_EQ(Marks(starts, true), truth) << n << " walks, eight at a time";
+    }
+    for (const std::uint8_t m : truth) marked += m;
+  }
+  EXPECT_GT(marked, 50000);
+  if (!eight) GTEST_SKIP() << "the four-walk route only: no AVX2 in this build or CPU";
+}
+
+}  // namespace
+}  // namespace odolab::mapper::scan_kernels
