@@ -176,8 +176,8 @@ inline void StartExactWalksOneByOne(const WalkStart* in, int n, std::int64_t w, 
 // time (the same arithmetic lane by lane): four from an x that is a multiple of 4, which lie in
 // one row of one tile, contiguous and 16-byte aligned, so that rewriting an unmarked cell's own
 // bits never touches a page no marked cell is on.
-inline std::int64_t ApplyMarkedBox(OccupancyGrid& grid, std::uint8_t* marks, int min_x, int min_y,
-                                   int box_w, int box_h, const Lane delta[3]) {
+inline std::int64_t ApplyMarkedBox4(OccupancyGrid& grid, std::uint8_t* marks, int min_x, int min_y,
+                                    int box_w, int box_h, const Lane delta[3]) {
   float* log_odds = grid.log_odds_data();
   const Lane lo = SetLane(grid.min_log_odds());
   const Lane hi = SetLane(grid.max_log_odds());
@@ -365,10 +365,68 @@ void MarkExactWalks4(std::uint8_t* marks, int idle_index, std::uint8_t value, Ne
 }
 
 #if ODOLAB_SCAN_INSERTER_AVX2
-// Whether this CPU runs AVX2 (asked once).
+// Whether this CPU runs AVX2 (and POPCNT, which every AVX2 CPU has; asked once).
 inline bool HaveAvx2() {
-  static const bool have = __builtin_cpu_supports("avx2");
+  static const bool have = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("popcnt");
   return have;
+}
+
+// ApplyMarkedBox4's updates, eight cells at a time in AVX2 (the same arithmetic lane by lane):
+// eight from an x that is a multiple of 8, which lie in one row of one tile, contiguous and 32-byte
+// aligned.
+__attribute__((target("avx2,popcnt"))) inline std::int64_t ApplyMarkedBox8Avx2(
+    OccupancyGrid& grid, std::uint8_t* marks, int min_x, int min_y, int box_w, int box_h,
+    const Lane delta[3]) {
+  static_assert(OccupancyGrid::kTileSide % 8 == 0);
+  float* log_odds = grid.log_odds_data();
+  const Lane lo = SetLane(grid.min_log_odds());
+  const Lane hi = SetLane(grid.max_log_odds());
+  std::int64_t updates = 0;
+  const int end_x = min_x + box_w;
+  std::uint8_t* row = nullptr;
+  float* cells = nullptr;
+  const auto mark = [&](int x) -> std::uint8_t& { return row[x - min_x]; };
+  const auto cell = [&](int x) { return cells + OccupancyGrid::ColumnPart(x); };
+  const auto one = [&](int x) {
+    const std::uint8_t m = mark(x);
+    if (m == 0) return;
+    AddClamped(cell(x), delta[m], lo, hi);
+    mark(x) = 0;
+    ++updates;
+  };
+  const __m256 miss = _mm256_broadcastss_ps(delta[1]);
+  const __m256 hit = _mm256_broadcastss_ps(delta[2]);
+  const __m256 low = _mm256_broadcastss_ps(lo);
+  const __m256 high = _mm256_broadcastss_ps(hi);
+  const __m256i ones = _mm256_set1_epi32(1), twos = _mm256_set1_epi32(2);
+  const __m256 zero = _mm256_setzero_ps(), negative_zero = _mm256_set1_ps(-0.0f);
+  for (int r = 0; r < box_h; ++r) {
+    row = marks + static_cast<std::size_t>(r) * box_w;
+    cells = log_odds + grid.RowPart(min_y + r);
+    int x = min_x;
+    for (; x < end_x && (x & 7) != 0; ++x) one(x);
+    for (; x + 8 <= end_x; x += 8) {
+      std::uint64_t word;
+      std::memcpy(&word, &mark(x), sizeof word);
+      if (word == 0) continue;
+      const __m256i m = _mm256_cvtepu8_epi32(_mm_cvtsi64_si128(static_cast<long long>(word)));
+      const __m256 is_miss = _mm256_castsi256_ps(_mm256_cmpeq_epi32(m, ones));
+      const __m256 is_hit = _mm256_castsi256_ps(_mm256_cmpeq_epi32(m, twos));
+      const __m256 marked = _mm256_or_ps(is_miss, is_hit);
+      const __m256 d = _mm256_or_ps(_mm256_and_ps(is_miss, miss), _mm256_and_ps(is_hit, hit));
+      float* at = cell(x);
+      const __m256 old = _mm256_load_ps(at);
+      const __m256 sum = _mm256_min_ps(_mm256_max_ps(_mm256_add_ps(old, d), low), high);
+      const __m256 signed_zero =
+          _mm256_or_ps(sum, _mm256_and_ps(_mm256_cmp_ps(sum, zero, _CMP_EQ_OQ), negative_zero));
+      _mm256_store_ps(
+          at, _mm256_or_ps(_mm256_and_ps(marked, signed_zero), _mm256_andnot_ps(marked, old)));
+      updates += __builtin_popcount(static_cast<unsigned>(_mm256_movemask_ps(marked)));
+      std::memset(&mark(x), 0, sizeof word);
+    }
+    for (; x < end_x; ++x) one(x);
+  }
+  return updates;
 }
 
 // StartExactWalksOneByOne's states, four walks at a time: each lane ExactWalk's constructor's
@@ -435,14 +493,15 @@ struct ExactWalks8 {
   __m256d t_max_x[2], t_max_y[2], t_delta_x[2], t_delta_y[2];
   __m256i index[2], step_x[2], step_y[2];
 
-  // Lane 'lane' set to 'walk' (or, with 'walk' null, to stand still at 'idle_index').
+  // Lane 'lane' set to 'walk' (or, with 'walk' null, to stand still at 'idle_index'): both
+  // registers blended, one with an empty mask, so that no register is indexed at run time (which
+  // would keep them all in memory).
   __attribute__((target("avx2"))) void Set(int lane, const ExactWalk* walk,
                                            std::int64_t idle_index) {
-    alignas(32) static constexpr std::int64_t kMasks[4][4] = {
-        {-1, 0, 0, 0}, {0, -1, 0, 0}, {0, 0, -1, 0}, {0, 0, 0, -1}};
-    const int p = lane / 4;
-    const __m256i mask = _mm256_load_si256(reinterpret_cast<const __m256i*>(kMasks[lane % 4]));
-    const __m256d m = _mm256_castsi256_pd(mask);
+    alignas(32) static constexpr std::int64_t kMasks[8][8] = {
+        {-1, 0, 0, 0, 0, 0, 0, 0}, {0, -1, 0, 0, 0, 0, 0, 0}, {0, 0, -1, 0, 0, 0, 0, 0},
+        {0, 0, 0, -1, 0, 0, 0, 0}, {0, 0, 0, 0, -1, 0, 0, 0}, {0, 0, 0, 0, 0, -1, 0, 0},
+        {0, 0, 0, 0, 0, 0, -1, 0}, {0, 0, 0, 0, 0, 0, 0, -1}};
     const __m256d zero = _mm256_setzero_pd();
     const __m256d tx = walk ? _mm256_broadcastsd_pd(walk->t_max) : zero;
     const __m256d ty =
@@ -450,14 +509,21 @@ struct ExactWalks8 {
     const __m256d dx = walk ? _mm256_broadcastsd_pd(walk->t_delta) : zero;
     const __m256d dy =
         walk ? _mm256_broadcastsd_pd(_mm_unpackhi_pd(walk->t_delta, walk->t_delta)) : zero;
-    t_max_x[p] = _mm256_blendv_pd(t_max_x[p], tx, m);
-    t_max_y[p] = _mm256_blendv_pd(t_max_y[p], ty, m);
-    t_delta_x[p] = _mm256_blendv_pd(t_delta_x[p], dx, m);
-    t_delta_y[p] = _mm256_blendv_pd(t_delta_y[p], dy, m);
-    index[p] =
-        _mm256_blendv_epi8(index[p], _mm256_set1_epi64x(walk ? walk->index : idle_index), mask);
-    step_x[p] = _mm256_blendv_epi8(step_x[p], _mm256_set1_epi64x(walk ? walk->step_x : 0), mask);
-    step_y[p] = _mm256_blendv_epi8(step_y[p], _mm256_set1_epi64x(walk ? walk->step_y : 0), mask);
+    const __m256i at = _mm256_set1_epi64x(walk ? walk->index : idle_index);
+    const __m256i sx = _mm256_set1_epi64x(walk ? walk->step_x : 0);
+    const __m256i sy = _mm256_set1_epi64x(walk ? walk->step_y : 0);
+    for (int p = 0; p < 2; ++p) {
+      const __m256i mask =
+          _mm256_load_si256(reinterpret_cast<const __m256i*>(kMasks[lane] + 4 * p));
+      const __m256d m = _mm256_castsi256_pd(mask);
+      t_max_x[p] = _mm256_blendv_pd(t_max_x[p], tx, m);
+      t_max_y[p] = _mm256_blendv_pd(t_max_y[p], ty, m);
+      t_delta_x[p] = _mm256_blendv_pd(t_delta_x[p], dx, m);
+      t_delta_y[p] = _mm256_blendv_pd(t_delta_y[p], dy, m);
+      index[p] = _mm256_blendv_epi8(index[p], at, mask);
+      step_x[p] = _mm256_blendv_epi8(step_x[p], sx, mask);
+      step_y[p] = _mm256_blendv_epi8(step_y[p], sy, mask);
+    }
   }
   // Marks the eight lanes' cells with 'value', then steps each lane once.
   __attribute__((target("avx2"))) void MarkAndStep(std::uint8_t* marks, std::uint8_t value) {
@@ -488,35 +554,56 @@ __attribute__((target("avx2"))) void MarkExactWalks8Avx2(std::uint8_t* marks, in
         _mm256_setzero_pd();
     walks.index[p] = walks.step_x[p] = walks.step_y[p] = _mm256_setzero_si256();
   }
-  // A lane whose walk ends (0 cells left) takes the next, or stands still (kNone) when none is.
-  int remaining[kLanes] = {};
+  // A lane whose walk ends (0 cells left) takes the next, or stands still (kNone cells left,
+  // which no scan's steps exhaust) when there is none. The lanes' counts are one register, so a
+  // round (the steps until the first walk ends) finds its length and the lanes that end without
+  // a branch per lane.
+  alignas(32) static constexpr std::int32_t kLaneMasks[8][8] = {
+      {-1, 0, 0, 0, 0, 0, 0, 0}, {0, -1, 0, 0, 0, 0, 0, 0}, {0, 0, -1, 0, 0, 0, 0, 0},
+      {0, 0, 0, -1, 0, 0, 0, 0}, {0, 0, 0, 0, -1, 0, 0, 0}, {0, 0, 0, 0, 0, -1, 0, 0},
+      {0, 0, 0, 0, 0, 0, -1, 0}, {0, 0, 0, 0, 0, 0, 0, -1}};
+  __m256i remaining = _mm256_setzero_si256();
+  int ended = 0xFF;  // the lanes to refill
   int active = kLanes;
   bool more = true;
   for (;;) {
-    for (int lane = 0; lane < kLanes; ++lane) {
-      if (remaining[lane] != 0) continue;
+    for (; ended != 0; ended &= ended - 1) {
+      const int lane = __builtin_ctz(static_cast<unsigned>(ended));
       ExactWalk walk;
-      int count = 0;
+      int count = kNone;
       if (more && next(walk, count)) {
         walks.Set(lane, &walk, idle_index);
-        remaining[lane] = count;
       } else {
         more = false;
+        count = kNone;
         walks.Set(lane, nullptr, idle_index);
-        remaining[lane] = kNone;
         --active;
       }
+      remaining =
+          _mm256_blendv_epi8(remaining, _mm256_set1_epi32(count),
+                             _mm256_load_si256(reinterpret_cast<const __m256i*>(kLaneMasks[lane])));
     }
     if (active == 0) break;
-    int steps = remaining[0];
-    for (int lane = 1; lane < kLanes; ++lane) steps = std::min(steps, remaining[lane]);
+    __m256i least = _mm256_min_epi32(remaining, _mm256_permute2x128_si256(remaining, remaining, 1));
+    least = _mm256_min_epi32(least, _mm256_shuffle_epi32(least, 0x4E));
+    least = _mm256_min_epi32(least, _mm256_shuffle_epi32(least, 0xB1));
+    const int steps = _mm256_cvtsi256_si32(least);
     for (int i = 0; i < steps; ++i) walks.MarkAndStep(marks, value);
-    for (int lane = 0; lane < kLanes; ++lane) {
-      if (remaining[lane] != kNone) remaining[lane] -= steps;
-    }
+    remaining = _mm256_sub_epi32(remaining, _mm256_set1_epi32(steps));
+    ended = _mm256_movemask_ps(
+        _mm256_castsi256_ps(_mm256_cmpeq_epi32(remaining, _mm256_setzero_si256())));
   }
 }
 #endif
+
+// ApplyMarkedBox4's updates by the fastest route this CPU has (the same cells).
+inline std::int64_t ApplyMarkedBox(OccupancyGrid& grid, std::uint8_t* marks, int min_x, int min_y,
+                                   int box_w, int box_h, const Lane delta[3]) {
+#if ODOLAB_SCAN_INSERTER_AVX2
+  if (HaveAvx2()) return ApplyMarkedBox8Avx2(grid, marks, min_x, min_y, box_w, box_h, delta);
+#endif
+  return ApplyMarkedBox4(grid, marks, min_x, min_y, box_w, box_h, delta);
+}
 
 // StartExactWalksOneByOne's states by the fastest route this CPU has (the same states).
 inline void StartExactWalks(const WalkStart* in, int n, std::int64_t w, ExactWalk* out) {

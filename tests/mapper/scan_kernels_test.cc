@@ -4,12 +4,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <random>
 #include <vector>
 
+#include "mapper/occupancy_grid.h"
 #include "mapper/ray_trace.h"
 
 namespace odolab::mapper::scan_kernels {
@@ -148,6 +150,52 @@ TEST(ScanKernelsTest, EveryRouteMarksTheReferenceWalksCells) {
   }
   EXPECT_GT(marked, 50000);
   if (!eight) GTEST_SKIP() << "the four-walk route only: no AVX2 in this build or CPU";
+}
+
+// The raster pass's routes on random byte maps over random grids (boxes at every alignment, widths
+// that are no multiple of 8, cells near both clamps and at zero): the same bits in every cell, the
+// same count, the marks cleared.
+TEST(ScanKernelsTest, EveryRouteAppliesTheMarksAsFourAtATime) {
+#if ODOLAB_SCAN_INSERTER_AVX2
+  if (!HaveAvx2()) GTEST_SKIP() << "this CPU has no AVX2";
+  std::mt19937_64 rng(19);
+  std::uniform_int_distribution<int> mark(0, 5);  // half the cells unmarked
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const float lo = -2.0f, hi = 3.5f;
+  const Lane delta[3] = {SetLane(0.0f), SetLane(-0.4054651f), SetLane(0.8472979f)};
+  std::int64_t updated = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    OccupancyGrid four(150, 120, 0.05, {0.0, 0.0, 0.0}, lo, hi);
+    const int min_x = trial % 17, min_y = trial % 5;
+    const int box_w = 1 + static_cast<int>(unit(rng) * 130), box_h = 1 + trial % 100;
+    for (int y = 0; y < four.height(); ++y) {
+      for (int x = 0; x < four.width(); ++x) {
+        const double u = unit(rng);
+        const float l = u < 0.2 ? 0.0f : u < 0.3 ? -0.0f : u < 0.4 ? lo : u < 0.5 ? hi : 0.4054651f;
+        four.log_odds_data()[four.Index(x, y)] = l;
+      }
+    }
+    OccupancyGrid eight = four;
+    std::vector<std::uint8_t> marks_four(static_cast<std::size_t>(box_w) * box_h);
+    for (std::uint8_t& m : marks_four) m = static_cast<std::uint8_t>(std::max(0, mark(rng) - 3));
+    std::vector<std::uint8_t> marks_eight = marks_four;
+    const std::int64_t n4 =
+        ApplyMarkedBox4(four, marks_four.data(), min_x, min_y, box_w, box_h, delta);
+    const std::int64_t n8 =
+        ApplyMarkedBox8Avx2(eight, marks_eight.data(), min_x, min_y, box_w, box_h, delta);
+    ASSERT_EQ(n8, n4) << "trial " << trial;
+    ASSERT_EQ(std::memcmp(four.log_odds_data(), eight.log_odds_data(),
+                          four.index_count() * sizeof(float)),
+              0)
+        << "trial " << trial;
+    ASSERT_EQ(marks_eight, std::vector<std::uint8_t>(marks_eight.size(), 0)) << trial;
+    ASSERT_EQ(marks_four, marks_eight) << trial;
+    updated += n4;
+  }
+  EXPECT_GT(updated, 10000);
+#else
+  GTEST_SKIP() << "this build has no AVX2 route";
+#endif
 }
 
 }  // namespace
