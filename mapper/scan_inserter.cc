@@ -91,7 +91,14 @@ void ScanInserter::PrepareScan(const base::LaserScan& scan, const base::Pose2& s
   double s = std::sin(sensor.yaw_rad);
   const int past_hit_cells =
       options_.obstacle_side == ObstacleSide::kPastHit ? options_.obstacle_cells - 1 : 0;
-  beams_.clear();
+  // The beams written in place (a vector's capacity test per push showed in the profile).
+  beams_.resize(n);
+  int used = 0;
+  // Without de-skew every beam starts at the sensor: its place in the grid once for all.
+  const bool skewed = sensor_end != nullptr && n > 1;
+  double grid_x0 = 0.0, grid_y0 = 0.0;
+  grid.ToGrid(sensor.x_m, sensor.y_m, grid_x0, grid_y0);
+  const int cell_x0 = FloorToInt(grid_x0), cell_y0 = FloorToInt(grid_y0);
   for (int i = 0; i < n; ++i) {
     const float r = scan.ranges_m[i];
     const bool hit = base::IsReturn(r, scan);
@@ -99,7 +106,7 @@ void ScanInserter::PrepareScan(const base::LaserScan& scan, const base::Pose2& s
     const double length = hit ? r : scan.range_max_m;
     double x = sensor.x_m;
     double y = sensor.y_m;
-    if (sensor_end != nullptr && n > 1) {
+    if (skewed) {
       // De-skew: the pose interpolated at this beam's share of the revolution.
       const double f = static_cast<double>(i) / (n - 1);
       x += f * (sensor_end->x_m - sensor.x_m);
@@ -111,7 +118,12 @@ void ScanInserter::PrepareScan(const base::LaserScan& scan, const base::Pose2& s
     const double dy = s * local_cos_[i] + c * local_sin_[i];
     Beam beam;
     beam.hit = hit;
-    grid.ToGrid(x, y, beam.x0, beam.y0);
+    if (skewed) {
+      grid.ToGrid(x, y, beam.x0, beam.y0);
+    } else {
+      beam.x0 = grid_x0;
+      beam.y0 = grid_y0;
+    }
     grid.ToGrid(x + length * dx, y + length * dy, beam.x1, beam.y1);
     if (hit && past_hit_cells > 0) {
       // Lengthen the beam by whole cells along its major axis (in grid units), so that the end
@@ -125,12 +137,13 @@ void ScanInserter::PrepareScan(const base::LaserScan& scan, const base::Pose2& s
         beam.y1 += gy * scale;
       }
     }
-    beam.ix0 = FloorToInt(beam.x0);
-    beam.iy0 = FloorToInt(beam.y0);
+    beam.ix0 = skewed ? FloorToInt(beam.x0) : cell_x0;
+    beam.iy0 = skewed ? FloorToInt(beam.y0) : cell_y0;
     beam.ix1 = FloorToInt(beam.x1);
     beam.iy1 = FloorToInt(beam.y1);
-    beams_.push_back(beam);
+    beams_[used++] = beam;
   }
+  beams_.resize(used);
 }
 
 void ScanInserter::InsertReference(const base::LaserScan& scan, const base::Pose2& sensor,
@@ -430,18 +443,22 @@ bool ScanInserter::InsertByMarks(OccupancyGrid& grid) {
   // The free cells, several walks at a time (each border choice waits on the last, so one walk
   // alone would leave the core idle), their states computed together first.
   {
-    starts_.clear();
-    free_counts_.clear();
+    starts_.resize(beams_.size());
+    free_counts_.resize(beams_.size());
+    int walks = 0;
+    std::int64_t visits = 0;
     for (const Beam& beam : beams_) {
       const int n = CellCount(beam);
       const int free_count = beam.hit ? std::max(0, n - k) : n;
-      cell_visits_ += free_count;
+      visits += free_count;
       if (free_count <= 0) continue;
-      starts_.push_back(
-          {beam.x0, beam.y0, beam.x1, beam.y1, beam.ix0, beam.iy0, local(beam.ix0, beam.iy0)});
-      free_counts_.push_back(free_count);
+      starts_[walks] = {
+          beam.x0, beam.y0, beam.x1, beam.y1, beam.ix0, beam.iy0, local(beam.ix0, beam.iy0)};
+      free_counts_[walks++] = free_count;
     }
-    walks_.resize(starts_.size());
+    cell_visits_ += visits;
+    starts_.resize(walks);
+    walks_.resize(walks);
     StartExactWalks(starts_.data(), static_cast<int>(starts_.size()), stride, walks_.data());
     const int idle = static_cast<int>(bytes);  // a spare byte past the box
     std::size_t next = 0;
