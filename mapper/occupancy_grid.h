@@ -50,6 +50,9 @@ class OccupancyGrid {
     gx = (cos_ * dx + sin_ * dy) / resolution_m_;
     gy = (-sin_ * dx + cos_ * dy) / resolution_m_;
   }
+  // The cosine and sine of the origin's yaw, as ToGrid uses them.
+  double cos_yaw() const { return cos_; }
+  double sin_yaw() const { return sin_; }
   // Returns the map-frame centre of cell (ix, iy).
   void CellCenter(int ix, int iy, double& x_m, double& y_m) const;
   bool Contains(int ix, int iy) const { return ix >= 0 && iy >= 0 && ix < width_ && iy < height_; }

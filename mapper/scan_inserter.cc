@@ -99,6 +99,55 @@ void ScanInserter::PrepareScan(const base::LaserScan& scan, const base::Pose2& s
   double grid_x0 = 0.0, grid_y0 = 0.0;
   grid.ToGrid(sensor.x_m, sensor.y_m, grid_x0, grid_y0);
   const int cell_x0 = FloorToInt(grid_x0), cell_y0 = FloorToInt(grid_y0);
+  if (!skewed && past_hit_cells == 0) {
+    // Every beam from the sensor, none lengthened: their usable ones listed, then their ends
+    // placed together (scan_kernels::PlaceBeamEnds, this loop's arithmetic below, several beams
+    // at a time where the CPU can).
+    place_cos_.resize(n);
+    place_sin_.resize(n);
+    place_length_.resize(n);
+    place_hit_.resize(n);
+    int m = 0;
+    for (int i = 0; i < n; ++i) {
+      const float r = scan.ranges_m[i];
+      const bool hit = base::IsReturn(r, scan);
+      if (!hit && !(options_.clear_no_return && base::IsNothingWithinRange(r, scan))) continue;
+      place_cos_[m] = local_cos_[i];
+      place_sin_[m] = local_sin_[i];
+      place_length_[m] = hit ? r : scan.range_max_m;
+      place_hit_[m++] = hit;
+    }
+    place_x_.resize(m);
+    place_y_.resize(m);
+    place_ix_.resize(m);
+    place_iy_.resize(m);
+    const scan_kernels::BeamEnds ends{c,
+                                      s,
+                                      sensor.x_m,
+                                      sensor.y_m,
+                                      grid.cos_yaw(),
+                                      grid.sin_yaw(),
+                                      grid.origin().x_m,
+                                      grid.origin().y_m,
+                                      grid.resolution_m()};
+    scan_kernels::PlaceBeamEnds(ends, place_cos_.data(), place_sin_.data(), place_length_.data(), m,
+                                place_x_.data(), place_y_.data(), place_ix_.data(),
+                                place_iy_.data());
+    beams_.resize(m);
+    for (int k = 0; k < m; ++k) {
+      Beam& beam = beams_[k];
+      beam.hit = place_hit_[k];
+      beam.x0 = grid_x0;
+      beam.y0 = grid_y0;
+      beam.x1 = place_x_[k];
+      beam.y1 = place_y_[k];
+      beam.ix0 = cell_x0;
+      beam.iy0 = cell_y0;
+      beam.ix1 = place_ix_[k];
+      beam.iy1 = place_iy_[k];
+    }
+    return;
+  }
   for (int i = 0; i < n; ++i) {
     const float r = scan.ranges_m[i];
     const bool hit = base::IsReturn(r, scan);
@@ -413,18 +462,24 @@ bool ScanInserter::InsertByMarks(OccupancyGrid& grid) {
   if (!options_.once_per_scan || options_.ray_walk != RayWalk::kExact || beams_.empty()) {
     return false;
   }
+  // The box of the beams' ends (without a test per beam: every beam lies inside the grid if the
+  // box does).
   int min_x = beams_[0].ix0, max_x = min_x, min_y = beams_[0].iy0, max_y = min_y;
   std::int64_t walked = 0;
   for (const Beam& beam : beams_) {
-    if (!Inside(beam, grid)) return false;
     min_x = std::min({min_x, beam.ix0, beam.ix1});
     max_x = std::max({max_x, beam.ix0, beam.ix1});
     min_y = std::min({min_y, beam.iy0, beam.iy1});
     max_y = std::max({max_y, beam.iy0, beam.iy1});
     walked += CellCount(beam);
   }
+  if (min_x < 0 || min_y < 0 || max_x >= grid.width() || max_y >= grid.height()) return false;
   // The box is read once in the second pass: worth it while it is not much larger than the
   // cells walked (a 3.5 m scan at 5 cm: 141 x 141 cells against about 15,000 walked).
+  // Its columns widened to multiples of 8 (within the grid), so that the raster pass takes each
+  // row in whole groups of 4 or 8 cells, never a cell at a time.
+  min_x &= ~7;
+  max_x = std::min(((max_x + 8) & ~7) - 1, grid.width() - 1);
   const int box_w = max_x - min_x + 1;
   const int box_h = max_y - min_y + 1;
   const std::int64_t box = static_cast<std::int64_t>(box_w) * box_h;
@@ -443,21 +498,37 @@ bool ScanInserter::InsertByMarks(OccupancyGrid& grid) {
   // The free cells, several walks at a time (each border choice waits on the last, so one walk
   // alone would leave the core idle), their states computed together first.
   {
-    starts_.resize(beams_.size());
-    free_counts_.resize(beams_.size());
-    int walks = 0;
+    // Longest first (a counting sort on the cell counts): walks of equal length then run side by
+    // side and end together, so the lanes are refilled in fewer rounds (277 -> 116 a scan on
+    // the benchmark's). Every walk marks the same value, so the order leaves the map as it was.
+    int longest = 0;
+    for (const Beam& beam : beams_) {
+      const int n = CellCount(beam);
+      longest = std::max(longest, beam.hit ? n - k : n);
+    }
+    by_count_.assign(static_cast<std::size_t>(longest) + 2, 0);
+    for (const Beam& beam : beams_) {
+      const int n = CellCount(beam);
+      const int free_count = beam.hit ? n - k : n;
+      if (free_count > 0) ++by_count_[longest - free_count + 1];
+    }
+    for (int c = 1; c <= longest + 1; ++c)
+      by_count_[c] += by_count_[c - 1];  // places, longest first
+    const int walks = by_count_[longest + 1];
+    starts_.resize(walks);
+    free_counts_.resize(walks);
     std::int64_t visits = 0;
     for (const Beam& beam : beams_) {
       const int n = CellCount(beam);
       const int free_count = beam.hit ? std::max(0, n - k) : n;
       visits += free_count;
       if (free_count <= 0) continue;
-      starts_[walks] = {
+      const int place = by_count_[longest - free_count]++;
+      starts_[place] = {
           beam.x0, beam.y0, beam.x1, beam.y1, beam.ix0, beam.iy0, local(beam.ix0, beam.iy0)};
-      free_counts_[walks++] = free_count;
+      free_counts_[place] = free_count;
     }
     cell_visits_ += visits;
-    starts_.resize(walks);
     walks_.resize(walks);
     StartExactWalks(starts_.data(), static_cast<int>(starts_.size()), stride, walks_.data());
     const int idle = static_cast<int>(bytes);  // a spare byte past the box

@@ -136,8 +136,13 @@ class ScanInserter {
   std::vector<scan_kernels::WalkStart> starts_;
   std::vector<scan_kernels::ExactWalk> walks_;
   std::vector<int> free_counts_;
+  std::vector<int> by_count_;  // the counting sort's places, by cell count
   // Beam directions in the sensor frame, for the last angle_min / increment / count seen.
   std::vector<double> local_cos_, local_sin_;
+  // PrepareScan's scratch: the usable beams' directions, lengths and kinds, then their ends.
+  std::vector<double> place_cos_, place_sin_, place_length_, place_x_, place_y_;
+  std::vector<int> place_ix_, place_iy_;
+  std::vector<std::uint8_t> place_hit_;
   double cached_angle_min_ = 0.0, cached_increment_ = 0.0;
   std::vector<Cell> cells_;
   ZeroPages<std::uint32_t> stamp_;  // per cell: the scan that last updated it (0: none)

@@ -169,6 +169,31 @@ inline void StartExactWalksOneByOne(const WalkStart* in, int n, std::int64_t w, 
   }
 }
 
+// Where beams from one sensor end, in grid units and cells: for beam k of 'n', its direction in
+// the sensor frame (local_cos[k], local_sin[k]), turned by the sensor's heading (c, s), scaled by
+// length[k] from the sensor at (sx, sy) (map frame), then OccupancyGrid::ToGrid and the floor.
+// The same operations in the same order as ScanInserter::PrepareScan's, so the same bits.
+struct BeamEnds {
+  double c, s, sx, sy;                    // the sensor's heading and place
+  double cos_yaw, sin_yaw, ox, oy, cell;  // the grid's transform (ToGrid's)
+};
+inline void PlaceBeamEndsOneByOne(const BeamEnds& e, const double* local_cos,
+                                  const double* local_sin, const double* length, int n, double* gx,
+                                  double* gy, int* ix, int* iy) {
+  for (int k = 0; k < n; ++k) {
+    const double dx = e.c * local_cos[k] - e.s * local_sin[k];
+    const double dy = e.s * local_cos[k] + e.c * local_sin[k];
+    const double tx = (e.sx + length[k] * dx) - e.ox;
+    const double ty = (e.sy + length[k] * dy) - e.oy;
+    gx[k] = (e.cos_yaw * tx + e.sin_yaw * ty) / e.cell;
+    gy[k] = (-e.sin_yaw * tx + e.cos_yaw * ty) / e.cell;
+    const int fx = static_cast<int>(gx[k]);
+    const int fy = static_cast<int>(gy[k]);
+    ix[k] = fx - (gx[k] < fx);
+    iy[k] = fy - (gy[k] < fy);
+  }
+}
+
 // The marked cells of a byte map of the box [min_x, min_x + box_w) x [min_y, min_y + box_h) of
 // 'grid' (row-major, a row 'box_w' bytes), each updated once: cell (x, y) gets
 // AddClamped(delta[mark]) where its mark is 1 (free) or 2 (occupied), and is left alone where it
@@ -371,6 +396,33 @@ inline bool HaveAvx2() {
   return have;
 }
 
+// The update of the eight cells at 'cells' whose marks are at 'marks' (ApplyMarkedBox8Avx2's
+// step): AddClamped lane by lane where marked, the others' bits rewritten as they were; the marks
+// cleared. Returns the cells updated.
+__attribute__((target("avx2,popcnt"))) inline int ApplyEightMarks(std::uint8_t* marks, float* cells,
+                                                                  const Lane delta[3], Lane lo,
+                                                                  Lane hi) {
+  std::uint64_t word;
+  std::memcpy(&word, marks, sizeof word);
+  if (word == 0) return 0;
+  const __m256i m = _mm256_cvtepu8_epi32(_mm_cvtsi64_si128(static_cast<long long>(word)));
+  const __m256 is_miss = _mm256_castsi256_ps(_mm256_cmpeq_epi32(m, _mm256_set1_epi32(1)));
+  const __m256 is_hit = _mm256_castsi256_ps(_mm256_cmpeq_epi32(m, _mm256_set1_epi32(2)));
+  const __m256 marked = _mm256_or_ps(is_miss, is_hit);
+  const __m256 d = _mm256_or_ps(_mm256_and_ps(is_miss, _mm256_broadcastss_ps(delta[1])),
+                                _mm256_and_ps(is_hit, _mm256_broadcastss_ps(delta[2])));
+  const __m256 old = _mm256_load_ps(cells);
+  const __m256 sum = _mm256_min_ps(_mm256_max_ps(_mm256_add_ps(old, d), _mm256_broadcastss_ps(lo)),
+                                   _mm256_broadcastss_ps(hi));
+  const __m256 signed_zero = _mm256_or_ps(
+      sum,
+      _mm256_and_ps(_mm256_cmp_ps(sum, _mm256_setzero_ps(), _CMP_EQ_OQ), _mm256_set1_ps(-0.0f)));
+  _mm256_store_ps(cells,
+                  _mm256_or_ps(_mm256_and_ps(marked, signed_zero), _mm256_andnot_ps(marked, old)));
+  std::memset(marks, 0, sizeof word);
+  return __builtin_popcount(static_cast<unsigned>(_mm256_movemask_ps(marked)));
+}
+
 // ApplyMarkedBox4's updates, eight cells at a time in AVX2 (the same arithmetic lane by lane):
 // eight from an x that is a multiple of 8, which lie in one row of one tile, contiguous and 32-byte
 // aligned.
@@ -394,39 +446,64 @@ __attribute__((target("avx2,popcnt"))) inline std::int64_t ApplyMarkedBox8Avx2(
     mark(x) = 0;
     ++updates;
   };
-  const __m256 miss = _mm256_broadcastss_ps(delta[1]);
-  const __m256 hit = _mm256_broadcastss_ps(delta[2]);
-  const __m256 low = _mm256_broadcastss_ps(lo);
-  const __m256 high = _mm256_broadcastss_ps(hi);
-  const __m256i ones = _mm256_set1_epi32(1), twos = _mm256_set1_epi32(2);
-  const __m256 zero = _mm256_setzero_ps(), negative_zero = _mm256_set1_ps(-0.0f);
   for (int r = 0; r < box_h; ++r) {
     row = marks + static_cast<std::size_t>(r) * box_w;
     cells = log_odds + grid.RowPart(min_y + r);
     int x = min_x;
     for (; x < end_x && (x & 7) != 0; ++x) one(x);
-    for (; x + 8 <= end_x; x += 8) {
-      std::uint64_t word;
-      std::memcpy(&word, &mark(x), sizeof word);
-      if (word == 0) continue;
-      const __m256i m = _mm256_cvtepu8_epi32(_mm_cvtsi64_si128(static_cast<long long>(word)));
-      const __m256 is_miss = _mm256_castsi256_ps(_mm256_cmpeq_epi32(m, ones));
-      const __m256 is_hit = _mm256_castsi256_ps(_mm256_cmpeq_epi32(m, twos));
-      const __m256 marked = _mm256_or_ps(is_miss, is_hit);
-      const __m256 d = _mm256_or_ps(_mm256_and_ps(is_miss, miss), _mm256_and_ps(is_hit, hit));
-      float* at = cell(x);
-      const __m256 old = _mm256_load_ps(at);
-      const __m256 sum = _mm256_min_ps(_mm256_max_ps(_mm256_add_ps(old, d), low), high);
-      const __m256 signed_zero =
-          _mm256_or_ps(sum, _mm256_and_ps(_mm256_cmp_ps(sum, zero, _CMP_EQ_OQ), negative_zero));
-      _mm256_store_ps(
-          at, _mm256_or_ps(_mm256_and_ps(marked, signed_zero), _mm256_andnot_ps(marked, old)));
-      updates += __builtin_popcount(static_cast<unsigned>(_mm256_movemask_ps(marked)));
-      std::memset(&mark(x), 0, sizeof word);
+    // Thirty-two marks at a time skip the box's empty stretches.
+    for (; x + 32 <= end_x; x += 32) {
+      const __m256i group = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(&mark(x)));
+      if (_mm256_testz_si256(group, group)) continue;
+      for (int g = x; g < x + 32; g += 8) {
+        updates += ApplyEightMarks(&mark(g), cell(g), delta, lo, hi);
+      }
     }
+    for (; x + 8 <= end_x; x += 8) updates += ApplyEightMarks(&mark(x), cell(x), delta, lo, hi);
     for (; x < end_x; ++x) one(x);
   }
   return updates;
+}
+
+// PlaceBeamEndsOneByOne, four beams at a time (its operations lane by lane: no fused
+// multiply-add, which this target does not enable, and the truncating conversion for the floor).
+__attribute__((target("avx2"))) inline void PlaceBeamEndsAvx2(
+    const BeamEnds& e, const double* local_cos, const double* local_sin, const double* length,
+    int n, double* gx, double* gy, int* ix, int* iy) {
+  const int whole = n - n % 4;
+  const __m256d c = _mm256_set1_pd(e.c), s = _mm256_set1_pd(e.s);
+  const __m256d sx = _mm256_set1_pd(e.sx), sy = _mm256_set1_pd(e.sy);
+  const __m256d cy = _mm256_set1_pd(e.cos_yaw), sn = _mm256_set1_pd(e.sin_yaw);
+  const __m256d neg_sn = _mm256_set1_pd(-e.sin_yaw);
+  const __m256d ox = _mm256_set1_pd(e.ox), oy = _mm256_set1_pd(e.oy);
+  const __m256d cell = _mm256_set1_pd(e.cell);
+  for (int k = 0; k < whole; k += 4) {
+    const __m256d lc = _mm256_loadu_pd(local_cos + k);
+    const __m256d ls = _mm256_loadu_pd(local_sin + k);
+    const __m256d len = _mm256_loadu_pd(length + k);
+    const __m256d dx = _mm256_sub_pd(_mm256_mul_pd(c, lc), _mm256_mul_pd(s, ls));
+    const __m256d dy = _mm256_add_pd(_mm256_mul_pd(s, lc), _mm256_mul_pd(c, ls));
+    const __m256d tx = _mm256_sub_pd(_mm256_add_pd(sx, _mm256_mul_pd(len, dx)), ox);
+    const __m256d ty = _mm256_sub_pd(_mm256_add_pd(sy, _mm256_mul_pd(len, dy)), oy);
+    const __m256d x =
+        _mm256_div_pd(_mm256_add_pd(_mm256_mul_pd(cy, tx), _mm256_mul_pd(sn, ty)), cell);
+    const __m256d y =
+        _mm256_div_pd(_mm256_add_pd(_mm256_mul_pd(neg_sn, tx), _mm256_mul_pd(cy, ty)), cell);
+    _mm256_storeu_pd(gx + k, x);
+    _mm256_storeu_pd(gy + k, y);
+    // The floor: the truncation, less one where it lies above (a negative fraction).
+    const __m256d one = _mm256_set1_pd(1.0);
+    const __m128i fx = _mm256_cvttpd_epi32(x);
+    const __m128i fy = _mm256_cvttpd_epi32(y);
+    const __m128i above_x = _mm256_cvtpd_epi32(
+        _mm256_and_pd(_mm256_cmp_pd(x, _mm256_cvtepi32_pd(fx), _CMP_LT_OQ), one));
+    const __m128i above_y = _mm256_cvtpd_epi32(
+        _mm256_and_pd(_mm256_cmp_pd(y, _mm256_cvtepi32_pd(fy), _CMP_LT_OQ), one));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(ix + k), _mm_sub_epi32(fx, above_x));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(iy + k), _mm_sub_epi32(fy, above_y));
+  }
+  PlaceBeamEndsOneByOne(e, local_cos + whole, local_sin + whole, length + whole, n - whole,
+                        gx + whole, gy + whole, ix + whole, iy + whole);
 }
 
 // StartExactWalksOneByOne's states, four walks at a time: each lane ExactWalk's constructor's
@@ -603,6 +680,18 @@ inline std::int64_t ApplyMarkedBox(OccupancyGrid& grid, std::uint8_t* marks, int
   if (HaveAvx2()) return ApplyMarkedBox8Avx2(grid, marks, min_x, min_y, box_w, box_h, delta);
 #endif
   return ApplyMarkedBox4(grid, marks, min_x, min_y, box_w, box_h, delta);
+}
+
+// PlaceBeamEndsOneByOne's ends by the fastest route this CPU has (the same bits).
+inline void PlaceBeamEnds(const BeamEnds& e, const double* local_cos, const double* local_sin,
+                          const double* length, int n, double* gx, double* gy, int* ix, int* iy) {
+#if ODOLAB_SCAN_INSERTER_AVX2
+  if (HaveAvx2()) {
+    PlaceBeamEndsAvx2(e, local_cos, local_sin, length, n, gx, gy, ix, iy);
+    return;
+  }
+#endif
+  PlaceBeamEndsOneByOne(e, local_cos, local_sin, length, n, gx, gy, ix, iy);
 }
 
 // StartExactWalksOneByOne's states by the fastest route this CPU has (the same states).

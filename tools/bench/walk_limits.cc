@@ -45,13 +45,21 @@ std::vector<std::vector<FreeWalk>> FreeWalks(const ScanSet& scans,
 
 std::int64_t MarkWalks(const std::vector<FreeWalk>& walks, int width,
                        std::vector<std::uint8_t>& marks) {
-  // As the inserter: the walks' states computed together, then the walks stepped.
+  // As the inserter: the walks longest first (a counting sort), their states computed together,
+  // then the walks stepped.
   std::int64_t visits = 0;
+  int longest = 0;
+  for (const FreeWalk& w : walks) longest = std::max(longest, w.count);
+  std::vector<int> place(static_cast<std::size_t>(longest) + 2, 0);
+  for (const FreeWalk& w : walks) ++place[longest - w.count + 1];
+  for (int c = 1; c <= longest + 1; ++c) place[c] += place[c - 1];
+  std::vector<const FreeWalk*> ordered(walks.size());
+  for (const FreeWalk& w : walks) ordered[place[longest - w.count]++] = &w;
   std::vector<mapper::scan_kernels::WalkStart> starts;
   starts.reserve(walks.size());
-  for (const FreeWalk& w : walks) {
-    starts.push_back(
-        {w.x0, w.y0, w.x1, w.y1, w.ix0, w.iy0, static_cast<std::int64_t>(w.iy0) * width + w.ix0});
+  for (const FreeWalk* w : ordered) {
+    starts.push_back({w->x0, w->y0, w->x1, w->y1, w->ix0, w->iy0,
+                      static_cast<std::int64_t>(w->iy0) * width + w->ix0});
   }
   std::vector<ExactWalk> states(walks.size());
   mapper::scan_kernels::StartExactWalks(starts.data(), static_cast<int>(starts.size()), width,
@@ -61,7 +69,7 @@ std::int64_t MarkWalks(const std::vector<FreeWalk>& walks, int width,
                                        [&](ExactWalk& walk, int& count) {
                                          if (next == walks.size()) return false;
                                          walk = states[next];
-                                         count = walks[next++].count;
+                                         count = ordered[next++]->count;
                                          visits += count;
                                          return true;
                                        });
