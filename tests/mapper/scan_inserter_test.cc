@@ -293,6 +293,45 @@ TEST(ScanInserterTest, FastPathEqualsTheReference) {
   }
 }
 
+// Without de-skew, PrepareScan places a scan's beams together (scan_kernels::PlaceBeamEnds, four
+// at a time where the CPU can); a de-skew between two equal poses takes its beam-by-beam loop,
+// which places each beam by the same arithmetic: the two maps are the same bits.
+TEST(ScanInserterTest, BeamsPlacedTogetherLandWhereTheBeamByBeamLoopPutsThem) {
+  for (const ScanInserterOptions& options :
+       {ScanInserterOptions::Default(), ScanInserterOptions::Lab()}) {
+    OccupancyGrid together(600, 600, 0.05, {-15.0, -15.0, 0.3}, options.min_log_odds,
+                           options.max_log_odds);
+    OccupancyGrid one_by_one = together;
+    ScanInserter a(options), b(options);
+    std::uint64_t state = 777;
+    const auto uniform = [&] {
+      state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+      return static_cast<double>(state >> 11) * 0x1.0p-53;
+    };
+    for (int s = 0; s < 40; ++s) {
+      base::LaserScan scan;
+      scan.angle_min_rad = -M_PI;
+      scan.angle_increment_rad = 2 * M_PI / 359;
+      scan.range_min_m = 0.12;
+      scan.range_max_m = 3.5;
+      for (int k = 0; k < 359; ++k) {
+        const double u = uniform();
+        scan.ranges_m.push_back(
+            u < 0.05 ? INFINITY : (u < 0.08 ? 0.0f : static_cast<float>(0.1 + 3.6 * uniform())));
+      }
+      const base::Pose2 sensor{-8.0 + 16.0 * uniform(), -8.0 + 16.0 * uniform(),
+                               2 * M_PI * uniform()};
+      a.Insert(scan, sensor, together);
+      b.Insert(scan, sensor, one_by_one, &sensor);
+    }
+    ASSERT_EQ(a.cell_updates(), b.cell_updates());
+    EXPECT_GT(a.cell_updates(), 50000);
+    ASSERT_EQ(std::memcmp(together.log_odds_data(), one_by_one.log_odds_data(),
+                          together.index_count() * sizeof(float)),
+              0);
+  }
+}
+
 // The maps of a fixed set of scans, pinned: the SSE2 build and the portable one
 // (-DODOLAB_PORTABLE=ON, CI builds and tests both) must reach these exact bytes.
 TEST(ScanInserterTest, MapsArePinnedInEveryBuild) {

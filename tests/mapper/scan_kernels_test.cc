@@ -152,6 +152,49 @@ TEST(ScanKernelsTest, EveryRouteMarksTheReferenceWalksCells) {
   if (!eight) GTEST_SKIP() << "the four-walk route only: no AVX2 in this build or CPU";
 }
 
+// The beams' ends by every route (anywhere on a grid turned and shifted, so that some ends lie
+// at negative grid coordinates, where the floor is the truncation less one): the same bits.
+TEST(ScanKernelsTest, EveryRoutePlacesTheBeamEndsOneByOneDoes) {
+  std::mt19937_64 rng(20);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (const int n : {0, 1, 3, 4, 5, 8, 359, 360}) {
+    const BeamEnds e{std::cos(1.1),
+                     std::sin(1.1),
+                     -2.0 + 4.0 * unit(rng),
+                     -2.0 + 4.0 * unit(rng),
+                     std::cos(0.3),
+                     std::sin(0.3),
+                     -1.0,
+                     0.5,
+                     0.05};
+    std::vector<double> lc(n), ls(n), length(n);
+    for (int k = 0; k < n; ++k) {
+      const double a = 2.0 * M_PI * k / std::max(n, 1);
+      lc[k] = std::cos(a);
+      ls[k] = std::sin(a);
+      length[k] = 4.0 * unit(rng);
+    }
+    std::vector<double> gx(n), gy(n), hx(n), hy(n);
+    std::vector<int> ix(n), iy(n), jx(n), jy(n);
+    PlaceBeamEndsOneByOne(e, lc.data(), ls.data(), length.data(), n, gx.data(), gy.data(),
+                          ix.data(), iy.data());
+    PlaceBeamEnds(e, lc.data(), ls.data(), length.data(), n, hx.data(), hy.data(), jx.data(),
+                  jy.data());
+    int negative = 0;
+    for (int k = 0; k < n; ++k) {
+      ASSERT_TRUE(SameBits(gx[k], hx[k]) && SameBits(gy[k], hy[k])) << k << " of " << n;
+      ASSERT_EQ(ix[k], jx[k]) << k << " of " << n;
+      ASSERT_EQ(iy[k], jy[k]) << k << " of " << n;
+      ASSERT_EQ(ix[k], static_cast<int>(std::floor(gx[k])));
+      ASSERT_EQ(iy[k], static_cast<int>(std::floor(gy[k])));
+      negative += gx[k] < 0.0 || gy[k] < 0.0;
+    }
+    if (n >= 359) {
+      EXPECT_GT(negative, 10);
+    }
+  }
+}
+
 // The raster pass's routes on random byte maps over random grids (boxes at every alignment, widths
 // that are no multiple of 8, cells near both clamps and at zero): the same bits in every cell, the
 // same count, the marks cleared.
