@@ -16,13 +16,6 @@ namespace {
 // arithmetic finite without ever binding (p = 1 - 4e-44).
 constexpr float kUnclamped = 100.0f;
 
-// std::floor to int without a libm call (x86-64 has no floor instruction before SSE4.1); the
-// same value for every v within the int range, which grid coordinates are.
-int FloorToInt(double v) {
-  const int i = static_cast<int>(v);  // truncates towards zero
-  return i - (v < i);
-}
-
 using namespace scan_kernels;  // NOLINT(google-build-using-namespace): the inner loops' parts
 
 }  // namespace
@@ -99,6 +92,14 @@ void ScanInserter::PrepareScan(const base::LaserScan& scan, const base::Pose2& s
   double grid_x0 = 0.0, grid_y0 = 0.0;
   grid.ToGrid(sensor.x_m, sensor.y_m, grid_x0, grid_y0);
   const int cell_x0 = FloorToInt(grid_x0), cell_y0 = FloorToInt(grid_y0);
+  // Whether beam i is used (a return, or a no-return that clears), its kind and length.
+  const auto usable = [&](int i, bool& hit, double& length) {
+    const float r = scan.ranges_m[i];
+    hit = base::IsReturn(r, scan);
+    if (!hit && !(options_.clear_no_return && base::IsNothingWithinRange(r, scan))) return false;
+    length = hit ? r : scan.range_max_m;
+    return true;
+  };
   if (!skewed && past_hit_cells == 0) {
     // Every beam from the sensor, none lengthened: their usable ones listed, then their ends
     // placed together (scan_kernels::PlaceBeamEnds, this loop's arithmetic below, several beams
@@ -109,12 +110,12 @@ void ScanInserter::PrepareScan(const base::LaserScan& scan, const base::Pose2& s
     place_hit_.resize(n);
     int m = 0;
     for (int i = 0; i < n; ++i) {
-      const float r = scan.ranges_m[i];
-      const bool hit = base::IsReturn(r, scan);
-      if (!hit && !(options_.clear_no_return && base::IsNothingWithinRange(r, scan))) continue;
+      bool hit = false;
+      double length = 0.0;
+      if (!usable(i, hit, length)) continue;
       place_cos_[m] = local_cos_[i];
       place_sin_[m] = local_sin_[i];
-      place_length_[m] = hit ? r : scan.range_max_m;
+      place_length_[m] = length;
       place_hit_[m++] = hit;
     }
     place_x_.resize(m);
@@ -149,10 +150,9 @@ void ScanInserter::PrepareScan(const base::LaserScan& scan, const base::Pose2& s
     return;
   }
   for (int i = 0; i < n; ++i) {
-    const float r = scan.ranges_m[i];
-    const bool hit = base::IsReturn(r, scan);
-    if (!hit && !(options_.clear_no_return && base::IsNothingWithinRange(r, scan))) continue;
-    const double length = hit ? r : scan.range_max_m;
+    bool hit = false;
+    double length = 0.0;
+    if (!usable(i, hit, length)) continue;
     double x = sensor.x_m;
     double y = sensor.y_m;
     if (skewed) {
@@ -464,14 +464,20 @@ bool ScanInserter::InsertByMarks(OccupancyGrid& grid) {
   }
   // The box of the beams' ends (without a test per beam: every beam lies inside the grid if the
   // box does).
+  // Each beam's free cells (all but the obstacle cells of a return) counted on the way.
+  const int k = options_.obstacle_cells;
   int min_x = beams_[0].ix0, max_x = min_x, min_y = beams_[0].iy0, max_y = min_y;
   std::int64_t walked = 0;
-  for (const Beam& beam : beams_) {
+  free_counts_.resize(beams_.size());
+  for (std::size_t b = 0; b < beams_.size(); ++b) {
+    const Beam& beam = beams_[b];
     min_x = std::min({min_x, beam.ix0, beam.ix1});
     max_x = std::max({max_x, beam.ix0, beam.ix1});
     min_y = std::min({min_y, beam.iy0, beam.iy1});
     max_y = std::max({max_y, beam.iy0, beam.iy1});
-    walked += CellCount(beam);
+    const int n = CellCount(beam);
+    walked += n;
+    free_counts_[b] = beam.hit ? std::max(0, n - k) : n;
   }
   if (min_x < 0 || min_y < 0 || max_x >= grid.width() || max_y >= grid.height()) return false;
   // The box is read once in the second pass: worth it while it is not much larger than the
@@ -494,39 +500,24 @@ bool ScanInserter::InsertByMarks(OccupancyGrid& grid) {
     walk.index = local(b.ix0, b.iy0);
     return walk;
   };
-  const int k = options_.obstacle_cells;
   // The free cells, several walks at a time (each border choice waits on the last, so one walk
   // alone would leave the core idle), their states computed together first.
   {
-    // Longest first (a counting sort on the cell counts): walks of equal length then run side by
-    // side and end together, so the lanes are refilled in fewer rounds (277 -> 116 a scan on
-    // the benchmark's). Every walk marks the same value, so the order leaves the map as it was.
-    int longest = 0;
-    for (const Beam& beam : beams_) {
-      const int n = CellCount(beam);
-      longest = std::max(longest, beam.hit ? n - k : n);
-    }
-    by_count_.assign(static_cast<std::size_t>(longest) + 2, 0);
-    for (const Beam& beam : beams_) {
-      const int n = CellCount(beam);
-      const int free_count = beam.hit ? n - k : n;
-      if (free_count > 0) ++by_count_[longest - free_count + 1];
-    }
-    for (int c = 1; c <= longest + 1; ++c)
-      by_count_[c] += by_count_[c - 1];  // places, longest first
-    const int walks = by_count_[longest + 1];
+    // Longest first (scan_kernels::LongestFirst: 277 -> 116 rounds a scan on the benchmark's,
+    // simulated). Every walk marks the same value, so the order leaves the map as it was.
+    const int n = static_cast<int>(beams_.size());
+    places_.resize(n);
+    const int walks = LongestFirst(free_counts_.data(), n, by_count_, places_.data());
     starts_.resize(walks);
-    free_counts_.resize(walks);
+    walk_counts_.resize(walks);
     std::int64_t visits = 0;
-    for (const Beam& beam : beams_) {
-      const int n = CellCount(beam);
-      const int free_count = beam.hit ? std::max(0, n - k) : n;
-      visits += free_count;
-      if (free_count <= 0) continue;
-      const int place = by_count_[longest - free_count]++;
-      starts_[place] = {
+    for (int b = 0; b < n; ++b) {
+      visits += free_counts_[b];
+      if (places_[b] < 0) continue;
+      const Beam& beam = beams_[b];
+      starts_[places_[b]] = {
           beam.x0, beam.y0, beam.x1, beam.y1, beam.ix0, beam.iy0, local(beam.ix0, beam.iy0)};
-      free_counts_[place] = free_count;
+      walk_counts_[places_[b]] = free_counts_[b];
     }
     cell_visits_ += visits;
     walks_.resize(walks);
@@ -536,7 +527,7 @@ bool ScanInserter::InsertByMarks(OccupancyGrid& grid) {
     MarkExactWalks(marks, idle, 1, [&](ExactWalk& walk, int& count) {
       if (next == walks_.size()) return false;
       walk = walks_[next];
-      count = free_counts_[next];
+      count = walk_counts_[next];
       ++next;
       return true;
     });

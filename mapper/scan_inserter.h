@@ -132,11 +132,12 @@ class ScanInserter {
   ScanInserterOptions options_;
   std::vector<Beam> beams_;
   std::vector<std::uint8_t> marks_;  // InsertByMarks' byte map, all zero between scans
-  // InsertByMarks' free walks: where each starts, its state, its cells.
+  // InsertByMarks' free walks: each beam's free cells and its walk's place longest first, then
+  // by place where each walk starts, its state, its cells.
+  std::vector<int> free_counts_, places_, by_count_;
   std::vector<scan_kernels::WalkStart> starts_;
   std::vector<scan_kernels::ExactWalk> walks_;
-  std::vector<int> free_counts_;
-  std::vector<int> by_count_;  // the counting sort's places, by cell count
+  std::vector<int> walk_counts_;
   // Beam directions in the sensor frame, for the last angle_min / increment / count seen.
   std::vector<double> local_cos_, local_sin_;
   // PrepareScan's scratch: the usable beams' directions, lengths and kinds, then their ends.

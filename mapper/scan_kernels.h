@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <limits>
+#include <vector>
 
 #include "mapper/occupancy_grid.h"
 
@@ -150,6 +151,29 @@ inline int UnpackedIndex(const OccupancyGrid& grid, std::int64_t packed) {
   return grid.Index(static_cast<int>(packed & 0xFFFFFFFF), static_cast<int>(packed >> 32));
 }
 
+// std::floor to int without a libm call (x86-64 has no floor instruction before SSE4.1); the
+// same value for every v within the int range, which grid coordinates are.
+inline int FloorToInt(double v) {
+  const int i = static_cast<int>(v);  // truncates towards zero
+  return i - (v < i);
+}
+
+// The places of walks in longest-first order, by a counting sort on their cell counts (stable:
+// equal counts keep their order): place[i] for each counts[i] > 0, -1 for the others. Returns
+// how many were placed; 'buckets' is scratch. Walks of equal length then run side by side and
+// end together, so MarkExactWalks refills its lanes in fewer rounds.
+inline int LongestFirst(const int* counts, int n, std::vector<int>& buckets, int* place) {
+  int longest = 0;
+  for (int i = 0; i < n; ++i) longest = std::max(longest, counts[i]);
+  buckets.assign(static_cast<std::size_t>(longest) + 2, 0);
+  for (int i = 0; i < n; ++i) {
+    if (counts[i] > 0) ++buckets[longest - counts[i] + 1];
+  }
+  for (int c = 1; c <= longest + 1; ++c) buckets[c] += buckets[c - 1];
+  for (int i = 0; i < n; ++i) place[i] = counts[i] > 0 ? buckets[longest - counts[i]]++ : -1;
+  return buckets[longest + 1];
+}
+
 // Where an exact walk starts: its beam in grid units, its first cell, and that cell's index in
 // the walk's map.
 struct WalkStart {
@@ -187,11 +211,18 @@ inline void PlaceBeamEndsOneByOne(const BeamEnds& e, const double* local_cos,
     const double ty = (e.sy + length[k] * dy) - e.oy;
     gx[k] = (e.cos_yaw * tx + e.sin_yaw * ty) / e.cell;
     gy[k] = (-e.sin_yaw * tx + e.cos_yaw * ty) / e.cell;
-    const int fx = static_cast<int>(gx[k]);
-    const int fy = static_cast<int>(gy[k]);
-    ix[k] = fx - (gx[k] < fx);
-    iy[k] = fy - (gy[k] < fy);
+    ix[k] = FloorToInt(gx[k]);
+    iy[k] = FloorToInt(gy[k]);
   }
+}
+
+// The update of the one cell at 'cell' whose mark is at 'mark' (the raster passes' cells outside
+// a whole group): AddClamped(delta[mark]) if marked, the mark cleared. Returns whether it was.
+inline int ApplyOneMark(std::uint8_t* mark, float* cell, const Lane delta[3], Lane lo, Lane hi) {
+  if (*mark == 0) return 0;
+  AddClamped(cell, delta[*mark], lo, hi);
+  *mark = 0;
+  return 1;
 }
 
 // The marked cells of a byte map of the box [min_x, min_x + box_w) x [min_y, min_y + box_h) of
@@ -213,13 +244,7 @@ inline std::int64_t ApplyMarkedBox4(OccupancyGrid& grid, std::uint8_t* marks, in
   float* cells = nullptr;
   const auto mark = [&](int x) -> std::uint8_t& { return row[x - min_x]; };
   const auto cell = [&](int x) { return cells + OccupancyGrid::ColumnPart(x); };
-  const auto one = [&](int x) {
-    const std::uint8_t m = mark(x);
-    if (m == 0) return;
-    AddClamped(cell(x), delta[m], lo, hi);
-    mark(x) = 0;
-    ++updates;
-  };
+  const auto one = [&](int x) { updates += ApplyOneMark(&mark(x), cell(x), delta, lo, hi); };
 #if ODOLAB_SCAN_INSERTER_SSE2
   const __m128 miss = _mm_shuffle_ps(delta[1], delta[1], 0);
   const __m128 hit = _mm_shuffle_ps(delta[2], delta[2], 0);
@@ -439,13 +464,7 @@ __attribute__((target("avx2,popcnt"))) inline std::int64_t ApplyMarkedBox8Avx2(
   float* cells = nullptr;
   const auto mark = [&](int x) -> std::uint8_t& { return row[x - min_x]; };
   const auto cell = [&](int x) { return cells + OccupancyGrid::ColumnPart(x); };
-  const auto one = [&](int x) {
-    const std::uint8_t m = mark(x);
-    if (m == 0) return;
-    AddClamped(cell(x), delta[m], lo, hi);
-    mark(x) = 0;
-    ++updates;
-  };
+  const auto one = [&](int x) { updates += ApplyOneMark(&mark(x), cell(x), delta, lo, hi); };
   for (int r = 0; r < box_h; ++r) {
     row = marks + static_cast<std::size_t>(r) * box_w;
     cells = log_odds + grid.RowPart(min_y + r);

@@ -4,8 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <string>
+#include <vector>
 
 #include "mapper/log_odds.h"
 
@@ -209,6 +211,29 @@ namespace {
 // The fast path against the plain one: the same grid, bit for bit, over many real-looking
 // scans (random ranges, no-returns, invalid readings, beams leaving the grid), for both presets
 // and for the other combinations of their switches.
+// A seeded uniform [0, 1) (an LCG's top 53 bits), and from it a full-turn scan of 'beams' readings
+// in [0.1, 3.7) m with 5 % no-returns (+inf) and 3 % no-readings (0.0), beam 0 at 'angle_min'.
+struct Uniform {
+  std::uint64_t state;
+  double operator()() {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(state >> 11) * 0x1.0p-53;
+  }
+};
+base::LaserScan RandomScan(Uniform& uniform, int beams, double angle_min) {
+  base::LaserScan scan;
+  scan.angle_min_rad = angle_min;
+  scan.angle_increment_rad = 2 * M_PI / beams;
+  scan.range_min_m = 0.12;
+  scan.range_max_m = 3.5;
+  for (int b = 0; b < beams; ++b) {
+    const double u = uniform();
+    scan.ranges_m.push_back(
+        u < 0.05 ? INFINITY : (u < 0.08 ? 0.0f : static_cast<float>(0.1 + 3.6 * uniform())));
+  }
+  return scan;
+}
+
 TEST(ScanInserterTest, FastPathEqualsTheReference) {
   std::vector<ScanInserterOptions> variants = {ScanInserterOptions::Default(),
                                                ScanInserterOptions::Lab()};
@@ -241,22 +266,9 @@ TEST(ScanInserterTest, FastPathEqualsTheReference) {
                          options.max_log_odds);
       OccupancyGrid plain = fast;
       ScanInserter fast_inserter(options), plain_inserter(options);
-      std::uint64_t state = 12345;
-      const auto uniform = [&] {
-        state = state * 6364136223846793005ULL + 1442695040888963407ULL;
-        return static_cast<double>(state >> 11) * 0x1.0p-53;
-      };
+      Uniform uniform{12345};
       for (int s = 0; s < 60; ++s) {
-        base::LaserScan scan;
-        scan.angle_min_rad = 0.0;
-        scan.angle_increment_rad = 2 * M_PI / 360;
-        scan.range_min_m = 0.12;
-        scan.range_max_m = 3.5;
-        for (int b = 0; b < 360; ++b) {
-          const double u = uniform();
-          scan.ranges_m.push_back(
-              u < 0.05 ? INFINITY : (u < 0.08 ? 0.0f : static_cast<float>(0.1 + 3.6 * uniform())));
-        }
+        const base::LaserScan scan = RandomScan(uniform, 360, 0.0);
         const base::Pose2 sensor{-3.5 + 7.0 * uniform(), -2.5 + 5.0 * uniform(),
                                  2 * M_PI * uniform()};
         const base::Pose2 end{sensor.x_m + 0.05, sensor.y_m - 0.02, sensor.yaw_rad + 0.1};
@@ -303,22 +315,9 @@ TEST(ScanInserterTest, BeamsPlacedTogetherLandWhereTheBeamByBeamLoopPutsThem) {
                            options.max_log_odds);
     OccupancyGrid one_by_one = together;
     ScanInserter a(options), b(options);
-    std::uint64_t state = 777;
-    const auto uniform = [&] {
-      state = state * 6364136223846793005ULL + 1442695040888963407ULL;
-      return static_cast<double>(state >> 11) * 0x1.0p-53;
-    };
+    Uniform uniform{777};
     for (int s = 0; s < 40; ++s) {
-      base::LaserScan scan;
-      scan.angle_min_rad = -M_PI;
-      scan.angle_increment_rad = 2 * M_PI / 359;
-      scan.range_min_m = 0.12;
-      scan.range_max_m = 3.5;
-      for (int k = 0; k < 359; ++k) {
-        const double u = uniform();
-        scan.ranges_m.push_back(
-            u < 0.05 ? INFINITY : (u < 0.08 ? 0.0f : static_cast<float>(0.1 + 3.6 * uniform())));
-      }
+      const base::LaserScan scan = RandomScan(uniform, 359, -M_PI);
       const base::Pose2 sensor{-8.0 + 16.0 * uniform(), -8.0 + 16.0 * uniform(),
                                2 * M_PI * uniform()};
       a.Insert(scan, sensor, together);

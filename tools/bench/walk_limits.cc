@@ -48,13 +48,12 @@ std::int64_t MarkWalks(const std::vector<FreeWalk>& walks, int width,
   // As the inserter: the walks longest first (a counting sort), their states computed together,
   // then the walks stepped.
   std::int64_t visits = 0;
-  int longest = 0;
-  for (const FreeWalk& w : walks) longest = std::max(longest, w.count);
-  std::vector<int> place(static_cast<std::size_t>(longest) + 2, 0);
-  for (const FreeWalk& w : walks) ++place[longest - w.count + 1];
-  for (int c = 1; c <= longest + 1; ++c) place[c] += place[c - 1];
+  const int n = static_cast<int>(walks.size());
+  std::vector<int> counts(n), place(n), buckets;
+  for (int i = 0; i < n; ++i) counts[i] = walks[i].count;
+  mapper::scan_kernels::LongestFirst(counts.data(), n, buckets, place.data());
   std::vector<const FreeWalk*> ordered(walks.size());
-  for (const FreeWalk& w : walks) ordered[place[longest - w.count]++] = &w;
+  for (int i = 0; i < n; ++i) ordered[place[i]] = &walks[i];  // FreeWalks keeps counts > 0
   std::vector<mapper::scan_kernels::WalkStart> starts;
   starts.reserve(walks.size());
   for (const FreeWalk* w : ordered) {
