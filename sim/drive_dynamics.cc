@@ -5,6 +5,10 @@
 #include <cmath>
 #include <stdexcept>
 
+#if !defined(ODOLAB_PORTABLE) && defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace odolab::sim {
 namespace {
 
@@ -13,6 +17,15 @@ using Matrix5 = Eigen::Matrix<double, 5, 5>;
 
 Vec2 Rotate(const Vec2& v, double c, double s) {
   return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
+}
+
+// The friction coefficient of caster k: a ball rolls against its resistance until that would
+// exceed the floor's grip; a block slides.
+double CasterCoefficient(const DriveModel& model, const DriveInputs& inputs, std::size_t k) {
+  return model.caster_type == CasterType::kBall
+             ? std::min(model.caster_rolling_resistance + inputs.caster_rolling[k],
+                        inputs.caster_mu[k])
+             : std::min(model.caster_friction, inputs.caster_mu[k]);
 }
 
 // The accelerations [dvx, dvy, dyaw_rate, dwheel_l, dwheel_r] at velocity 'u', plainly: each
@@ -68,13 +81,7 @@ Vector5 AccelerationsReference(const DriveModel& model, const Vector5& u, const 
   for (std::size_t k = 0; k < model.caster_body.size(); ++k) {
     Vec2 arm;
     const Vec2 v_contact = point_velocity_body(model.caster_body[k], arm);
-    // A ball rolls against its resistance until that would exceed the floor's grip; a block
-    // slides.
-    const double coefficient =
-        model.caster_type == CasterType::kBall
-            ? std::min(model.caster_rolling_resistance + inputs.caster_rolling[k],
-                       inputs.caster_mu[k])
-            : std::min(model.caster_friction, inputs.caster_mu[k]);
+    const double coefficient = CasterCoefficient(model, inputs, k);
     apply(RegularizedFriction(v_contact, coefficient * model.caster_normal_n,
                               model.stiction_speed_mps),
           arm);
@@ -151,6 +158,15 @@ StepTerms MakeStepTerms(const DriveModel& model, const DriveInputs& inputs, doub
   return -max_force * scale * sliding_velocity;
 }
 
+// The chassis' accelerations from the total force (base_link axes, turned back into the world
+// frame) and torque.
+void SetChassisAccelerations(const StepTerms& terms, const Vec2& force, double torque,
+                             Vector5& acceleration) {
+  acceleration[0] = (terms.c * force.x() - terms.s * force.y()) * terms.inv_mass;
+  acceleration[1] = (terms.s * force.x() + terms.c * force.y()) * terms.inv_mass;
+  acceleration[2] = torque * terms.inv_yaw_inertia;
+}
+
 // The accelerations at velocity 'u' (AccelerationsReference's), in base_link axes: the chassis
 // velocity is turned into them once, each contact's velocity is that plus the yaw rate across its
 // arm, the forces and torques sum there (a cross product does not change under a rotation), and
@@ -183,19 +199,131 @@ Vector5 Accelerations(const DriveModel& model, const StepTerms& terms, const Vec
   for (std::size_t k = 0; k < model.caster_body.size(); ++k) {
     const Vec2 arm = model.caster_body[k] - model.com_body;
     const Vec2 v_contact(v.x() - yaw_rate * arm.y(), v.y() + yaw_rate * arm.x());
-    const double coefficient =
-        model.caster_type == CasterType::kBall
-            ? std::min(model.caster_rolling_resistance + inputs.caster_rolling[k],
-                       inputs.caster_mu[k])
-            : std::min(model.caster_friction, inputs.caster_mu[k]);
+    const double coefficient = CasterCoefficient(model, inputs, k);
     const Vec2 f =
         FrictionKernel(v_contact, coefficient * model.caster_normal_n, terms.inv_stiction_speed);
     force += f;
     torque += Cross(arm, f);
   }
-  acceleration[0] = (c * force.x() - s * force.y()) * terms.inv_mass;
-  acceleration[1] = (s * force.x() + c * force.y()) * terms.inv_mass;
-  acceleration[2] = torque * terms.inv_yaw_inertia;
+  SetChassisAccelerations(terms, force, torque, acceleration);
+  return acceleration;
+}
+
+// The same evaluation with the two wheels side by side, two lanes of one register (and the
+// casters two by two): every lane does the scalar evaluation's operations in its order, and IEEE
+// sums, products, quotients and square roots round lane by lane, so the pair gives the scalar
+// bits (DriveAccelerationsTest.ThePairedEvaluationIsTheScalarOneBitForBit) for half the square
+// roots and divisions issued, the evaluation's cost. The sums over the contacts stay scalar, in
+// the scalar order.
+using Pair = double __attribute__((vector_size(16)));
+
+[[gnu::always_inline]] inline Pair Splat(double x) { return Pair{x, x}; }
+
+[[gnu::always_inline]] inline Pair SqrtPair(Pair x) {
+#if !defined(ODOLAB_PORTABLE) && defined(__SSE2__)
+  return Pair(_mm_sqrt_pd(__m128d(x)));
+#else
+  return Pair{std::sqrt(x[0]), std::sqrt(x[1])};
+#endif
+}
+
+[[gnu::always_inline]] inline Pair AbsPair(Pair x) { return Pair{std::abs(x[0]), std::abs(x[1])}; }
+
+// TanhOverX lane by lane: the series in both lanes at once where both take it, 1/|x| where both
+// saturate, else each lane's own.
+[[gnu::always_inline]] inline Pair TanhOverXPair(Pair x) {
+  const Pair z = x * x;
+  if (z[0] < 1.0 / 64.0 && z[1] < 1.0 / 64.0) return TanhOverXSeries(z);
+  const Pair size = AbsPair(x);
+  if (size[0] >= kTanhIsOne && size[1] >= kTanhIsOne) return 1.0 / size;
+  return Pair{TanhOverX(x[0]), TanhOverX(x[1])};
+}
+
+// Tanh lane by lane: +-1 in both lanes at once where both saturate.
+[[gnu::always_inline]] inline Pair TanhPair(Pair x) {
+  if (std::abs(x[0]) >= kTanhIsOne && std::abs(x[1]) >= kTanhIsOne) {
+    return Pair{std::copysign(1.0, x[0]), std::copysign(1.0, x[1])};
+  }
+  return Pair{Tanh(x[0]), Tanh(x[1])};
+}
+
+// Accelerations' force and torque sums: the contact forces (fx, fy) at arms (ax, ay), added in
+// the scalar order (lane 0, then lane 1).
+[[gnu::always_inline]] inline void AddPair(Pair fx, Pair fy, Pair ax, Pair ay, Vec2& force,
+                                           double& torque) {
+  for (int lane = 0; lane < 2; ++lane) {
+    force += Vec2(fx[lane], fy[lane]);
+    torque += ax[lane] * fy[lane] - ay[lane] * fx[lane];
+  }
+}
+
+Vector5 AccelerationsPaired(const DriveModel& model, const StepTerms& terms, const Vector5& u,
+                            const DriveInputs& inputs) {
+  const double c = terms.c, s = terms.s;
+  const double yaw_rate = u[2];
+  const Vec2 v(c * u[0] + s * u[1], -s * u[0] + c * u[1]);  // the chassis, base_link axes
+  Vec2 force(0.0, 0.0);                                     // base_link axes
+  double torque = 0.0;
+  Vector5 acceleration;
+  const StepTerms::Wheel& left = terms.wheels[0];
+  const StepTerms::Wheel& right = terms.wheels[1];
+  const Pair yaw = Splat(yaw_rate);
+  const Pair arm_x{left.arm.x(), right.arm.x()};
+  const Pair arm_y{left.arm.y(), right.arm.y()};
+  {
+    // TyreForceKernel, lane by lane.
+    const Pair vx = Splat(v.x()) - yaw * arm_y;
+    const Pair vy = Splat(v.y()) + yaw * arm_x;
+    const Pair omega{u[3], u[4]};
+    const Pair rim_speed = Pair{left.rim, right.rim} * omega;
+    const double stiction = model.stiction_speed_mps;
+    const Pair sliding_x = vx - rim_speed;
+    const Pair inv_d =
+        1.0 / SqrtPair(0.5 * (vx * vx + rim_speed * rim_speed) + stiction * stiction);
+    const Pair kx = model.longitudinal_stiffness * sliding_x;
+    const Pair ky = model.cornering_stiffness * vy;
+    const Pair inv_mu{left.inv_mu, right.inv_mu};
+    const Pair scale = TanhOverXPair(SqrtPair(kx * kx + ky * ky) * (inv_d * inv_mu));
+    const Pair f = -Pair{left.normal, right.normal} * scale * inv_d;
+    const Pair fx = f * kx;
+    const Pair fy = f * ky;
+    AddPair(fx, fy, arm_x, arm_y, force, torque);
+    const Pair demand = model.servo_gain * (Pair{left.setpoint, right.setpoint} - omega) +
+                        Pair{left.integral, right.integral};
+    const Pair motor = demand * TanhOverXPair(demand * terms.inv_max_torque);
+    const Pair radius{model.wheel_radius_m[0], model.wheel_radius_m[1]};
+    const Pair rolling =
+        Pair{left.rolling, right.rolling} * TanhPair(radius * omega * terms.inv_stiction_speed);
+    const Pair wheel = (motor - rolling - radius * fx) * terms.inv_wheel_inertia;
+    acceleration[3] = wheel[0];
+    acceleration[4] = wheel[1];
+  }
+  const std::size_t casters = model.caster_body.size();
+  const auto coefficient = [&](std::size_t k) { return CasterCoefficient(model, inputs, k); };
+  std::size_t k = 0;
+  for (; k + 2 <= casters; k += 2) {
+    // FrictionKernel, lane by lane.
+    const Vec2 arm0 = model.caster_body[k] - model.com_body;
+    const Vec2 arm1 = model.caster_body[k + 1] - model.com_body;
+    const Pair ax{arm0.x(), arm1.x()};
+    const Pair ay{arm0.y(), arm1.y()};
+    const Pair sx = Splat(v.x()) - yaw * ay;
+    const Pair sy = Splat(v.y()) + yaw * ax;
+    const Pair max_force = Pair{coefficient(k), coefficient(k + 1)} * model.caster_normal_n;
+    const Pair scale = TanhOverXPair(SqrtPair(sx * sx + sy * sy) * terms.inv_stiction_speed) *
+                       terms.inv_stiction_speed;
+    const Pair g = -max_force * scale;
+    AddPair(g * sx, g * sy, ax, ay, force, torque);
+  }
+  for (; k < casters; ++k) {
+    const Vec2 arm = model.caster_body[k] - model.com_body;
+    const Vec2 v_contact(v.x() - yaw_rate * arm.y(), v.y() + yaw_rate * arm.x());
+    const Vec2 f =
+        FrictionKernel(v_contact, coefficient(k) * model.caster_normal_n, terms.inv_stiction_speed);
+    force += f;
+    torque += Cross(arm, f);
+  }
+  SetChassisAccelerations(terms, force, torque, acceleration);
   return acceleration;
 }
 
@@ -224,6 +352,15 @@ Vec2 TyreForce(const Vec2& contact_velocity, double rim_speed, double normal_n, 
 
 std::array<double, 5> DriveAccelerations(const DriveModel& model, const DriveState& state,
                                          const DriveInputs& inputs) {
+  const double c = std::cos(inputs.yaw_rad);
+  const double s = std::sin(inputs.yaw_rad);
+  const Vector5 a =
+      AccelerationsPaired(model, MakeStepTerms(model, inputs, c, s), Pack(state), inputs);
+  return {a[0], a[1], a[2], a[3], a[4]};
+}
+
+std::array<double, 5> DriveAccelerationsScalar(const DriveModel& model, const DriveState& state,
+                                               const DriveInputs& inputs) {
   const double c = std::cos(inputs.yaw_rad);
   const double s = std::sin(inputs.yaw_rad);
   const Vector5 a = Accelerations(model, MakeStepTerms(model, inputs, c, s), Pack(state), inputs);
@@ -316,7 +453,7 @@ DriveState StepDrive(const DriveModel& model, const DriveState& state, const Dri
   constexpr double kToleranceMps = kDriveToleranceMps;
   constexpr int kMaxIterations = 50;
   Vector5 u = u0;
-  Vector5 f = Accelerations(model, terms, u, inputs);
+  Vector5 f = AccelerationsPaired(model, terms, u, inputs);
   Vector5 residual = u - u0 - dt_s * f;
   // The Jacobian of f by forward differences, each velocity perturbed by a small fraction of the
   // stiction speed (the scale on which the forces change).
@@ -345,7 +482,7 @@ DriveState StepDrive(const DriveModel& model, const DriveState& state, const Dri
         const double step = h / scale[k];
         Vector5 plus = u;
         plus[k] += step;
-        jacobian.col(k) = (Accelerations(model, terms, plus, inputs) - f) / step;
+        jacobian.col(k) = (AccelerationsPaired(model, terms, plus, inputs) - f) / step;
       }
       const Matrix5 matrix = Matrix5::Identity() - dt_s * jacobian;
       *inverse = Eigen::PartialPivLU<Matrix5>(matrix).inverse();
@@ -362,7 +499,7 @@ DriveState StepDrive(const DriveModel& model, const DriveState& state, const Dri
     bool reduced = false;
     for (int halving = 0; halving < 30 && !reduced; ++halving, fraction *= 0.5) {
       const Vector5 trial = u + fraction * delta;
-      const Vector5 trial_f = Accelerations(model, terms, trial, inputs);
+      const Vector5 trial_f = AccelerationsPaired(model, terms, trial, inputs);
       const Vector5 trial_residual = trial - u0 - dt_s * trial_f;
       const double trial_norm = trial_residual.cwiseProduct(scale).norm();
       if (trial_norm < norm) {

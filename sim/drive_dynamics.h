@@ -146,24 +146,32 @@ std::array<double, 5> DriveAccelerations(const DriveModel& model, const DriveSta
                                          const DriveInputs& inputs);
 std::array<double, 5> DriveAccelerationsReference(const DriveModel& model, const DriveState& state,
                                                   const DriveInputs& inputs);
+// DriveAccelerations evaluates the two wheels side by side (two lanes of one register, as the
+// casters two by two); this is the same evaluation contact by contact, which it equals bit for
+// bit.
+std::array<double, 5> DriveAccelerationsScalar(const DriveModel& model, const DriveState& state,
+                                               const DriveInputs& inputs);
 
 // Returns tanh(x) / x (1 at 0), the friction curves' shape: for |x| < 1/8 (a tyre's creep, a
 // servo's torque far from its limit: nearly every evaluation) by its Taylor series to the x^14
 // term, whose remainder is below 2e-18, summed by Estrin's scheme (three levels of products
 // instead of Horner's seven in a row); for |x| >= 22, 1 / |x|; else std::tanh(x) / x.
 inline constexpr double kTanhIsOne = 22.0;
+// The series in z = x^2 (for a double, or lane by lane for two of them in one register):
+// tanh(x) / x = sum of 2^(2n+2) (2^(2n+2) - 1) B_(2n+2) x^(2n) / (2n+2)!.
+template <typename T>
+inline T TanhOverXSeries(T z) {
+  constexpr double c0 = 1.0, c1 = -1.0 / 3.0, c2 = 2.0 / 15.0, c3 = -17.0 / 315.0;
+  constexpr double c4 = 62.0 / 2835.0, c5 = -1382.0 / 155925.0, c6 = 21844.0 / 6081075.0;
+  constexpr double c7 = -929569.0 / 638512875.0;
+  const T z2 = z * z;
+  const T low = (c0 + c1 * z) + (c2 + c3 * z) * z2;
+  const T high = (c4 + c5 * z) + (c6 + c7 * z) * z2;
+  return low + high * (z2 * z2);
+}
 inline double TanhOverX(double x) {
   const double z = x * x;
-  if (z < 1.0 / 64.0) {
-    // tanh(x) / x = sum of 2^(2n+2) (2^(2n+2) - 1) B_(2n+2) x^(2n) / (2n+2)!, in z = x^2.
-    constexpr double c0 = 1.0, c1 = -1.0 / 3.0, c2 = 2.0 / 15.0, c3 = -17.0 / 315.0;
-    constexpr double c4 = 62.0 / 2835.0, c5 = -1382.0 / 155925.0, c6 = 21844.0 / 6081075.0;
-    constexpr double c7 = -929569.0 / 638512875.0;
-    const double z2 = z * z;
-    const double low = (c0 + c1 * z) + (c2 + c3 * z) * z2;
-    const double high = (c4 + c5 * z) + (c6 + c7 * z) * z2;
-    return low + high * (z2 * z2);
-  }
+  if (z < 1.0 / 64.0) return TanhOverXSeries(z);
   // For |x| >= 22, 1 - tanh|x| < 2 exp(-44) is below half an ulp of 1, so tanh(x) rounds to +-1
   // exactly (glibc's tanh returns +-1 there without computing), and tanh(x) / x is 1 / |x|.
   if (std::abs(x) >= kTanhIsOne) return 1.0 / std::abs(x);

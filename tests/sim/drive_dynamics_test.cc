@@ -78,6 +78,64 @@ TEST_F(DriveDynamicsTest, TheFastEvaluationIsThePlainOneToRounding) {
   EXPECT_GT(worst, 0.0);  // the two are different sums, not one code path
 }
 
+// The paired evaluation (two wheels, two casters, in the lanes of one register) against the
+// scalar one, contact by contact: the same bits, on states that take every branch of the
+// friction curves in either lane or both (creep, saturated sliding, the middle of tanh), with
+// one, two and three casters (a pair and one left over), ball and sliding.
+TEST_F(DriveDynamicsTest, ThePairedEvaluationIsTheScalarOneBitForBit) {
+  Rng rng(22, "paired");
+  int mixed = 0;
+  for (const int casters : {1, 2, 3}) {
+    for (const CasterType type : {CasterType::kBall, CasterType::kSliding}) {
+      RobotSpec robot = robot_;
+      robot.casters.resize(casters, robot_.casters[0]);
+      for (int k = 0; k < casters; ++k) robot.casters[k].y() = 0.05 * (k - 1);
+      robot.caster_type = type;
+      const DriveModel model = MakeDriveModel(robot);
+      for (int i = 0; i < 20000; ++i) {
+        DriveState state;
+        // Speeds from rest (creep, the series) through the middle of tanh to full sliding.
+        const double scale = std::pow(10.0, rng.Uniform(-6.0, 0.0));
+        const double heading = rng.Uniform(-M_PI, M_PI);
+        state.com_velocity = scale * Vec2(std::cos(heading), std::sin(heading));
+        state.yaw_rate = rng.Uniform(-3.0, 3.0) * (rng.Uniform() < 0.5 ? scale : 1.0);
+        for (double& w : state.wheel_speed) {
+          w = rng.Uniform(-15.0, 15.0) * (rng.Uniform() < 0.5 ? scale : 1.0);
+        }
+        if (rng.Uniform() < 0.1) state = DriveState{};  // at rest: zeros, and their signs
+        DriveInputs inputs = inputs_;
+        inputs.caster_mu.assign(casters, 0.8);
+        inputs.caster_rolling.assign(casters, 0.0);
+        inputs.yaw_rad = rng.Uniform(-10.0, 10.0);
+        for (int w = 0; w < 2; ++w) {
+          inputs.wheel_mu[w] = rng.Uniform(0.03, 1.0);
+          inputs.wheel_setpoint[w] = rng.Uniform(-8.0, 8.0) * (rng.Uniform() < 0.3 ? 1e-3 : 1.0);
+          inputs.servo_integral_nm[w] = rng.Uniform(-0.5, 0.5) * (rng.Uniform() < 0.3 ? 0.0 : 1.0);
+          inputs.wheel_rolling[w] = rng.Uniform(0.0, 0.03);
+          inputs.wheel_lateral_m[w] = rng.Uniform(-0.009, 0.009);
+          inputs.wheel_slope_cos[w] = std::cos(rng.Uniform(-0.05, 0.05));
+        }
+        for (int k = 0; k < casters; ++k) {
+          inputs.caster_mu[k] = rng.Uniform(0.03, 1.0);
+          inputs.caster_rolling[k] = rng.Uniform(0.0, 0.03);
+        }
+        const std::array<double, 5> paired = DriveAccelerations(model, state, inputs);
+        const std::array<double, 5> scalar = DriveAccelerationsScalar(model, state, inputs);
+        for (int k = 0; k < 5; ++k) {
+          ASSERT_EQ(std::signbit(paired[k]), std::signbit(scalar[k])) << i << " " << k;
+          ASSERT_EQ(paired[k], scalar[k])
+              << "casters " << casters << " case " << i << " term " << k;
+        }
+        // How often the two wheels' slip sat on different branches of the curve.
+        const DriveForces forces = EvaluateForces(model, state, inputs);
+        const double a = std::abs(forces.slip_speed[0]), b = std::abs(forces.slip_speed[1]);
+        if (std::min(a, b) < 1e-4 && std::max(a, b) > 1e-2) ++mixed;
+      }
+    }
+  }
+  EXPECT_GT(mixed, 1000);  // the lanes' own branches were taken, not only the shared ones
+}
+
 TEST_F(DriveDynamicsTest, CentreOfMassOutsideTheSupportIsRejected) {
   RobotSpec robot = robot_;
   robot.center_of_mass = {0.05, 0.0};  // ahead of the axle: the casters would have to pull up
