@@ -4,15 +4,6 @@
 #include <cmath>
 
 namespace odolab::sim {
-namespace {
-
-// LDS-01 datasheet precision (ROBOTIS e-Manual): +-10 mm from 120 to 499 mm, +-3.5 % of the
-// range from 500 to 3500 mm. We read each "+-" as one standard deviation.
-constexpr double kDatasheetNearLimitM = 0.5;
-constexpr double kDatasheetNearStddevM = 0.010;
-constexpr double kDatasheetFarFraction = 0.035;
-
-}  // namespace
 
 Lidar::Lidar(const LidarSpec& spec, const RayCaster& caster) : spec_(spec), caster_(caster) {
   // Beam directions in base_link axes: the mount's yaw is folded in once.
@@ -42,24 +33,10 @@ double Lidar::TrueRange(int beam, const base::Pose2& base_pose, const Vec2& yaw)
   const Vec2& m = spec_.mount.translation();
   const Vec2 origin(base_pose.x_m + yaw.x() * m.x() - yaw.y() * m.y(),
                     base_pose.y_m + yaw.y() * m.x() + yaw.x() * m.y());
-  if (caster_.IsInsideSolid(origin)) return 0.0;
-  return caster_.Cast(origin, BeamDirection(beam, yaw), spec_.range_max);
+  return caster_.CastUnlessInside(origin, BeamDirection(beam, yaw), spec_.range_max);
 }
 
-double Lidar::NoiseStddev(double range_m) const {
-  switch (spec_.noise) {
-    case RangeNoise::kNone:
-      return 0.0;
-    case RangeNoise::kGaussian:
-      return spec_.noise_stddev;
-    case RangeNoise::kDatasheet:
-      return range_m < kDatasheetNearLimitM ? kDatasheetNearStddevM
-                                            : kDatasheetFarFraction * range_m;
-  }
-  return 0.0;
-}
-
-float Lidar::Report(double true_range_m, Rng& rng) const {
+inline float Lidar::Report(double true_range_m, Rng& rng) const {
   const double noise = spec_.noise == RangeNoise::kNone ? 0.0 : rng.Normal();
   if (std::isinf(true_range_m)) {
     return spec_.no_return == NoReturn::kInfinity ? std::numeric_limits<float>::infinity() : 0.0f;

@@ -53,8 +53,24 @@ class Lidar {
 
   const LidarSpec& spec() const { return spec_; }
 
-  // Returns the standard deviation of the range noise at true range 'range_m'.
-  double NoiseStddev(double range_m) const;
+  // Returns the standard deviation of the range noise at true range 'range_m'. LDS-01 datasheet
+  // precision (ROBOTIS e-Manual): +-10 mm from 120 to 499 mm, +-3.5 % of the range from 500 to
+  // 3500 mm; we read each "+-" as one standard deviation.
+  double NoiseStddev(double range_m) const {
+    constexpr double kDatasheetNearLimitM = 0.5;
+    constexpr double kDatasheetNearStddevM = 0.010;
+    constexpr double kDatasheetFarFraction = 0.035;
+    switch (spec_.noise) {
+      case RangeNoise::kNone:
+        return 0.0;
+      case RangeNoise::kGaussian:
+        return spec_.noise_stddev;
+      case RangeNoise::kDatasheet:
+        return range_m < kDatasheetNearLimitM ? kDatasheetNearStddevM
+                                              : kDatasheetFarFraction * range_m;
+    }
+    return 0.0;
+  }
 
  private:
   // Converts a true range to the reported value, drawing noise from 'rng' as documented above.

@@ -165,17 +165,6 @@ void RayCaster::CellRange(const Aabb& box, int& x0, int& y0, int& x1, int& y1) c
   y1 = std::min(ny_ - 1, index(box.max.y(), origin_y_, ny_) + 1);
 }
 
-namespace {
-
-// The "diamond angle" of (x, y) (not zero), in [0, 4): a quarter turn per unit, counter-clockwise
-// from +x, monotone in the angle, for one division instead of atan2's cost.
-double DiamondAngle(double x, double y) {
-  if (y >= 0.0) return x >= 0.0 ? y / (x + y) : 1.0 - x / (y - x);
-  return x < 0.0 ? 2.0 - y / (-x - y) : 3.0 + x / (x - y);
-}
-
-}  // namespace
-
 RayCaster::~RayCaster() {
   if (sector_cells_ == nullptr) return;
   for (std::size_t c = 0, n = static_cast<std::size_t>(nx_) * ny_; c < n; ++c) {
@@ -208,15 +197,19 @@ inline double RayCaster::HitDistance(std::uint32_t item, double ox, double oy, d
   return t >= 0.0 && u >= 0.0 && u <= 1.0 ? t : kInfinity;
 }
 
-int RayCaster::SectorOf(double x, double y) {
-  const double p = DiamondAngle(x, y);
-  if (!(p >= 0.0)) return -1;
-  return std::min(kSectors - 1, static_cast<int>(p * (kSectors / 4)));
+double RayCaster::Cast(const Vec2& origin, const Vec2& dir, double max_range_m) const {
+  return CastFromCell(origin, CellAt(origin), dir, max_range_m);
 }
 
-double RayCaster::Cast(const Vec2& origin, const Vec2& dir, double max_range_m) const {
+double RayCaster::CastUnlessInside(const Vec2& origin, const Vec2& dir, double max_range_m) const {
+  const int cell = CellAt(origin);  // off the grid there is nothing to be inside
+  if (cell >= 0 && IsInsideSolidAt(origin, cell)) return 0.0;
+  return CastFromCell(origin, cell, dir, max_range_m);
+}
+
+double RayCaster::CastFromCell(const Vec2& origin, int cell, const Vec2& dir,
+                               double max_range_m) const {
   if (max_range_m <= beam_range_m_) {
-    const int cell = CellAt(origin);
     const int sector = SectorOf(dir.x(), dir.y());
     if (cell >= 0 && sector >= 0) {
       const SectorCell* lists = sector_cells_[cell].load(std::memory_order_acquire);
@@ -628,9 +621,7 @@ void RayCaster::CastFan(const Vec2& origin, double first_angle_rad, double incre
 
 bool RayCaster::IsInsideSolid(const Vec2& point) const {
   const int cell = CellAt(point);  // off the grid there is nothing
-  if (cell < 0) return false;
-  if (cell_side_[cell] != kSideMixed) return cell_side_[cell] == kSideSolid;
-  return IsInsideSolidInCell(point, cell);
+  return cell >= 0 && IsInsideSolidAt(point, cell);
 }
 
 bool RayCaster::IsInsideSolidByTest(const Vec2& point) const {

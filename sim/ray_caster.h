@@ -21,6 +21,7 @@
 #ifndef ODOLAB_SIM_RAY_CASTER_H_
 #define ODOLAB_SIM_RAY_CASTER_H_
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <cstdint>
@@ -54,6 +55,9 @@ class RayCaster {
   double Cast(const Vec2& origin, const Vec2& dir, double max_range_m) const;
   // The same by the cell traversal alone (the reference the sector lists are held to).
   double CastByTraversal(const Vec2& origin, const Vec2& dir, double max_range_m) const;
+  // Returns 0 if 'origin' lies inside a solid (IsInsideSolid), else Cast(origin, dir,
+  // max_range_m): a LiDAR beam's two questions, answered from one look-up of the origin's cell.
+  double CastUnlessInside(const Vec2& origin, const Vec2& dir, double max_range_m) const;
 
   // The sectors of the direction circle, and the most candidates a sector's list holds.
   static constexpr int kSectors = 32;
@@ -63,7 +67,17 @@ class RayCaster {
   static constexpr std::size_t kFewPrimitives = 1024;
   // Returns the sector of direction (x, y) (not zero): kSectors equal steps of the "diamond
   // angle", a monotone stand-in for atan2 that costs one division; -1 for NaN.
-  static int SectorOf(double x, double y);
+  static int SectorOf(double x, double y) {
+    const double p = DiamondAngle(x, y);
+    if (!(p >= 0.0)) return -1;
+    return std::min(kSectors - 1, static_cast<int>(p * (kSectors / 4)));
+  }
+  // The "diamond angle" of (x, y) (not zero), in [0, 4): a quarter turn per unit,
+  // counter-clockwise from +x, monotone in the angle, for one division instead of atan2's cost.
+  static double DiamondAngle(double x, double y) {
+    if (y >= 0.0) return x >= 0.0 ? y / (x + y) : 1.0 - x / (y - x);
+    return x < 0.0 ? 2.0 - y / (-x - y) : 3.0 + x / (x - y);
+  }
   // For tests and benchmarks: how the cells built so far split, over their sectors, into
   // candidates tested and sectors left to the traversal.
   struct SectorStats {
@@ -168,6 +182,13 @@ class RayCaster {
   static constexpr std::uint8_t kSideMixed = 0, kSideClear = 1, kSideSolid = 2;
   std::vector<std::uint8_t> cell_side_;
   bool IsInsideSolidInCell(const Vec2& point, int cell) const;
+  // IsInsideSolid, given CellAt(point) >= 0.
+  bool IsInsideSolidAt(const Vec2& point, int cell) const {
+    if (cell_side_[cell] != kSideMixed) return cell_side_[cell] == kSideSolid;
+    return IsInsideSolidInCell(point, cell);
+  }
+  // Cast, given cell = CellAt(origin).
+  double CastFromCell(const Vec2& origin, int cell, const Vec2& dir, double max_range_m) const;
 
   // One cell's candidates: sector s's are entries[begin[s] .. begin[s + 1]), nearest first,
   // unless bit s of 'overflow' says the traversal answers that sector. 'reach' is at most the

@@ -17,8 +17,6 @@ std::uint64_t HashName(std::string_view name) {
   return hash;
 }
 
-std::uint64_t RotateLeft(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
-
 }  // namespace
 
 Rng::Rng(std::uint64_t seed, std::string_view stream_name) {
@@ -28,28 +26,10 @@ Rng::Rng(std::uint64_t seed, std::string_view stream_name) {
   for (std::uint64_t& word : state_) word = SplitMix64(mix);
 }
 
-std::uint64_t Rng::NextU64() {
-  const std::uint64_t result = RotateLeft(state_[1] * 5, 7) * 9;
-  const std::uint64_t t = state_[1] << 17;
-  state_[2] ^= state_[0];
-  state_[3] ^= state_[1];
-  state_[1] ^= state_[2];
-  state_[0] ^= state_[3];
-  state_[2] ^= t;
-  state_[3] = RotateLeft(state_[3], 45);
-  return result;
-}
-
-double Rng::Uniform() { return static_cast<double>(NextU64() >> 11) * 0x1.0p-53; }
-
 // Marsaglia & Bray, "A convenient method for generating normal variables", SIAM Review 6(3),
 // 1964: a point uniform in the unit disc (by rejection, 21 % of draws) gives two independent
 // normals with one logarithm and one square root and no trigonometry.
-double Rng::Normal() {
-  if (has_spare_normal_) {
-    has_spare_normal_ = false;
-    return spare_normal_;
-  }
+double Rng::NormalPair() {
   double u, v, s;
   do {
     u = 2.0 * Uniform() - 1.0;

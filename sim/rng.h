@@ -31,18 +31,39 @@ class Rng {
   // A stream for the component 'stream_name' of the run seeded with 'seed'.
   Rng(std::uint64_t seed, std::string_view stream_name);
 
-  // Returns 64 uniformly random bits.
-  std::uint64_t NextU64();
+  // Returns 64 uniformly random bits. (Inline, with Uniform and Normal's spare: the LiDAR
+  // draws one normal a beam, and the calls cost more than the arithmetic.)
+  std::uint64_t NextU64() {
+    const std::uint64_t result = RotateLeft(state_[1] * 5, 7) * 9;
+    const std::uint64_t t = state_[1] << 17;
+    state_[2] ^= state_[0];
+    state_[3] ^= state_[1];
+    state_[1] ^= state_[2];
+    state_[0] ^= state_[3];
+    state_[2] ^= t;
+    state_[3] = RotateLeft(state_[3], 45);
+    return result;
+  }
   // Returns a uniform double in [0, 1) with 53 random bits.
-  double Uniform();
+  double Uniform() { return static_cast<double>(NextU64() >> 11) * 0x1.0p-53; }
   // Returns a uniform double in [lo, hi).
   double Uniform(double lo, double hi) { return lo + (hi - lo) * Uniform(); }
   // Returns a standard normal variate (mean 0, standard deviation 1).
-  double Normal();
+  double Normal() {
+    if (has_spare_normal_) {
+      has_spare_normal_ = false;
+      return spare_normal_;
+    }
+    return NormalPair();
+  }
   // Returns a normal variate with the given mean and standard deviation.
   double Normal(double mean, double stddev) { return mean + stddev * Normal(); }
 
  private:
+  static std::uint64_t RotateLeft(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
+  // Draws two normals, keeps the second as the spare and returns the first.
+  double NormalPair();
+
   std::array<std::uint64_t, 4> state_{};
   bool has_spare_normal_ = false;
   double spare_normal_ = 0.0;
