@@ -16,6 +16,9 @@
 #ifndef ODOLAB_SIM_LIDAR_H_
 #define ODOLAB_SIM_LIDAR_H_
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <vector>
 
 #include "mapper/base/messages.h"
@@ -86,6 +89,36 @@ class Lidar {
   mutable std::vector<double> ranges_;
   mutable RayCaster::FanScratch fan_scratch_;
 };
+
+// Inline, as the simulator calls them once a beam.
+inline Vec2 Lidar::BeamDirection(int beam, const Vec2& yaw) const {
+  const Vec2& local = local_dirs_[beam];
+  return {yaw.x() * local.x() - yaw.y() * local.y(), yaw.y() * local.x() + yaw.x() * local.y()};
+}
+
+inline double Lidar::TrueRange(int beam, const base::Pose2& base_pose, const Vec2& yaw) const {
+  // base_pose.Apply(mount), with the cosine and sine already taken (the same sums in the same
+  // order, so the same bits).
+  const Vec2& m = spec_.mount.translation();
+  const Vec2 origin(base_pose.x_m + yaw.x() * m.x() - yaw.y() * m.y(),
+                    base_pose.y_m + yaw.y() * m.x() + yaw.x() * m.y());
+  return caster_.CastUnlessInside(origin, BeamDirection(beam, yaw), spec_.range_max);
+}
+
+inline float Lidar::Report(double true_range_m, Rng& rng) const {
+  const double noise = spec_.noise == RangeNoise::kNone ? 0.0 : rng.Normal();
+  if (std::isinf(true_range_m)) {
+    return spec_.no_return == NoReturn::kInfinity ? std::numeric_limits<float>::infinity() : 0.0f;
+  }
+  if (true_range_m < spec_.range_min) return 0.0f;
+  const double noisy = true_range_m + noise * NoiseStddev(true_range_m);
+  return static_cast<float>(std::clamp(noisy, spec_.range_min, spec_.range_max));
+}
+
+inline float Lidar::MeasureBeam(int beam, const base::Pose2& base_pose, const Vec2& heading,
+                                Rng& rng) const {
+  return Report(TrueRange(beam, base_pose, heading), rng);
+}
 
 }  // namespace odolab::sim
 

@@ -22,16 +22,20 @@ void LidarSensor::Step(const StepMotion& motion, StepEvents& events) {
   // kSmallTurnRad. The turn is Interpolate's, so the beam's heading angle is the pose's.
   const double turn = base::WrapAngle(motion.pose1.yaw_rad - motion.pose0.yaw_rad);
   const Vec2 heading0(std::cos(motion.pose0.yaw_rad), std::sin(motion.pose0.yaw_rad));
-  for (;; ++next_beam_) {
+  // base::Interpolate(pose0, pose1, f, /*wrap=*/false) with its differences taken once.
+  const base::Pose2& a = motion.pose0;
+  const double move_x = motion.pose1.x_m - a.x_m;
+  const double move_y = motion.pose1.y_m - a.y_m;
+  for (;; ++next_beam_, beam_ = beam_ + 1 == beams ? 0 : beam_ + 1) {
     const double fire_time = static_cast<double>(next_beam_) * time_increment;
     if (fire_time >= t1) break;
     const double f = (fire_time - t0) / (t1 - t0);
     // The step's own heading, continuous (not wrapped), as the chassis integrates it.
-    const base::Pose2 pose_then = base::Interpolate(motion.pose0, motion.pose1, f, /*wrap=*/false);
+    const base::Pose2 pose_then{a.x_m + f * move_x, a.y_m + f * move_y, a.yaw_rad + f * turn};
     const Vec2 heading = std::abs(f * turn) <= kSmallTurnRad
                              ? TurnBySmallAngle(heading0, f * turn)
                              : Vec2(std::cos(pose_then.yaw_rad), std::sin(pose_then.yaw_rad));
-    const int beam = static_cast<int>(next_beam_ % beams);
+    const int beam = beam_;
     if (beam == 0) {
       filling_.stamp_s = fire_time;
       filling_start_pose_ = {pose_then.x_m, pose_then.y_m, base::WrapAngle(pose_then.yaw_rad)};

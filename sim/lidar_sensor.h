@@ -29,6 +29,7 @@ class LidarSensor : public Sensor {
   Lidar lidar_;
   Rng rng_;
   std::int64_t next_beam_ = 0;  // index over all beams ever fired
+  int beam_ = 0;                // next_beam_ % beams, its beam in the revolution
   // Double buffer: one revolution being filled, one completed.
   base::LaserScan filling_;
   base::LaserScan completed_;

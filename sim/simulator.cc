@@ -111,12 +111,13 @@ void Simulator::SetYaw(double yaw_rad) {
   yaw_rad_ = yaw_rad;
   yaw_cos_ = std::cos(yaw_rad);
   yaw_sin_ = std::sin(yaw_rad);
+  yaw_wrapped_ = base::WrapAngle(yaw_rad);
 }
 
 base::Pose2 Simulator::pose() const {
   const Vec2 base =
       com_position_ - base::Pose2::RotateBy(robot_.center_of_mass, yaw_cos_, yaw_sin_);
-  return {base.x(), base.y(), base::WrapAngle(yaw_rad_)};
+  return {base.x(), base.y(), yaw_wrapped_};
 }
 
 base::EncoderSample Simulator::encoders() const {
