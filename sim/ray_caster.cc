@@ -173,28 +173,51 @@ RayCaster::~RayCaster() {
 }
 
 // The traversal's and the sector lists' one test of a primitive, so that both give the same bits.
+namespace {
+
+// The traversal's, the sector lists' and the fan's one arithmetic for a circle (centre, squared
+// radius) and for a segment (start, end - start), so that all give the same bits.
+[[gnu::always_inline]] inline double CircleHit(double cx, double cy, double radius_squared,
+                                               double ox, double oy, double dx, double dy) {
+  const double fx = ox - cx;
+  const double fy = oy - cy;
+  const double b = fx * dx + fy * dy;
+  const double cc = fx * fx + fy * fy - radius_squared;
+  const double disc = b * b - cc;
+  if (disc < 0.0) return kInfinity;
+  const double root = std::sqrt(disc);
+  const double t = cc > 0.0 ? -b - root : -b + root;
+  return t >= 0.0 ? t : kInfinity;
+}
+
+[[gnu::always_inline]] inline double SegmentHit(double sx, double sy, double ex, double ey,
+                                                double ox, double oy, double dx, double dy) {
+  const double denom = dx * ey - dy * ex;
+  if (denom == 0.0) return kInfinity;
+  const double ax = sx - ox;
+  const double ay = sy - oy;
+  const double t = (ax * ey - ay * ex) / denom;
+  const double u = (ax * dy - ay * dx) / denom;
+  return t >= 0.0 && u >= 0.0 && u <= 1.0 ? t : kInfinity;
+}
+
+}  // namespace
+
 inline double RayCaster::HitDistance(std::uint32_t item, double ox, double oy, double dx,
                                      double dy) const {
   if (item & kCircleBit) {
     const Circle& c = circles_[item & ~kCircleBit];
-    const double fx = ox - c.cx;
-    const double fy = oy - c.cy;
-    const double b = fx * dx + fy * dy;
-    const double cc = fx * fx + fy * fy - c.radius_squared;
-    const double disc = b * b - cc;
-    if (disc < 0.0) return kInfinity;
-    const double root = std::sqrt(disc);
-    const double t = cc > 0.0 ? -b - root : -b + root;
-    return t >= 0.0 ? t : kInfinity;
+    return CircleHit(c.cx, c.cy, c.radius_squared, ox, oy, dx, dy);
   }
   const Segment& s = segments_[item];
-  const double denom = dx * s.ey - dy * s.ex;
-  if (denom == 0.0) return kInfinity;
-  const double ax = s.ax - ox;
-  const double ay = s.ay - oy;
-  const double t = (ax * s.ey - ay * s.ex) / denom;
-  const double u = (ax * dy - ay * dx) / denom;
-  return t >= 0.0 && u >= 0.0 && u <= 1.0 ? t : kInfinity;
+  return SegmentHit(s.ax, s.ay, s.ex, s.ey, ox, oy, dx, dy);
+}
+
+inline double RayCaster::HitDistance(const SectorEntry& entry, double ox, double oy, double dx,
+                                     double dy) {
+  const std::array<double, 4>& g = entry.geometry;
+  if (entry.item & kCircleBit) return CircleHit(g[0], g[1], g[2], ox, oy, dx, dy);
+  return SegmentHit(g[0], g[1], g[2], g[3], ox, oy, dx, dy);
 }
 
 double RayCaster::Cast(const Vec2& origin, const Vec2& dir, double max_range_m) const {
@@ -219,7 +242,7 @@ double RayCaster::CastFromCell(const Vec2& origin, int cell, const Vec2& dir,
         for (int k = lists->begin[sector], end = lists->begin[sector + 1]; k < end; ++k) {
           const SectorEntry& entry = lists->entries[k];
           if (best <= entry.reach) break;  // this and every later candidate is no nearer
-          best = std::min(best, HitDistance(entry.item, origin.x(), origin.y(), dir.x(), dir.y()));
+          best = std::min(best, HitDistance(entry, origin.x(), origin.y(), dir.x(), dir.y()));
         }
         return best <= max_range_m ? best : kInfinity;
       }
@@ -396,7 +419,15 @@ const RayCaster::SectorCell* RayCaster::BuildSectorCell(int cell) const {
     const double shortened = distance - kSlackM;
     float r = static_cast<float>(shortened);
     if (r > shortened) r = std::nextafter(r, -1.0f);
-    spreads.push_back({{std::max(r, 0.0f), item}, first, last});
+    std::array<double, 4> geometry;
+    if (item & kCircleBit) {
+      const Circle& c = circles_[item & ~kCircleBit];
+      geometry = {c.cx, c.cy, c.radius_squared, 0.0};
+    } else {
+      const Segment& seg = segments_[item];
+      geometry = {seg.ax, seg.ay, seg.ex, seg.ey};
+    }
+    spreads.push_back({{std::max(r, 0.0f), item, geometry}, first, last});
   };
   const auto all_sectors = [&](std::uint32_t item, double distance) {
     add(item, distance, 0, kSectors - 1);

@@ -197,6 +197,9 @@ class RayCaster {
   struct SectorEntry {
     float reach;
     std::uint32_t item;
+    // The primitive itself, copied in so a cast reads its candidates in one stream: a segment's
+    // ax, ay, ex, ey, or a circle's cx, cy, radius_squared (and 0).
+    std::array<double, 4> geometry;
   };
   struct SectorCell {
     std::uint32_t overflow = 0;
@@ -206,6 +209,8 @@ class RayCaster {
   static_assert(kSectors <= 32 && kSectors % 4 == 0);
   // Returns the distance along the ray at which grid item 'item' is met (t >= 0), else +inf.
   double HitDistance(std::uint32_t item, double ox, double oy, double dx, double dy) const;
+  // The same for a sector entry, from its copy of the primitive.
+  static double HitDistance(const SectorEntry& entry, double ox, double oy, double dx, double dy);
   const SectorCell* BuildSectorCell(int cell) const;
   double beam_range_m_ = 0.0;
   // Per grid cell, its lists once built (null before).
