@@ -299,7 +299,6 @@ Vector5 AccelerationsPaired(const DriveModel& model, const StepTerms& terms, con
     acceleration[4] = wheel[1];
   }
   const std::size_t casters = model.caster_body.size();
-  const auto coefficient = [&](std::size_t k) { return CasterCoefficient(model, inputs, k); };
   std::size_t k = 0;
   for (; k + 2 <= casters; k += 2) {
     // FrictionKernel, lane by lane.
@@ -309,7 +308,9 @@ Vector5 AccelerationsPaired(const DriveModel& model, const StepTerms& terms, con
     const Pair ay{arm0.y(), arm1.y()};
     const Pair sx = Splat(v.x()) - yaw * ay;
     const Pair sy = Splat(v.y()) + yaw * ax;
-    const Pair max_force = Pair{coefficient(k), coefficient(k + 1)} * model.caster_normal_n;
+    const Pair max_force =
+        Pair{CasterCoefficient(model, inputs, k), CasterCoefficient(model, inputs, k + 1)} *
+        model.caster_normal_n;
     const Pair scale = TanhOverXPair(SqrtPair(sx * sx + sy * sy) * terms.inv_stiction_speed) *
                        terms.inv_stiction_speed;
     const Pair g = -max_force * scale;
@@ -319,7 +320,8 @@ Vector5 AccelerationsPaired(const DriveModel& model, const StepTerms& terms, con
     const Vec2 arm = model.caster_body[k] - model.com_body;
     const Vec2 v_contact(v.x() - yaw_rate * arm.y(), v.y() + yaw_rate * arm.x());
     const Vec2 f =
-        FrictionKernel(v_contact, coefficient(k) * model.caster_normal_n, terms.inv_stiction_speed);
+        FrictionKernel(v_contact, CasterCoefficient(model, inputs, k) * model.caster_normal_n,
+                       terms.inv_stiction_speed);
     force += f;
     torque += Cross(arm, f);
   }

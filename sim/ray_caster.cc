@@ -172,11 +172,11 @@ RayCaster::~RayCaster() {
   }
 }
 
-// The traversal's and the sector lists' one test of a primitive, so that both give the same bits.
 namespace {
 
-// The traversal's, the sector lists' and the fan's one arithmetic for a circle (centre, squared
-// radius) and for a segment (start, end - start), so that all give the same bits.
+// The traversal's and the sector lists' one test of a circle (centre, squared radius) and of a
+// segment (start, end - start), so that both give the same bits (CastFan spells out the same
+// arithmetic with its per-primitive terms taken once).
 [[gnu::always_inline]] inline double CircleHit(double cx, double cy, double radius_squared,
                                                double ox, double oy, double dx, double dy) {
   const double fx = ox - cx;

@@ -154,7 +154,7 @@ class Simulator {
   Vec2 com_position_{0.0, 0.0};  // world
   double yaw_rad_ = 0.0;
   double yaw_cos_ = 1.0, yaw_sin_ = 0.0;  // of yaw_rad_, set with it (SetYaw)
-  double yaw_wrapped_ = 0.0;               // base::WrapAngle(yaw_rad_), set with it
+  double yaw_wrapped_ = 0.0;              // base::WrapAngle(yaw_rad_), set with it
   DriveState drive_;
   std::array<double, 2> wheel_angle_{};
   std::array<double, 2> wheel_target_{};    // from motor control
