@@ -5,9 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#if !defined(ODOLAB_PORTABLE) && defined(__SSE2__)
-#include <emmintrin.h>
-#endif
+#include "sim/lane_pair.h"
 
 namespace odolab::sim {
 namespace {
@@ -209,26 +207,6 @@ Vector5 Accelerations(const DriveModel& model, const StepTerms& terms, const Vec
   return acceleration;
 }
 
-// The same evaluation with the two wheels side by side, two lanes of one register (and the
-// casters two by two): every lane does the scalar evaluation's operations in its order, and IEEE
-// sums, products, quotients and square roots round lane by lane, so the pair gives the scalar
-// bits (DriveAccelerationsTest.ThePairedEvaluationIsTheScalarOneBitForBit) for half the square
-// roots and divisions issued, the evaluation's cost. The sums over the contacts stay scalar, in
-// the scalar order.
-using Pair = double __attribute__((vector_size(16)));
-
-[[gnu::always_inline]] inline Pair Splat(double x) { return Pair{x, x}; }
-
-[[gnu::always_inline]] inline Pair SqrtPair(Pair x) {
-#if !defined(ODOLAB_PORTABLE) && defined(__SSE2__)
-  return Pair(_mm_sqrt_pd(__m128d(x)));
-#else
-  return Pair{std::sqrt(x[0]), std::sqrt(x[1])};
-#endif
-}
-
-[[gnu::always_inline]] inline Pair AbsPair(Pair x) { return Pair{std::abs(x[0]), std::abs(x[1])}; }
-
 // TanhOverX lane by lane: the series in both lanes at once where both take it, 1/|x| where both
 // saturate, else each lane's own.
 [[gnu::always_inline]] inline Pair TanhOverXPair(Pair x) {
@@ -257,6 +235,12 @@ using Pair = double __attribute__((vector_size(16)));
   }
 }
 
+// The same evaluation with the two wheels side by side, two lanes of one register (and the
+// casters two by two): every lane does the scalar evaluation's operations in its order, and IEEE
+// sums, products, quotients and square roots round lane by lane, so the pair gives the scalar
+// bits (DriveAccelerationsTest.ThePairedEvaluationIsTheScalarOneBitForBit) for half the square
+// roots and divisions issued, the evaluation's cost (sim/lane_pair.h). The sums over the contacts
+// stay scalar, in the scalar order.
 Vector5 AccelerationsPaired(const DriveModel& model, const StepTerms& terms, const Vector5& u,
                             const DriveInputs& inputs) {
   const double c = terms.c, s = terms.s;

@@ -17,6 +17,7 @@
 #define ODOLAB_SIM_LIDAR_H_
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -42,11 +43,19 @@ class Lidar {
   // The same with the heading's cosine and sine already taken: 'heading' is (cos, sin) of
   // base_pose.yaw_rad, to rounding.
   double TrueRange(int beam, const base::Pose2& base_pose, const Vec2& heading) const;
+  // TrueRange(beams[i], base_poses[i], headings[i]) into out[i] for two beams at once, bit for
+  // bit (RayCaster::CastPairUnlessInside).
+  void TrueRanges(const std::array<int, 2>& beams, const std::array<base::Pose2, 2>& base_poses,
+                  const std::array<Vec2, 2>& headings, std::array<double, 2>& out) const;
 
   // Returns the reported range of beam 'beam' measured with the robot at 'base_pose', drawing
   // its noise from 'rng'.
   float MeasureBeam(int beam, const base::Pose2& base_pose, Rng& rng) const;
   float MeasureBeam(int beam, const base::Pose2& base_pose, const Vec2& heading, Rng& rng) const;
+
+  // Converts a true range to the reported value, drawing noise from 'rng' as documented above
+  // (what MeasureBeam does with TrueRange's result).
+  float Report(double true_range_m, Rng& rng) const;
 
   // Returns one whole scan taken with the robot standing still at 'base_pose', stamped 'stamp_s'.
   base::LaserScan Scan(const base::Pose2& base_pose, double stamp_s, Rng& rng) const;
@@ -76,10 +85,10 @@ class Lidar {
   }
 
  private:
-  // Converts a true range to the reported value, drawing noise from 'rng' as documented above.
-  float Report(double true_range_m, Rng& rng) const;
   // Returns the world direction of beam 'beam' for a robot heading of 'yaw' = (cos, sin).
   Vec2 BeamDirection(int beam, const Vec2& yaw) const;
+  // Returns the world position of base_scan for base_link at 'base_pose' heading 'yaw'.
+  Vec2 BeamOrigin(const base::Pose2& base_pose, const Vec2& yaw) const;
 
   LidarSpec spec_;
   const RayCaster& caster_;
@@ -96,13 +105,27 @@ inline Vec2 Lidar::BeamDirection(int beam, const Vec2& yaw) const {
   return {yaw.x() * local.x() - yaw.y() * local.y(), yaw.y() * local.x() + yaw.x() * local.y()};
 }
 
-inline double Lidar::TrueRange(int beam, const base::Pose2& base_pose, const Vec2& yaw) const {
+inline Vec2 Lidar::BeamOrigin(const base::Pose2& base_pose, const Vec2& yaw) const {
   // base_pose.Apply(mount), with the cosine and sine already taken (the same sums in the same
   // order, so the same bits).
   const Vec2& m = spec_.mount.translation();
-  const Vec2 origin(base_pose.x_m + yaw.x() * m.x() - yaw.y() * m.y(),
-                    base_pose.y_m + yaw.y() * m.x() + yaw.x() * m.y());
-  return caster_.CastUnlessInside(origin, BeamDirection(beam, yaw), spec_.range_max);
+  return {base_pose.x_m + yaw.x() * m.x() - yaw.y() * m.y(),
+          base_pose.y_m + yaw.y() * m.x() + yaw.x() * m.y()};
+}
+
+inline double Lidar::TrueRange(int beam, const base::Pose2& base_pose, const Vec2& yaw) const {
+  return caster_.CastUnlessInside(BeamOrigin(base_pose, yaw), BeamDirection(beam, yaw),
+                                  spec_.range_max);
+}
+
+inline void Lidar::TrueRanges(const std::array<int, 2>& beams,
+                              const std::array<base::Pose2, 2>& base_poses,
+                              const std::array<Vec2, 2>& headings,
+                              std::array<double, 2>& out) const {
+  caster_.CastPairUnlessInside(
+      {BeamOrigin(base_poses[0], headings[0]), BeamOrigin(base_poses[1], headings[1])},
+      {BeamDirection(beams[0], headings[0]), BeamDirection(beams[1], headings[1])}, spec_.range_max,
+      out);
 }
 
 inline float Lidar::Report(double true_range_m, Rng& rng) const {

@@ -1,5 +1,6 @@
 #include "sim/lidar_sensor.h"
 
+#include <array>
 #include <cmath>
 #include <utility>
 
@@ -26,25 +27,49 @@ void LidarSensor::Step(const StepMotion& motion, StepEvents& events) {
   const base::Pose2& a = motion.pose0;
   const double move_x = motion.pose1.x_m - a.x_m;
   const double move_y = motion.pose1.y_m - a.y_m;
-  for (;; ++next_beam_, beam_ = beam_ + 1 == beams ? 0 : beam_ + 1) {
-    const double fire_time = static_cast<double>(next_beam_) * time_increment;
-    if (fire_time >= t1) break;
-    const double f = (fire_time - t0) / (t1 - t0);
-    // The step's own heading, continuous (not wrapped), as the chassis integrates it.
-    const base::Pose2 pose_then{a.x_m + f * move_x, a.y_m + f * move_y, a.yaw_rad + f * turn};
-    const Vec2 heading = std::abs(f * turn) <= kSmallTurnRad
-                             ? TurnBySmallAngle(heading0, f * turn)
-                             : Vec2(std::cos(pose_then.yaw_rad), std::sin(pose_then.yaw_rad));
-    const int beam = beam_;
-    if (beam == 0) {
-      filling_.stamp_s = fire_time;
-      filling_start_pose_ = {pose_then.x_m, pose_then.y_m, base::WrapAngle(pose_then.yaw_rad)};
+  // The beams due in this step, a chunk at a time: their poses first, then their casts two by
+  // two (Lidar::TrueRanges), then their reports and noise in firing order.
+  constexpr int kChunk = 16;
+  std::array<double, kChunk> fire_times;
+  std::array<base::Pose2, kChunk> poses;
+  std::array<Vec2, kChunk> headings;
+  std::array<int, kChunk> beam_of;
+  std::array<double, kChunk> ranges;
+  for (bool more = true; more;) {
+    int n = 0;
+    for (int beam = beam_; n < kChunk; ++n, beam = beam + 1 == beams ? 0 : beam + 1) {
+      const double fire_time = static_cast<double>(next_beam_ + n) * time_increment;
+      if (fire_time >= t1) break;
+      const double f = (fire_time - t0) / (t1 - t0);
+      // The step's own heading, continuous (not wrapped), as the chassis integrates it.
+      poses[n] = {a.x_m + f * move_x, a.y_m + f * move_y, a.yaw_rad + f * turn};
+      headings[n] = std::abs(f * turn) <= kSmallTurnRad
+                        ? TurnBySmallAngle(heading0, f * turn)
+                        : Vec2(std::cos(poses[n].yaw_rad), std::sin(poses[n].yaw_rad));
+      fire_times[n] = fire_time;
+      beam_of[n] = beam;
     }
-    filling_.ranges_m[beam] = lidar_.MeasureBeam(beam, pose_then, heading, rng_);
-    if (beam == beams - 1) {
-      std::swap(filling_, completed_);
-      revolution_ = {&completed_, filling_start_pose_};
-      events.Put(revolution_);
+    more = n == kChunk;
+    int i = 0;
+    for (; i + 1 < n; i += 2) {
+      std::array<double, 2> pair;
+      lidar_.TrueRanges({beam_of[i], beam_of[i + 1]}, {poses[i], poses[i + 1]},
+                        {headings[i], headings[i + 1]}, pair);
+      ranges[i] = pair[0];
+      ranges[i + 1] = pair[1];
+    }
+    if (i < n) ranges[i] = lidar_.TrueRange(beam_of[i], poses[i], headings[i]);
+    for (i = 0; i < n; ++i, ++next_beam_, beam_ = beam_ + 1 == beams ? 0 : beam_ + 1) {
+      if (beam_ == 0) {
+        filling_.stamp_s = fire_times[i];
+        filling_start_pose_ = {poses[i].x_m, poses[i].y_m, base::WrapAngle(poses[i].yaw_rad)};
+      }
+      filling_.ranges_m[beam_] = lidar_.Report(ranges[i], rng_);
+      if (beam_ == beams - 1) {
+        std::swap(filling_, completed_);
+        revolution_ = {&completed_, filling_start_pose_};
+        events.Put(revolution_);
+      }
     }
   }
 }

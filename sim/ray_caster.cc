@@ -4,6 +4,8 @@
 #include <bit>
 #include <cmath>
 
+#include "sim/lane_pair.h"
+
 namespace odolab::sim {
 
 RayCaster::RayCaster(const WorldGeometry& geometry, double cell_size_m, double beam_range_m)
@@ -201,6 +203,31 @@ namespace {
   return t >= 0.0 && u >= 0.0 && u <= 1.0 ? t : kInfinity;
 }
 
+// CircleHit and SegmentHit for two rays (one per lane) against one primitive: each lane does the
+// scalar test's operations in its order, and a lane the scalar test would answer +inf early gets
+// +inf from the masks (its quotient or root, computed anyway, is discarded).
+[[gnu::always_inline]] inline Pair CircleHitPair(double cx, double cy, double radius_squared,
+                                                 Pair ox, Pair oy, Pair dx, Pair dy) {
+  const Pair fx = ox - cx;
+  const Pair fy = oy - cy;
+  const Pair b = fx * dx + fy * dy;
+  const Pair cc = fx * fx + fy * fy - radius_squared;
+  const Pair disc = b * b - cc;
+  const Pair root = SqrtPair(disc);
+  const Pair t = SelectPair(cc > 0.0, -b - root, -b + root);
+  return SelectPair((disc >= 0.0) & (t >= 0.0), t, Splat(kInfinity));
+}
+
+[[gnu::always_inline]] inline Pair SegmentHitPair(double sx, double sy, double ex, double ey,
+                                                  Pair ox, Pair oy, Pair dx, Pair dy) {
+  const Pair denom = dx * ey - dy * ex;
+  const Pair ax = sx - ox;
+  const Pair ay = sy - oy;
+  const Pair t = (ax * ey - ay * ex) / denom;
+  const Pair u = (ax * dy - ay * dx) / denom;
+  return SelectPair((denom != 0.0) & (t >= 0.0) & (u >= 0.0) & (u <= 1.0), t, Splat(kInfinity));
+}
+
 }  // namespace
 
 inline double RayCaster::HitDistance(std::uint32_t item, double ox, double oy, double dx,
@@ -228,6 +255,46 @@ double RayCaster::CastUnlessInside(const Vec2& origin, const Vec2& dir, double m
   const int cell = CellAt(origin);  // off the grid there is nothing to be inside
   if (cell >= 0 && IsInsideSolidAt(origin, cell)) return 0.0;
   return CastFromCell(origin, cell, dir, max_range_m);
+}
+
+void RayCaster::CastPairUnlessInside(const std::array<Vec2, 2>& origins,
+                                     const std::array<Vec2, 2>& dirs, double max_range_m,
+                                     std::array<double, 2>& out) const {
+  const int cell = CellAt(origins[0]);
+  const int sector = SectorOf(dirs[0].x(), dirs[0].y());
+  if (max_range_m <= beam_range_m_ && cell >= 0 && sector >= 0 && CellAt(origins[1]) == cell &&
+      SectorOf(dirs[1].x(), dirs[1].y()) == sector && !IsInsideSolidAt(origins[0], cell) &&
+      !IsInsideSolidAt(origins[1], cell)) {
+    const SectorCell* lists = sector_cells_[cell].load(std::memory_order_acquire);
+    if (lists == nullptr) lists = BuildSectorCell(cell);
+    if ((lists->overflow >> sector & 1u) == 0) {
+      const Pair ox{origins[0].x(), origins[1].x()};
+      const Pair oy{origins[0].y(), origins[1].y()};
+      const Pair dx{dirs[0].x(), dirs[1].x()};
+      const Pair dy{dirs[0].y(), dirs[1].y()};
+      Pair best = Splat(kInfinity);
+      // The lanes still looking: CastFromCell's loop ends for a lane at the first candidate
+      // whose reach it has met.
+      PairMask open = {-1, -1};
+      for (int k = lists->begin[sector], end = lists->begin[sector + 1]; k < end; ++k) {
+        const SectorEntry& entry = lists->entries[k];
+        open &= best > static_cast<double>(entry.reach);
+        if (open[0] == 0 && open[1] == 0) break;
+        const std::array<double, 4>& g = entry.geometry;
+        const Pair hit = entry.item & kCircleBit
+                             ? CircleHitPair(g[0], g[1], g[2], ox, oy, dx, dy)
+                             : SegmentHitPair(g[0], g[1], g[2], g[3], ox, oy, dx, dy);
+        best = SelectPair(open & (hit < best), hit, best);  // std::min(best, hit) in each lane
+      }
+      for (int lane = 0; lane < 2; ++lane) {
+        out[lane] = best[lane] <= max_range_m ? best[lane] : kInfinity;
+      }
+      return;
+    }
+  }
+  for (int lane = 0; lane < 2; ++lane) {
+    out[lane] = CastUnlessInside(origins[lane], dirs[lane], max_range_m);
+  }
 }
 
 double RayCaster::CastFromCell(const Vec2& origin, int cell, const Vec2& dir,

@@ -58,6 +58,12 @@ class RayCaster {
   // Returns 0 if 'origin' lies inside a solid (IsInsideSolid), else Cast(origin, dir,
   // max_range_m): a LiDAR beam's two questions, answered from one look-up of the origin's cell.
   double CastUnlessInside(const Vec2& origin, const Vec2& dir, double max_range_m) const;
+  // Two such beams at once: out[i] = CastUnlessInside(origins[i], dirs[i], max_range_m), bit for
+  // bit. Where both start in one cell and point into one sector (a LiDAR's successive beams
+  // almost always do), the sector's candidates are tested against both in the two lanes of one
+  // register (sim/lane_pair.h), half the divisions and square roots; else each is cast alone.
+  void CastPairUnlessInside(const std::array<Vec2, 2>& origins, const std::array<Vec2, 2>& dirs,
+                            double max_range_m, std::array<double, 2>& out) const;
 
   // The sectors of the direction circle, and the most candidates a sector's list holds.
   static constexpr int kSectors = 32;

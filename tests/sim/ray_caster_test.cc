@@ -3,7 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <thread>
 #include <vector>
 
@@ -270,33 +273,75 @@ std::vector<HardRay> HardRays(const WorldGeometry& geometry, double beam_range, 
   return rays;
 }
 
-// A cast answered from the sector lists returns what the traversal and every primitive's test
-// return, bit for bit, and most casts are answered from them.
-TEST(RayCasterTest, TheSectorListsAnswerAsTheTraversalDoes) {
+// Calls body(geometry, caster, rays) for each shipped world: its caster with lists for 3.5 m
+// beams, and 60000 hard rays.
+template <typename Body>
+void ForEachShippedWorld(const Body& body) {
   for (const char* name :
        {"turtlebot3_world", "turtlebot3_house", "office_corridors", "calibration_hall"}) {
     SCOPED_TRACE(name);
     const WorldGeometry geometry =
         BuildWorldGeometry(LoadWorldSpec(odolab::testing::ShippedWorld(name)));
     const RayCaster caster(geometry, RayCaster::kDefaultCellSizeM, 3.5);
-    const std::vector<HardRay> rays = HardRays(geometry, 3.5, 60000);
+    body(geometry, caster, HardRays(geometry, 3.5, 60000));
+  }
+}
+
+// A cast answered from the sector lists returns what the traversal and every primitive's test
+// return, bit for bit, and most casts are answered from them.
+TEST(RayCasterTest, TheSectorListsAnswerAsTheTraversalDoes) {
+  ForEachShippedWorld(
+      [](const WorldGeometry& geometry, const RayCaster& caster, const std::vector<HardRay>& rays) {
+        int hits = 0;
+        for (std::size_t i = 0; i < rays.size(); ++i) {
+          const HardRay& ray = rays[i];
+          const double fast = caster.Cast(ray.origin, ray.dir, ray.range);
+          ASSERT_EQ(fast, caster.CastByTraversal(ray.origin, ray.dir, ray.range))
+              << "ray " << i << " from (" << ray.origin.transpose() << ") along ("
+              << ray.dir.transpose() << ") range " << ray.range;
+          ASSERT_EQ(fast, CastBruteForce(geometry, ray.origin, ray.dir, ray.range)) << "ray " << i;
+          hits += std::isfinite(fast);
+        }
+        EXPECT_GT(hits, static_cast<int>(rays.size()) / 5);
+        const RayCaster::SectorStats stats = caster.sector_stats();
+        EXPECT_GT(stats.cells, 100);
+        // Nearly every sector is answered from its list (a few in the house, none elsewhere, fall
+        // back to the traversal).
+        EXPECT_LT(stats.overflowing, stats.sectors / 20);
+      });
+}
+
+// Two beams cast side by side give each beam's own cast, bit for bit: a LiDAR's successive beams
+// (an origin moved by up to a millimetre, the direction turned by a degree: one cell and one
+// sector, mostly), the same beam twice, and two unrelated rays (the fallback).
+TEST(RayCasterTest, ThePairedCastIsEachBeamsOwnBitForBit) {
+  ForEachShippedWorld([](const WorldGeometry&, const RayCaster& caster,
+                         const std::vector<HardRay>& rays) {
+    Rng rng(31, "paired_casts");
     int hits = 0;
-    for (std::size_t i = 0; i < rays.size(); ++i) {
+    for (std::size_t i = 0; i + 1 < rays.size(); ++i) {
       const HardRay& ray = rays[i];
-      const double fast = caster.Cast(ray.origin, ray.dir, ray.range);
-      ASSERT_EQ(fast, caster.CastByTraversal(ray.origin, ray.dir, ray.range))
-          << "ray " << i << " from (" << ray.origin.transpose() << ") along ("
-          << ray.dir.transpose() << ") range " << ray.range;
-      ASSERT_EQ(fast, CastBruteForce(geometry, ray.origin, ray.dir, ray.range)) << "ray " << i;
-      hits += std::isfinite(fast);
+      const double turn = i % 3 == 0 ? 0.0 : rng.Uniform(-1.0, 1.0) * M_PI / 180.0;
+      const Vec2 moved =
+          i % 3 == 0 ? ray.origin
+                     : ray.origin + Vec2(rng.Uniform(-1e-3, 1e-3), rng.Uniform(-1e-3, 1e-3));
+      const Vec2 turned(std::cos(turn) * ray.dir.x() - std::sin(turn) * ray.dir.y(),
+                        std::sin(turn) * ray.dir.x() + std::cos(turn) * ray.dir.y());
+      const bool unrelated = i % 11 == 5;
+      const std::array<Vec2, 2> origins = {ray.origin, unrelated ? rays[i + 1].origin : moved};
+      const std::array<Vec2, 2> dirs = {ray.dir, unrelated ? rays[i + 1].dir : turned};
+      const double range = i % 13 == 7 ? 5.0 : 3.5;  // past the lists' range too
+      std::array<double, 2> paired;
+      caster.CastPairUnlessInside(origins, dirs, range, paired);
+      for (int lane = 0; lane < 2; ++lane) {
+        const double alone = caster.CastUnlessInside(origins[lane], dirs[lane], range);
+        ASSERT_EQ(std::bit_cast<std::uint64_t>(paired[lane]), std::bit_cast<std::uint64_t>(alone))
+            << "pair " << i << " lane " << lane << ": " << paired[lane] << " vs " << alone;
+        hits += std::isfinite(alone) && alone > 0.0;
+      }
     }
     EXPECT_GT(hits, static_cast<int>(rays.size()) / 5);
-    const RayCaster::SectorStats stats = caster.sector_stats();
-    EXPECT_GT(stats.cells, 100);
-    // Nearly every sector is answered from its list (a few in the house, none elsewhere, fall
-    // back to the traversal).
-    EXPECT_LT(stats.overflowing, stats.sectors / 20);
-  }
+  });
 }
 
 // A world of more primitives than kFewPrimitives: its cells' lists are built from the grid cells
