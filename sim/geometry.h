@@ -75,12 +75,16 @@ bool CircleTouchesBox(const Vec2& center, double radius, const Vec2& lo, const V
 // kSmallTurnRad: the rotation by d with its cosine and sine from their Taylor series to the
 // tenth power (the next term is under 3e-20), so no libm call; within a few ulps of the exact.
 inline constexpr double kSmallTurnRad = 0.05;
+// The series themselves, for a double or for each lane of a sim/lane_pair.h Pair.
+template <typename T>
+inline void SmallTurnCosSin(T d, T& cos_d, T& sin_d) {
+  const T d2 = d * d;
+  cos_d = 1.0 - d2 * (1.0 / 2 - d2 * (1.0 / 24 - d2 * (1.0 / 720 - d2 * (1.0 / 40320))));
+  sin_d = d * (1.0 - d2 * (1.0 / 6 - d2 * (1.0 / 120 - d2 * (1.0 / 5040 - d2 * (1.0 / 362880)))));
+}
 inline Vec2 TurnBySmallAngle(const Vec2& heading, double d) {
-  const double d2 = d * d;
-  const double cos_d =
-      1.0 - d2 * (1.0 / 2 - d2 * (1.0 / 24 - d2 * (1.0 / 720 - d2 * (1.0 / 40320))));
-  const double sin_d =
-      d * (1.0 - d2 * (1.0 / 6 - d2 * (1.0 / 120 - d2 * (1.0 / 5040 - d2 * (1.0 / 362880)))));
+  double cos_d, sin_d;
+  SmallTurnCosSin(d, cos_d, sin_d);
   return {heading.x() * cos_d - heading.y() * sin_d, heading.y() * cos_d + heading.x() * sin_d};
 }
 

@@ -1,8 +1,11 @@
 #include "sim/lidar_sensor.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <utility>
+
+#include "sim/lane_pair.h"
 
 namespace odolab::sim {
 
@@ -27,42 +30,59 @@ void LidarSensor::Step(const StepMotion& motion, StepEvents& events) {
   const base::Pose2& a = motion.pose0;
   const double move_x = motion.pose1.x_m - a.x_m;
   const double move_y = motion.pose1.y_m - a.y_m;
-  // The beams due in this step, a chunk at a time: their poses first, then their casts two by
-  // two (Lidar::TrueRanges), then their reports and noise in firing order.
+  // The beams due in this step, a chunk at a time: their poses two by two (the two lanes of a
+  // Pair doing each beam's scalar arithmetic), then their casts two by two (Lidar::TrueRanges),
+  // then their reports and noise one by one in firing order.
   constexpr int kChunk = 16;
-  std::array<double, kChunk> fire_times;
-  std::array<base::Pose2, kChunk> poses;
-  std::array<Vec2, kChunk> headings;
-  std::array<int, kChunk> beam_of;
-  std::array<double, kChunk> ranges;
+  double fire_times[kChunk], xs[kChunk], ys[kChunk], yaws[kChunk], cosines[kChunk], sines[kChunk];
+  double ranges[kChunk];
+  int beam_of[kChunk];
   for (bool more = true; more;) {
     int n = 0;
     for (int beam = beam_; n < kChunk; ++n, beam = beam + 1 == beams ? 0 : beam + 1) {
-      const double fire_time = static_cast<double>(next_beam_ + n) * time_increment;
-      if (fire_time >= t1) break;
-      const double f = (fire_time - t0) / (t1 - t0);
-      // The step's own heading, continuous (not wrapped), as the chassis integrates it.
-      poses[n] = {a.x_m + f * move_x, a.y_m + f * move_y, a.yaw_rad + f * turn};
-      headings[n] = std::abs(f * turn) <= kSmallTurnRad
-                        ? TurnBySmallAngle(heading0, f * turn)
-                        : Vec2(std::cos(poses[n].yaw_rad), std::sin(poses[n].yaw_rad));
-      fire_times[n] = fire_time;
+      fire_times[n] = static_cast<double>(next_beam_ + n) * time_increment;
+      if (fire_times[n] >= t1) break;
       beam_of[n] = beam;
     }
     more = n == kChunk;
+    for (int i = 0; i < n; i += 2) {
+      const int j = std::min(i + 1, n - 1);  // an odd last beam fills both lanes
+      const Pair f = (Pair{fire_times[i], fire_times[j]} - t0) / (t1 - t0);
+      // The step's own heading, continuous (not wrapped), as the chassis integrates it.
+      const Pair x = a.x_m + f * move_x;
+      const Pair y = a.y_m + f * move_y;
+      const Pair d = f * turn;
+      const Pair yaw = a.yaw_rad + d;
+      Pair cos_d, sin_d;
+      SmallTurnCosSin(d, cos_d, sin_d);
+      const Pair c = heading0.x() * cos_d - heading0.y() * sin_d;
+      const Pair s = heading0.y() * cos_d + heading0.x() * sin_d;
+      for (int lane = 0; lane < 2; ++lane) {
+        const int k = i + lane;
+        xs[k] = x[lane];
+        ys[k] = y[lane];
+        yaws[k] = yaw[lane];
+        const bool small = std::abs(d[lane]) <= kSmallTurnRad;
+        cosines[k] = small ? c[lane] : std::cos(yaw[lane]);
+        sines[k] = small ? s[lane] : std::sin(yaw[lane]);
+      }
+    }
     int i = 0;
     for (; i + 1 < n; i += 2) {
       std::array<double, 2> pair;
-      lidar_.TrueRanges({beam_of[i], beam_of[i + 1]}, {poses[i], poses[i + 1]},
-                        {headings[i], headings[i + 1]}, pair);
+      lidar_.TrueRanges({beam_of[i], beam_of[i + 1]},
+                        {base::Pose2{xs[i], ys[i], yaws[i]}, {xs[i + 1], ys[i + 1], yaws[i + 1]}},
+                        {Vec2(cosines[i], sines[i]), Vec2(cosines[i + 1], sines[i + 1])}, pair);
       ranges[i] = pair[0];
       ranges[i + 1] = pair[1];
     }
-    if (i < n) ranges[i] = lidar_.TrueRange(beam_of[i], poses[i], headings[i]);
+    if (i < n) {
+      ranges[i] = lidar_.TrueRange(beam_of[i], {xs[i], ys[i], yaws[i]}, Vec2(cosines[i], sines[i]));
+    }
     for (i = 0; i < n; ++i, ++next_beam_, beam_ = beam_ + 1 == beams ? 0 : beam_ + 1) {
       if (beam_ == 0) {
         filling_.stamp_s = fire_times[i];
-        filling_start_pose_ = {poses[i].x_m, poses[i].y_m, base::WrapAngle(poses[i].yaw_rad)};
+        filling_start_pose_ = {xs[i], ys[i], base::WrapAngle(yaws[i])};
       }
       filling_.ranges_m[beam_] = lidar_.Report(ranges[i], rng_);
       if (beam_ == beams - 1) {
