@@ -27,11 +27,7 @@ bool SolidClearance::AnySolidNear(const Vec2& center, double radius_m) {
   return caster_->AnySolidNear(center, radius_m);
 }
 
-Surface SurfaceLookup::At(const Vec2& point) {
-  if ((point - center_).squaredNorm() < inside_squared_) {
-    ++answered_from_disc_;
-    return surface_;
-  }
+Surface SurfaceLookup::Recompute(const Vec2& point) {
   surface_ = SurfaceAt(*world_, point);
   double nearest_squared = std::numeric_limits<double>::infinity();
   for (const FrictionZone& zone : world_->surfaces) {

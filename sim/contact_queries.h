@@ -54,12 +54,22 @@ class SurfaceLookup {
   // 'world' must outlive the lookup.
   explicit SurfaceLookup(const WorldSpec& world) : world_(&world) {}
 
-  // Returns SurfaceAt(world, point).
-  Surface At(const Vec2& point);
+  // Returns SurfaceAt(world, point). (Inline where the disc answers, as it does on almost every
+  // step.)
+  Surface At(const Vec2& point) {
+    if ((point - center_).squaredNorm() < inside_squared_) {
+      ++answered_from_disc_;
+      return surface_;
+    }
+    return Recompute(point);
+  }
 
   long long answered_from_disc() const { return answered_from_disc_; }
 
  private:
+  // SurfaceAt(world, point), and the disc around 'point' it holds over.
+  Surface Recompute(const Vec2& point);
+
   const WorldSpec* world_;
   Vec2 center_{0.0, 0.0};
   // The square of the distance from center_ to the nearest zone edge less the margin (negative:

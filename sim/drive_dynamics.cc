@@ -460,8 +460,8 @@ DriveState StepDrive(const DriveModel& model, const DriveState& state, const Dri
   constexpr double kSlowRatio = 0.25;
   bool recompute = !have_system;
   for (int iteration = 0; iteration < kMaxIterations; ++iteration) {
-    const double norm = residual.cwiseProduct(scale).norm();
     if (residual.cwiseProduct(scale).lpNorm<Eigen::Infinity>() < kToleranceMps) break;
+    const double norm = residual.cwiseProduct(scale).norm();
     if (recompute) {
       Matrix5 jacobian;
       for (int k = 0; k < 5; ++k) {

@@ -99,10 +99,10 @@ double FloorProfile::Slope(const Vec2& point, const Vec2& direction, bool joints
     const Vec2 behind = (point - h * direction) / relief.roughness_scale_m;
     std::array<LatticeSquare, 2> local;
     std::array<LatticeSquare, 2>& s = squares != nullptr ? *squares : local;
-    slope += relief.roughness_stddev_m *
-             (ValueNoise2(seed_, ahead.x(), ahead.y(), s[0]) -
-              ValueNoise2(seed_, behind.x(), behind.y(), s[1])) /
-             (2.0 * h);
+    // The two samples side by side (ValueNoise2 in each lane, the same bits).
+    const Pair noise = ValueNoise2Pair(seed_, Pair{ahead.x(), behind.x()},
+                                       Pair{ahead.y(), behind.y()}, s[0], s[1]);
+    slope += relief.roughness_stddev_m * (noise[0] - noise[1]) / (2.0 * h);
   }
   return slope;
 }

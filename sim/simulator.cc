@@ -85,15 +85,17 @@ void RequireFreeStart(const Model& model, const base::Pose2& pose, bool moved_fr
 
 void Simulator::UpdateContactOffsets() {
   const TyreSpec& tyre = robot_.tyre;
+  if (tyre.contact_wander == 0.0) {
+    inputs_.wheel_lateral_m = {0.0, 0.0};
+    return;
+  }
+  // Both wheels' 1D lattices side by side (ValueNoise1 in each lane, the same bits).
+  const Pair wander = ValueNoise1Pair(
+      wander_seed_, Pair{wheel_travel_m_[0], wheel_travel_m_[1]} / tyre.contact_wander_length,
+      wander_squares_[0], wander_squares_[1]);
   for (int w = 0; w < 2; ++w) {
-    inputs_.wheel_lateral_m[w] =
-        tyre.contact_wander == 0.0
-            ? 0.0
-            : std::clamp(
-                  tyre.contact_wander * ValueNoise1(wander_seed_[w],
-                                                    wheel_travel_m_[w] / tyre.contact_wander_length,
-                                                    wander_squares_[w]),
-                  -0.5 * robot_.wheel_width, 0.5 * robot_.wheel_width);
+    inputs_.wheel_lateral_m[w] = std::clamp(tyre.contact_wander * wander[w],
+                                            -0.5 * robot_.wheel_width, 0.5 * robot_.wheel_width);
   }
 }
 
@@ -112,12 +114,6 @@ void Simulator::SetYaw(double yaw_rad) {
   yaw_cos_ = std::cos(yaw_rad);
   yaw_sin_ = std::sin(yaw_rad);
   yaw_wrapped_ = base::WrapAngle(yaw_rad);
-}
-
-base::Pose2 Simulator::pose() const {
-  const Vec2 base =
-      com_position_ - base::Pose2::RotateBy(robot_.center_of_mass, yaw_cos_, yaw_sin_);
-  return {base.x(), base.y(), yaw_wrapped_};
 }
 
 base::EncoderSample Simulator::encoders() const {
@@ -182,6 +178,7 @@ const StepEvents& Simulator::Step(const base::Twist& command) {
   // along its heading.
   const base::Pose2 chassis{pose0.x_m, pose0.y_m, yaw_rad_};
   const Vec2 heading(yaw_cos_, yaw_sin_);
+  Pair slope;
   for (int w = 0; w < 2; ++w) {
     const Vec2 contact =
         chassis.Apply(drive_model_.wheel_contact_body[w] + Vec2(0.0, inputs_.wheel_lateral_m[w]),
@@ -189,10 +186,10 @@ const StepEvents& Simulator::Step(const base::Twist& command) {
     const Surface surface = wheel_surface_[w].At(contact);
     inputs_.wheel_mu[w] = friction_.Vary(surface.mu, contact, &wheel_mu_square_[w]);
     inputs_.wheel_rolling[w] = surface.rolling_resistance;
-    const double slope =
-        floor_.Slope(contact, heading, surface.tile_joints, &wheel_slope_squares_[w]);
-    inputs_.wheel_slope_cos[w] = 1.0 / std::sqrt(1.0 + slope * slope);
+    slope[w] = floor_.Slope(contact, heading, surface.tile_joints, &wheel_slope_squares_[w]);
   }
+  const Pair slope_cos = 1.0 / SqrtPair(1.0 + slope * slope);  // each wheel's, side by side
+  inputs_.wheel_slope_cos = {slope_cos[0], slope_cos[1]};
   for (std::size_t k = 0; k < robot_.casters.size(); ++k) {
     const Vec2 contact = chassis.Apply(robot_.casters[k], yaw_cos_, yaw_sin_);
     const Surface surface = caster_surface_[k].At(contact);

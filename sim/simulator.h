@@ -88,7 +88,11 @@ class Simulator {
 
   double time_s() const { return time_s_; }
   // The true base_link pose now.
-  base::Pose2 pose() const;
+  base::Pose2 pose() const {
+    const Vec2 base =
+        com_position_ - base::Pose2::RotateBy(robot_.center_of_mass, yaw_cos_, yaw_sin_);
+    return {base.x(), base.y(), yaw_wrapped_};
+  }
   const DriveState& drive_state() const { return drive_; }
   // True wheel rotation since the start, radians (left, right).
   double wheel_angle_rad(int side) const { return wheel_angle_[side]; }

@@ -10,7 +10,10 @@
 #ifndef ODOLAB_SIM_VALUE_NOISE_H_
 #define ODOLAB_SIM_VALUE_NOISE_H_
 
+#include <array>
 #include <cstdint>
+
+#include "sim/lane_pair.h"
 
 namespace odolab::sim {
 
@@ -40,6 +43,15 @@ double ValueNoise2(std::uint64_t seed, double x, double y, LatticeSquare& square
 // Returns ValueNoise1(seed, t), bit for bit, the same way: 'square' holds the nodes (i, 0) and
 // (i + 1, 0) of the last interval (values[0] and values[1]).
 double ValueNoise1(std::uint64_t seed, double t, LatticeSquare& square);
+
+// Two points at once, one per lane (sim/lane_pair.h), each with its own square: lane k is
+// ValueNoise2(seed, x[k], y[k], square_k), bit for bit, for one square root and one division.
+Pair ValueNoise2Pair(std::uint64_t seed, Pair x, Pair y, LatticeSquare& square_0,
+                     LatticeSquare& square_1);
+
+// The same for ValueNoise1: lane k is ValueNoise1(seed_k, t[k], square_k), bit for bit.
+Pair ValueNoise1Pair(const std::array<std::uint64_t, 2>& seeds, Pair t, LatticeSquare& square_0,
+                     LatticeSquare& square_1);
 
 }  // namespace odolab::sim
 

@@ -4,7 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 
 #include "sim/drive_dynamics.h"
@@ -50,6 +53,41 @@ TEST(ValueNoiseTest, UnitVarianceAtEveryPointNotOnlyAtTheNodes) {
   // At a node it is the node's value; it is continuous across a node.
   EXPECT_DOUBLE_EQ(ValueNoise1(7, 4.0), LatticeValue(7, 4, 0));
   EXPECT_NEAR(ValueNoise1(7, 4.0 - 1e-9), ValueNoise1(7, 4.0 + 1e-9), 1e-6);
+}
+
+// Two points side by side give each point's own noise, bit for bit, with each lane's square
+// kept as the scalar call keeps it: two points wandering slowly (a wheel's contact), across
+// nodes and negative coordinates, and jumping between far squares.
+TEST(ValueNoiseTest, ThePairsAreEachPointsOwnBitForBit) {
+  Rng rng(41, "noise_pairs");
+  LatticeSquare pair_squares[2], scalar_squares[2], pair_1d[2], scalar_1d[2];
+  const std::array<std::uint64_t, 2> seeds = {0x1234, 0x9876};
+  double p[2][2] = {{-3.0, 2.0}, {0.5, -0.5}};
+  int reused = 0;
+  for (int i = 0; i < 200000; ++i) {
+    for (auto& point : p) {
+      for (double& c : point) {
+        c = i % 97 == 0   ? rng.Uniform(-1e3, 1e3)
+            : i % 89 == 0 ? std::round(c)  // on a node
+                          : c + rng.Uniform(-0.02, 0.02);
+      }
+    }
+    const LatticeSquare before = pair_squares[0];
+    const Pair two = ValueNoise2Pair(seeds[0], Pair{p[0][0], p[1][0]}, Pair{p[0][1], p[1][1]},
+                                     pair_squares[0], pair_squares[1]);
+    reused += before.valid && before.i == pair_squares[0].i && before.j == pair_squares[0].j;
+    const Pair one = ValueNoise1Pair(seeds, Pair{p[0][0], p[1][1]}, pair_1d[0], pair_1d[1]);
+    for (int lane = 0; lane < 2; ++lane) {
+      const double want2 = ValueNoise2(seeds[0], p[lane][0], p[lane][1], scalar_squares[lane]);
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(two[lane]), std::bit_cast<std::uint64_t>(want2))
+          << i << " lane " << lane;
+      ASSERT_EQ(two[lane], ValueNoise2(seeds[0], p[lane][0], p[lane][1])) << i;
+      const double want1 = ValueNoise1(seeds[lane], lane == 0 ? p[0][0] : p[1][1], scalar_1d[lane]);
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(one[lane]), std::bit_cast<std::uint64_t>(want1))
+          << i << " lane " << lane;
+    }
+  }
+  EXPECT_GT(reused, 150000);  // mostly from the kept square, as a wheel's contact is
 }
 
 // The tyre model's linear regime is F = -N (C_x kappa, C_y tan alpha): the same slip ratio gives
