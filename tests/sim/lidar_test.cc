@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstring>
 
@@ -133,6 +134,31 @@ TEST_F(LidarTest, TrueRangeIsTheCastFromTheMountAppliedBitForBit) {
     ++compared;
   }
   EXPECT_GT(compared, 1500);
+}
+
+// Two beams at once are each beam's TrueRange, bit for bit: successive beams from poses a step
+// apart, and beams from unrelated poses.
+TEST_F(LidarTest, TrueRangesAreEachBeamsTrueRangeBitForBit) {
+  spec_.mount = {-0.064, 0.013, 0.0};
+  const Lidar lidar(spec_, caster_);
+  int finite = 0;
+  for (int k = 0; k < 4000; ++k) {
+    const base::Pose2 a{-2.5 + 0.00125 * k, 1.9 * std::sin(0.37 * k), 0.0137 * k - 13.0};
+    const base::Pose2 b = k % 5 == 0
+                              ? base::Pose2{1.0 - 0.0005 * k, -0.3, 0.9 * k}
+                              : base::Pose2{a.x_m + 0.001, a.y_m - 0.0004, a.yaw_rad + 0.002};
+    const std::array<int, 2> beams = {(k * 37) % spec_.beams, (k * 37 + 1) % spec_.beams};
+    const std::array<Vec2, 2> headings = {Vec2(std::cos(a.yaw_rad), std::sin(a.yaw_rad)),
+                                          Vec2(std::cos(b.yaw_rad), std::sin(b.yaw_rad))};
+    std::array<double, 2> got;
+    lidar.TrueRanges(beams, {a, b}, headings, got);
+    const double want_a = lidar.TrueRange(beams[0], a, headings[0]);
+    const double want_b = lidar.TrueRange(beams[1], b, headings[1]);
+    ASSERT_EQ(std::memcmp(&got[0], &want_a, sizeof want_a), 0) << k;
+    ASSERT_EQ(std::memcmp(&got[1], &want_b, sizeof want_b), 0) << k;
+    finite += std::isfinite(want_a) && want_a > 0.0;
+  }
+  EXPECT_GT(finite, 1000);
 }
 
 TEST_F(LidarTest, GaussianNoiseHasTheConfiguredSpread) {
