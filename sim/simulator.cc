@@ -178,7 +178,7 @@ const StepEvents& Simulator::Step(const base::Twist& command) {
   // along its heading.
   const base::Pose2 chassis{pose0.x_m, pose0.y_m, yaw_rad_};
   const Vec2 heading(yaw_cos_, yaw_sin_);
-  Pair slope;
+  Pair slope{0.0, 0.0};
   for (int w = 0; w < 2; ++w) {
     const Vec2 contact =
         chassis.Apply(drive_model_.wheel_contact_body[w] + Vec2(0.0, inputs_.wheel_lateral_m[w]),
