@@ -142,7 +142,9 @@ bool LoadedTheProgram(pid_t pid) {
 // A signal at any moment of a run, from the first moment the launcher has its handler (before it
 // loads the program's 250 libraries) on, exits 130 with nothing written, never 143 from the
 // default action. The moment is observed, not guessed: the test waits for the handler to show in
-// /proc/PID/status, then signals at once or after a delay.
+// /proc/PID/status, then signals at once or after a delay. The sweep (2000 trials, seconds on
+// this machine's two cores) outlasts the longest delay: 50 trials, 0.1 s at 440 trials/s, had
+// ended before the 400 ms one.
 TEST(HardeningTest, ASignalWhileTheProgramLoadsExits130) {
   const fs::path dir = FreshDir();
   int while_loading = 0;
@@ -155,7 +157,7 @@ TEST(HardeningTest, ASignalWhileTheProgramLoadsExits130) {
       ::dup2(null, 2);
       const std::string out_text = out.string();
       ::execl(ODOLAB_TEST_BINARY, ODOLAB_TEST_BINARY, "sweep", "--experiment", "radius", "--vary",
-              "floor.mu=0.5", "--trials", "50", "--out", out_text.c_str(),
+              "floor.mu=0.5", "--trials", "2000", "--out", out_text.c_str(),
               static_cast<char*>(nullptr));
       ::_exit(127);
     }
