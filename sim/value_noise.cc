@@ -12,6 +12,25 @@ T Smoothstep(T t) {
   return t * t * (3.0 - 2.0 * t);
 }
 
+double Root(double x) { return std::sqrt(x); }
+Pair Root(Pair x) { return SqrtPair(x); }
+
+// The node values blended with the smoothstep weights of 'w' and divided by the root of the
+// weights' squares (unit variance, see the header): one point's, or each lane's of a Pair.
+template <typename T>
+T Blend1(T w, T v0, T v1) {
+  const T blend = (1.0 - w) * v0 + w * v1;
+  return blend / Root((1.0 - w) * (1.0 - w) + w * w);
+}
+
+template <typename T>
+T Blend2(T wx, T wy, T v0, T v1, T v2, T v3) {
+  const T blend = (1 - wx) * (1 - wy) * v0 + wx * (1 - wy) * v1 + (1 - wx) * wy * v2 + wx * wy * v3;
+  const T norm_x = (1 - wx) * (1 - wx) + wx * wx;
+  const T norm_y = (1 - wy) * (1 - wy) + wy * wy;
+  return blend / Root(norm_x * norm_y);
+}
+
 // Refills 'square' with the nodes of the square (i, j) unless it holds them.
 void Refill(std::uint64_t seed, std::int64_t i, std::int64_t j, LatticeSquare& square) {
   if (square.valid && square.i == i && square.j == j) return;
@@ -47,9 +66,7 @@ double ValueNoise1(std::uint64_t seed, double t, LatticeSquare& square) {
   const double f = std::floor(t);
   const auto i = static_cast<std::int64_t>(f);
   Refill1(seed, i, square);
-  const double w = Smoothstep(t - f);
-  const double blend = (1.0 - w) * square.values[0] + w * square.values[1];
-  return blend / std::sqrt((1.0 - w) * (1.0 - w) + w * w);
+  return Blend1(Smoothstep(t - f), square.values[0], square.values[1]);
 }
 
 double ValueNoise2(std::uint64_t seed, double x, double y) {
@@ -63,13 +80,8 @@ double ValueNoise2(std::uint64_t seed, double x, double y, LatticeSquare& square
   const auto i = static_cast<std::int64_t>(fx);
   const auto j = static_cast<std::int64_t>(fy);
   Refill(seed, i, j, square);
-  const double wx = Smoothstep(x - fx);
-  const double wy = Smoothstep(y - fy);
-  const double blend = (1 - wx) * (1 - wy) * square.values[0] + wx * (1 - wy) * square.values[1] +
-                       (1 - wx) * wy * square.values[2] + wx * wy * square.values[3];
-  const double norm_x = (1 - wx) * (1 - wx) + wx * wx;
-  const double norm_y = (1 - wy) * (1 - wy) + wy * wy;
-  return blend / std::sqrt(norm_x * norm_y);
+  const double* v = square.values;
+  return Blend2(Smoothstep(x - fx), Smoothstep(y - fy), v[0], v[1], v[2], v[3]);
 }
 
 Pair ValueNoise2Pair(std::uint64_t seed, Pair x, Pair y, LatticeSquare& square_0,
@@ -78,17 +90,10 @@ Pair ValueNoise2Pair(std::uint64_t seed, Pair x, Pair y, LatticeSquare& square_0
   const Pair fy{std::floor(y[0]), std::floor(y[1])};
   Refill(seed, static_cast<std::int64_t>(fx[0]), static_cast<std::int64_t>(fy[0]), square_0);
   Refill(seed, static_cast<std::int64_t>(fx[1]), static_cast<std::int64_t>(fy[1]), square_1);
-  const Pair wx = Smoothstep(x - fx);
-  const Pair wy = Smoothstep(y - fy);
-  const Pair v0{square_0.values[0], square_1.values[0]};
-  const Pair v1{square_0.values[1], square_1.values[1]};
-  const Pair v2{square_0.values[2], square_1.values[2]};
-  const Pair v3{square_0.values[3], square_1.values[3]};
-  const Pair blend =
-      (1 - wx) * (1 - wy) * v0 + wx * (1 - wy) * v1 + (1 - wx) * wy * v2 + wx * wy * v3;
-  const Pair norm_x = (1 - wx) * (1 - wx) + wx * wx;
-  const Pair norm_y = (1 - wy) * (1 - wy) + wy * wy;
-  return blend / SqrtPair(norm_x * norm_y);
+  const double* a = square_0.values;
+  const double* b = square_1.values;
+  return Blend2(Smoothstep(x - fx), Smoothstep(y - fy), Pair{a[0], b[0]}, Pair{a[1], b[1]},
+                Pair{a[2], b[2]}, Pair{a[3], b[3]});
 }
 
 Pair ValueNoise1Pair(const std::array<std::uint64_t, 2>& seeds, Pair t, LatticeSquare& square_0,
@@ -96,10 +101,8 @@ Pair ValueNoise1Pair(const std::array<std::uint64_t, 2>& seeds, Pair t, LatticeS
   const Pair f{std::floor(t[0]), std::floor(t[1])};
   Refill1(seeds[0], static_cast<std::int64_t>(f[0]), square_0);
   Refill1(seeds[1], static_cast<std::int64_t>(f[1]), square_1);
-  const Pair w = Smoothstep(t - f);
-  const Pair blend = (1.0 - w) * Pair{square_0.values[0], square_1.values[0]} +
-                     w * Pair{square_0.values[1], square_1.values[1]};
-  return blend / SqrtPair((1.0 - w) * (1.0 - w) + w * w);
+  return Blend1(Smoothstep(t - f), Pair{square_0.values[0], square_1.values[0]},
+                Pair{square_0.values[1], square_1.values[1]});
 }
 
 }  // namespace odolab::sim
