@@ -53,7 +53,7 @@ Vector5 AccelerationsReference(const DriveModel& model, const Vector5& u, const 
 
   for (int w = 0; w < 2; ++w) {
     Vec2 arm;
-    const Vec2 contact = model.wheel_contact_body[w] + Vec2(0.0, inputs.wheel_lateral_m[w]);
+    const Vec2 contact = WheelContactBody(model, inputs, w);
     const Vec2 v_contact = point_velocity_body(contact, arm);
     const double r = model.wheel_radius_m[w];
     const double rim_speed = r * u[3 + w] * inputs.wheel_slope_cos[w];
@@ -121,7 +121,7 @@ StepTerms MakeStepTerms(const DriveModel& model, const DriveInputs& inputs, doub
   for (int w = 0; w < 2; ++w) {
     StepTerms::Wheel& wheel = terms.wheels[w];
     const double r = model.wheel_radius_m[w];
-    wheel.arm = model.wheel_contact_body[w] + Vec2(0.0, inputs.wheel_lateral_m[w]) - model.com_body;
+    wheel.arm = WheelContactBody(model, inputs, w) - model.com_body;
     wheel.rim = r * inputs.wheel_slope_cos[w];
     wheel.normal = model.wheel_normal_n[w];
     wheel.inv_mu = 1.0 / inputs.wheel_mu[w];
@@ -241,8 +241,9 @@ Vector5 Accelerations(const DriveModel& model, const StepTerms& terms, const Vec
 // bits (DriveAccelerationsTest.ThePairedEvaluationIsTheScalarOneBitForBit) for half the square
 // roots and divisions issued, the evaluation's cost (sim/lane_pair.h). The sums over the contacts
 // stay scalar, in the scalar order.
-Vector5 AccelerationsPaired(const DriveModel& model, const StepTerms& terms, const Vector5& u,
-                            const DriveInputs& inputs) {
+[[gnu::always_inline]] inline Vector5 AccelerationsPaired(const DriveModel& model,
+                                                          const StepTerms& terms, const Vector5& u,
+                                                          const DriveInputs& inputs) {
   const double c = terms.c, s = terms.s;
   const double yaw_rate = u[2];
   const Vec2 v(c * u[0] + s * u[1], -s * u[0] + c * u[1]);  // the chassis, base_link axes

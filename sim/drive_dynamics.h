@@ -85,10 +85,13 @@ double EffectiveRadius(double unloaded_radius_m, double normal_n, double radial_
 // the centre of mass lies outside the support of the wheels and casters (a negative load).
 DriveModel MakeDriveModel(const RobotSpec& robot, double gravity_mps2 = 9.81);
 
+// The wheel speeds sit at a 16-byte boundary: StepDrive's result is then written with one
+// 16-byte store for them and Simulator::Step's copy reads them with one 16-byte load, which is
+// forwarded from the store (unaligned, the read spanned two stores and waited for both; 1.07x).
 struct DriveState {
-  Vec2 com_velocity{0.0, 0.0};          // m/s, world frame
-  double yaw_rate = 0.0;                // rad/s
-  std::array<double, 2> wheel_speed{};  // rad/s, positive rolls the robot forward
+  Vec2 com_velocity{0.0, 0.0};                      // m/s, world frame
+  double yaw_rate = 0.0;                            // rad/s
+  alignas(16) std::array<double, 2> wheel_speed{};  // rad/s, positive rolls the robot forward
 };
 
 // What the step depends on besides the state.
@@ -103,6 +106,15 @@ struct DriveInputs {
   std::array<double, 2> wheel_lateral_m{};    // the contact patch's offset across the tyre, m
   std::array<double, 2> wheel_slope_cos{1.0, 1.0};  // cos of the floor's slope under each wheel
 };
+
+// Wheel w's contact point in base_link: the model's point moved across the tyre by the inputs'
+// offset. Built from its two coordinates (adding a Vec2(0, offset) temporary gives the same
+// values, but its two scalar stores and one vector load stall store-to-load forwarding, 2 % of a
+// calibration step).
+inline Vec2 WheelContactBody(const DriveModel& model, const DriveInputs& inputs, int w) {
+  return {model.wheel_contact_body[w].x(),
+          model.wheel_contact_body[w].y() + inputs.wheel_lateral_m[w]};
+}
 
 // The forces of one evaluation, for tests and diagnostics.
 struct DriveForces {

@@ -3,6 +3,13 @@
 // and square roots round lane by lane, so each lane gives the bits its scalar evaluation gives,
 // for half the square roots and divisions issued. Without SSE2 (ODOLAB_PORTABLE) the compiler
 // does the lanes one after the other.
+//
+// Memory: a 16-byte load of two doubles that were just stored one by one (or by stores of other
+// widths or offsets) cannot be forwarded from the store buffer and waits for both stores to
+// retire, some 10-20 cycles on a chain that is otherwise a few multiplies. So pair values from
+// registers (Pair{a, b} of values just computed), store a Pair as one whole vector where it will
+// be read back as one (the wheels' travel, DriveState's wheel speeds at a 16-byte boundary), and
+// do not build one by writing its lanes in memory. These stalls cost the calibration step 1.18x.
 #ifndef ODOLAB_SIM_LANE_PAIR_H_
 #define ODOLAB_SIM_LANE_PAIR_H_
 

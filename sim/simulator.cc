@@ -178,16 +178,18 @@ const StepEvents& Simulator::Step(const base::Twist& command) {
   // along its heading.
   const base::Pose2 chassis{pose0.x_m, pose0.y_m, yaw_rad_};
   const Vec2 heading(yaw_cos_, yaw_sin_);
-  Pair slope{0.0, 0.0};
-  for (int w = 0; w < 2; ++w) {
+  const auto wheel_floor = [&](int w) {
     const Vec2 contact =
-        chassis.Apply(drive_model_.wheel_contact_body[w] + Vec2(0.0, inputs_.wheel_lateral_m[w]),
-                      yaw_cos_, yaw_sin_);
+        chassis.Apply(WheelContactBody(drive_model_, inputs_, w), yaw_cos_, yaw_sin_);
     const Surface surface = wheel_surface_[w].At(contact);
     inputs_.wheel_mu[w] = friction_.Vary(surface.mu, contact, &wheel_mu_square_[w]);
     inputs_.wheel_rolling[w] = surface.rolling_resistance;
-    slope[w] = floor_.Slope(contact, heading, surface.tile_joints, &wheel_slope_squares_[w]);
-  }
+    return floor_.Slope(contact, heading, surface.tile_joints, &wheel_slope_squares_[w]);
+  };
+  // The two slopes as values, paired from registers: written into a Pair's lanes one by one and
+  // read back as one vector, they stalled store-to-load forwarding (as DriveState's fields did).
+  const double slope_left = wheel_floor(kLeft);
+  const Pair slope{slope_left, wheel_floor(kRight)};
   const Pair slope_cos = 1.0 / SqrtPair(1.0 + slope * slope);  // each wheel's, side by side
   inputs_.wheel_slope_cos = {slope_cos[0], slope_cos[1]};
   for (std::size_t k = 0; k < robot_.casters.size(); ++k) {
@@ -209,9 +211,16 @@ const StepEvents& Simulator::Step(const base::Twist& command) {
   // Wheels and chassis velocities, implicitly; then positions with the new velocities.
   const std::array<double, 2> angle0 = wheel_angle_;
   drive_ = StepDrive(drive_model_, drive_, inputs_, dt, &newton_cache_, heading);
-  for (int w = 0; w < 2; ++w) {
-    wheel_angle_[w] += drive_.wheel_speed[w] * dt;
-    wheel_travel_m_[w] += std::abs(drive_.wheel_speed[w] * dt) * drive_model_.wheel_radius_m[w];
+  {
+    // Both wheels side by side, stored as whole pairs: the contact wander reads the travel back
+    // as one vector, which lane-by-lane stores would stall.
+    const Pair turned = Pair{drive_.wheel_speed[0], drive_.wheel_speed[1]} * dt;
+    const Pair angle = Pair{wheel_angle_[0], wheel_angle_[1]} + turned;
+    const Pair travel =
+        Pair{wheel_travel_m_[0], wheel_travel_m_[1]} +
+        AbsPair(turned) * Pair{drive_model_.wheel_radius_m[0], drive_model_.wheel_radius_m[1]};
+    wheel_angle_ = {angle[0], angle[1]};
+    wheel_travel_m_ = {travel[0], travel[1]};
   }
   UpdateContactOffsets();
   // Our own double-precision integration; near a solid Box2D steps too, and where the chassis
