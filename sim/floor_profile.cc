@@ -45,7 +45,9 @@ FloorProfile::FloorProfile(const WorldSpec& world, double wheel_radius_m, std::u
 double FloorProfile::Features(const Vec2& point, bool joints, Vec2* gradient) const {
   const FloorRelief& relief = world_.relief;
   double height = 0.0;
-  Vec2 grad(0.0, 0.0);
+  // The gradient's two components as scalars, stored once as a whole vector at the end (the
+  // caller reads it as one: see sim/lane_pair.h on store-to-load forwarding).
+  double grad[2] = {0.0, 0.0};
   if (joints && relief.joint_spacing_m > 0.0 && joint_depth_m_ > 0.0) {
     for (int axis = 0; axis < 2; ++axis) {
       const double c = axis == 0 ? point.x() : point.y();
@@ -53,7 +55,7 @@ double FloorProfile::Features(const Vec2& point, bool joints, Vec2* gradient) co
       double value = 0.0, slope = 0.0;
       Cosine(u, relief.joint_width_m, -joint_depth_m_, &value, &slope);
       height += value;
-      (axis == 0 ? grad.x() : grad.y()) += slope;
+      grad[axis] += slope;
     }
   }
   for (std::size_t b = 0; b < relief.bumps.size(); ++b) {
@@ -69,9 +71,12 @@ double FloorProfile::Features(const Vec2& point, bool joints, Vec2* gradient) co
     double value = 0.0, slope = 0.0;
     Cosine(u, width, bump.height_m, &value, &slope);
     height += value;
-    if (u > 0.0) grad += slope * away / u;
+    if (u > 0.0) {
+      grad[0] += slope * away.x() / u;
+      grad[1] += slope * away.y() / u;
+    }
   }
-  if (gradient != nullptr) *gradient = grad;
+  if (gradient != nullptr) *gradient = Vec2(grad[0], grad[1]);
   return height;
 }
 
@@ -97,11 +102,19 @@ double FloorProfile::Slope(const Vec2& point, const Vec2& direction, bool joints
     const double h = 1e-3 * relief.roughness_scale_m;
     const Vec2 ahead = (point + h * direction) / relief.roughness_scale_m;
     const Vec2 behind = (point - h * direction) / relief.roughness_scale_m;
-    std::array<LatticeSquare, 2> local;
-    std::array<LatticeSquare, 2>& s = squares != nullptr ? *squares : local;
-    // The two samples side by side (ValueNoise2 in each lane, the same bits).
-    const Pair noise = ValueNoise2Pair(seed_, Pair{ahead.x(), behind.x()},
-                                       Pair{ahead.y(), behind.y()}, s[0], s[1]);
+    // The two samples side by side (ValueNoise2 in each lane, the same bits), from the caller's
+    // squares, else from fresh ones (made only then: zeroing them was a tenth of the call).
+    const auto noise_at = [&](std::array<LatticeSquare, 2>& s) {
+      return ValueNoise2Pair(seed_, Pair{ahead.x(), behind.x()}, Pair{ahead.y(), behind.y()}, s[0],
+                             s[1]);
+    };
+    Pair noise;
+    if (squares != nullptr) {
+      noise = noise_at(*squares);
+    } else {
+      std::array<LatticeSquare, 2> local;
+      noise = noise_at(local);
+    }
     slope += relief.roughness_stddev_m * (noise[0] - noise[1]) / (2.0 * h);
   }
   return slope;
