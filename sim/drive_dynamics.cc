@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 
 #include "sim/lane_pair.h"
@@ -158,11 +159,22 @@ StepTerms MakeStepTerms(const DriveModel& model, const DriveInputs& inputs, doub
 
 // The chassis' accelerations from the total force (base_link axes, turned back into the world
 // frame) and torque.
+struct ChassisAcceleration {
+  double x, y, yaw;
+};
+[[gnu::always_inline]] inline ChassisAcceleration ChassisAccelerations(const StepTerms& terms,
+                                                                       const Vec2& force,
+                                                                       double torque) {
+  return {(terms.c * force.x() - terms.s * force.y()) * terms.inv_mass,
+          (terms.s * force.x() + terms.c * force.y()) * terms.inv_mass,
+          torque * terms.inv_yaw_inertia};
+}
 void SetChassisAccelerations(const StepTerms& terms, const Vec2& force, double torque,
                              Vector5& acceleration) {
-  acceleration[0] = (terms.c * force.x() - terms.s * force.y()) * terms.inv_mass;
-  acceleration[1] = (terms.s * force.x() + terms.c * force.y()) * terms.inv_mass;
-  acceleration[2] = torque * terms.inv_yaw_inertia;
+  const ChassisAcceleration a = ChassisAccelerations(terms, force, torque);
+  acceleration[0] = a.x;
+  acceleration[1] = a.y;
+  acceleration[2] = a.yaw;
 }
 
 // The accelerations at velocity 'u' (AccelerationsReference's), in base_link axes: the chassis
@@ -249,7 +261,7 @@ Vector5 Accelerations(const DriveModel& model, const StepTerms& terms, const Vec
   const Vec2 v(c * u[0] + s * u[1], -s * u[0] + c * u[1]);  // the chassis, base_link axes
   Vec2 force(0.0, 0.0);                                     // base_link axes
   double torque = 0.0;
-  Vector5 acceleration;
+  Pair wheel;  // the wheels' angular accelerations
   const StepTerms::Wheel& left = terms.wheels[0];
   const StepTerms::Wheel& right = terms.wheels[1];
   const Pair yaw = Splat(yaw_rate);
@@ -279,9 +291,7 @@ Vector5 Accelerations(const DriveModel& model, const StepTerms& terms, const Vec
     const Pair radius{model.wheel_radius_m[0], model.wheel_radius_m[1]};
     const Pair rolling =
         Pair{left.rolling, right.rolling} * TanhPair(radius * omega * terms.inv_stiction_speed);
-    const Pair wheel = (motor - rolling - radius * fx) * terms.inv_wheel_inertia;
-    acceleration[3] = wheel[0];
-    acceleration[4] = wheel[1];
+    wheel = (motor - rolling - radius * fx) * terms.inv_wheel_inertia;
   }
   const std::size_t casters = model.caster_body.size();
   std::size_t k = 0;
@@ -310,7 +320,15 @@ Vector5 Accelerations(const DriveModel& model, const StepTerms& terms, const Vec
     force += f;
     torque += Cross(arm, f);
   }
-  SetChassisAccelerations(terms, force, torque, acceleration);
+  // Stored as the vector operations on it read it, in 16-byte halves [0, 1] and [2, 3] and [4]
+  // alone, so that each of their loads is forwarded from one store (sim/lane_pair.h).
+  const ChassisAcceleration a = ChassisAccelerations(terms, force, torque);
+  const Pair chassis{a.x, a.y};
+  const Pair yaw_and_left{a.yaw, wheel[0]};
+  Vector5 acceleration;
+  std::memcpy(acceleration.data(), &chassis, sizeof chassis);
+  std::memcpy(acceleration.data() + 2, &yaw_and_left, sizeof yaw_and_left);
+  acceleration[4] = wheel[1];
   return acceleration;
 }
 
