@@ -47,16 +47,18 @@ double FloorProfile::Features(const Vec2& point, bool joints, Vec2* gradient) co
   double height = 0.0;
   // The gradient's two components as scalars, stored once as a whole vector at the end (the
   // caller reads it as one: see sim/lane_pair.h on store-to-load forwarding).
-  double grad[2] = {0.0, 0.0};
+  double grad_x = 0.0, grad_y = 0.0;
   if (joints && relief.joint_spacing_m > 0.0 && joint_depth_m_ > 0.0) {
-    for (int axis = 0; axis < 2; ++axis) {
-      const double c = axis == 0 ? point.x() : point.y();
+    // The joints across x, then those across y: each its height and its slope along the axis.
+    const auto joint = [&](double c, double& grad) {
       const double u = c - relief.joint_spacing_m * std::round(c / relief.joint_spacing_m);
       double value = 0.0, slope = 0.0;
       Cosine(u, relief.joint_width_m, -joint_depth_m_, &value, &slope);
       height += value;
-      grad[axis] += slope;
-    }
+      grad += slope;
+    };
+    joint(point.x(), grad_x);
+    joint(point.y(), grad_y);
   }
   for (std::size_t b = 0; b < relief.bumps.size(); ++b) {
     const FloorBump& bump = relief.bumps[b];
@@ -72,11 +74,11 @@ double FloorProfile::Features(const Vec2& point, bool joints, Vec2* gradient) co
     Cosine(u, width, bump.height_m, &value, &slope);
     height += value;
     if (u > 0.0) {
-      grad[0] += slope * away.x() / u;
-      grad[1] += slope * away.y() / u;
+      grad_x += slope * away.x() / u;
+      grad_y += slope * away.y() / u;
     }
   }
-  if (gradient != nullptr) *gradient = Vec2(grad[0], grad[1]);
+  if (gradient != nullptr) *gradient = Vec2(grad_x, grad_y);
   return height;
 }
 
