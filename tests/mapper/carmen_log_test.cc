@@ -24,11 +24,11 @@ std::string Repeat(const std::string& value, int n) {
 // the host and the timestamp, the value what lies between.
 TEST(CarmenLogTest, AParamValueMayHoldSpaces) {
   const auto dir = odolab::testing::FreshDir();
-  const std::string path = odolab::testing::WriteFile(
-      dir / "fhw.log",
-      "PARAM robot_frontlaser_offset 0.0 nohost 0\n"
-      "PARAM laser_frontlaser_resolution 1 0.0 nohost 0\n"
-      "PARAM robot_front_laser_max 50.0\n");
+  const std::string path =
+      odolab::testing::WriteFile(dir / "fhw.log",
+                                 "PARAM robot_frontlaser_offset 0.0 nohost 0\n"
+                                 "PARAM laser_frontlaser_resolution 1 0.0 nohost 0\n"
+                                 "PARAM robot_front_laser_max 50.0\n");
   const CarmenLog log = ReadCarmenLog(path);
   EXPECT_EQ(log.params.at("robot_frontlaser_offset").value, "0.0");
   EXPECT_EQ(log.params.at("laser_frontlaser_resolution").value, "1 0.0");
