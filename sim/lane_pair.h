@@ -9,7 +9,8 @@
 // retire, some 10-20 cycles on a chain that is otherwise a few multiplies. So pair values from
 // registers (Pair{a, b} of values just computed), store a Pair as one whole vector where it will
 // be read back as one (the wheels' travel, DriveState's wheel speeds at a 16-byte boundary), and
-// do not build one by writing its lanes in memory. These stalls cost the calibration step 1.18x.
+// do not build one by writing its lanes in memory. Removing these stalls (with the forces'
+// evaluation inline beside them) made the calibration step 1.27x faster (README, "Benchmarks").
 #ifndef ODOLAB_SIM_LANE_PAIR_H_
 #define ODOLAB_SIM_LANE_PAIR_H_
 
